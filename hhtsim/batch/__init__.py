@@ -1,0 +1,1 @@
+"""hhtsim.batch (see DESIGN.md)."""

@@ -1,0 +1,1 @@
+"""hhtsim.beats (see DESIGN.md)."""

@@ -1,0 +1,1 @@
+"""hhtsim.edit (see DESIGN.md)."""

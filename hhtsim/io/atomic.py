@@ -1,0 +1,46 @@
+"""Atomic file output: write to a temporary file in the destination folder, then rename."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from contextlib import contextmanager
+from pathlib import Path
+
+from ..errors import HHTSimError
+
+__all__ = ["atomic_path", "atomic_write_text", "atomic_write_bytes"]
+
+
+@contextmanager
+def atomic_path(path: str | os.PathLike, suffix: str | None = None):
+    """Yield a temporary path next to ``path``; on success rename it onto ``path``.
+
+    A reader never sees a half-written file, and a failure leaves any old file untouched.
+    ``suffix`` (default: the destination's) lets writers that check extensions work.
+    """
+    dest = Path(path)
+    if not dest.parent.exists():
+        raise HHTSimError(f"cannot write {dest}: folder {dest.parent} does not exist")
+    fd, tmp = tempfile.mkstemp(
+        prefix=f".{dest.name}.", suffix=(dest.suffix + ".tmp") if suffix is None else suffix,
+        dir=dest.parent,
+    )
+    os.close(fd)
+    tmp_path = Path(tmp)
+    try:
+        yield tmp_path
+        os.replace(tmp_path, dest)
+    except BaseException:
+        tmp_path.unlink(missing_ok=True)
+        raise
+
+
+def atomic_write_bytes(path: str | os.PathLike, data: bytes) -> Path:
+    with atomic_path(path) as tmp:
+        tmp.write_bytes(data)
+    return Path(path)
+
+
+def atomic_write_text(path: str | os.PathLike, text: str) -> Path:
+    return atomic_write_bytes(path, text.encode("utf-8"))

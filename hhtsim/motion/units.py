@@ -1,0 +1,136 @@
+"""Detect a file's vertical axis and length unit from its poses."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import ParameterError
+from .motion import Motion
+
+__all__ = ["UnitGuess", "KNOWN_UNITS_M", "skeleton_height", "detect_length_unit", "detect_up_axis"]
+
+# Metres per unit. "cmu" is the CMU database's unit: (1 / 0.45) inch.
+KNOWN_UNITS_M = {
+    "m": 1.0,
+    "cm": 0.01,
+    "mm": 0.001,
+    "dm": 0.1,
+    "in": 0.0254,
+    "ft": 0.3048,
+    "cmu": 0.0254 / 0.45,
+}
+# Standing heights accepted as an adult performer, metres.
+PLAUSIBLE_HEIGHT_M = (1.25, 2.2)
+NOMINAL_HEIGHT_M = 1.70
+_AXIS = {"X": 0, "Y": 1, "Z": 2}
+
+
+@dataclass(frozen=True)
+class UnitGuess:
+    """Result of :func:`detect_length_unit`.
+
+    Attributes
+    ----------
+    length_unit_m : float
+        Metres per file unit.
+    unit : str
+        A key of ``KNOWN_UNITS_M``, or "normalised" when no known unit gives a plausible
+        height and the skeleton was scaled to ``NOMINAL_HEIGHT_M``.
+    height_units : float
+        Standing height in file units (median head-to-foot extent along the up axis).
+    height_m : float
+        The same in metres under the chosen unit.
+    """
+
+    length_unit_m: float
+    unit: str
+    height_units: float
+    height_m: float
+
+
+def _sample_frames(motion: Motion, n: int = 120) -> Motion:
+    if motion.n_frames <= n:
+        return motion
+    idx = np.unique(np.linspace(0, motion.n_frames - 1, n).round().astype(int))
+    return motion.with_values(motion.values[idx])
+
+
+def _file_points(motion: Motion) -> np.ndarray:
+    """(T, J + E, 3) joint and End Site positions in file axes and units."""
+    from .kinematics import global_transforms
+
+    sk = motion.skeleton
+    R, p = global_transforms(motion)
+    if sk.end_site_parents.size:
+        par = sk.end_site_parents
+        tips = p[:, par] + np.einsum("tjab,jb->tja", R[:, par], sk.end_site_offsets)
+        p = np.concatenate([p, tips], axis=1)
+    return p[:, _body_points(sk)]
+
+
+def _body_points(sk) -> np.ndarray:
+    """Mask over joints + End Sites without dummy roots.
+
+    A root whose child carries its own position channels (Bandai's ``joint_Root``, iClone's
+    ``RL_BoneRoot``) is a placeholder that stays at the origin or on the floor, not a body part.
+    """
+    keep = np.ones(sk.n_joints + sk.end_site_parents.size, dtype=bool)
+    for r in sk.roots:
+        if any(sk.has_position[c] for c in sk.children[r]):
+            keep[r] = False
+    return keep
+
+
+def detect_up_axis(motion: Motion) -> str:
+    """"Y" or "Z": the axis along which the body is tallest in most frames.
+
+    Per frame (not over time, so travelling does not count) the extent of all joints is
+    measured along Y and Z; the larger median wins. BVH files are nearly always Y up.
+    """
+    if motion.n_frames == 0:
+        return "Y"
+    pts = _file_points(_sample_frames(motion))
+    ext = pts.max(axis=1) - pts.min(axis=1)
+    return "Z" if np.median(ext[:, 2]) > 1.2 * np.median(ext[:, 1]) else "Y"
+
+
+def skeleton_height(motion: Motion) -> float:
+    """Standing height in file units: median over frames of the vertical extent of the body.
+
+    Uses the file's up axis (``motion.skeleton.up_axis``) and End Sites (head top, toe tips).
+    """
+    if motion.n_frames == 0:
+        raise ParameterError("cannot measure the height of a motion with no frames")
+    pts = _file_points(_sample_frames(motion))
+    axis = _AXIS[motion.skeleton.up_axis]
+    ext = pts[..., axis].max(axis=1) - pts[..., axis].min(axis=1)
+    return float(np.median(ext))
+
+
+def detect_length_unit(motion: Motion) -> UnitGuess:
+    """Metres per file unit, from the performer's height.
+
+    Picks the known unit (m, cm, mm, dm, inch, foot, CMU unit) whose height in metres is
+    plausible for an adult (1.25-2.2 m) and nearest 1.70 m on a log scale. When none is
+    plausible (e.g. a rig rescaled by an arbitrary factor, or a motion with no frames) the
+    skeleton is scaled so that its height is 1.70 m and the unit is "normalised". Pass
+    ``length_unit_m`` to :func:`hhtsim.read_bvh` to override.
+    """
+    if motion.n_frames == 0:
+        return UnitGuess(1.0, "m", float("nan"), float("nan"))
+    h = skeleton_height(motion)
+    if not (np.isfinite(h) and h > 0):
+        return UnitGuess(1.0, "m", h, h)
+    best = None
+    for name, scale in KNOWN_UNITS_M.items():
+        hm = h * scale
+        if PLAUSIBLE_HEIGHT_M[0] <= hm <= PLAUSIBLE_HEIGHT_M[1]:
+            score = abs(np.log(hm / NOMINAL_HEIGHT_M))
+            if best is None or score < best[0]:
+                best = (score, name, scale)
+    if best is None:
+        scale = NOMINAL_HEIGHT_M / h
+        return UnitGuess(scale, "normalised", h, NOMINAL_HEIGHT_M)
+    return UnitGuess(best[2], best[1], h, h * best[2])

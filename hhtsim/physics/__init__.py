@@ -1,0 +1,1 @@
+"""hhtsim.physics (see DESIGN.md)."""

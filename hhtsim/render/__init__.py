@@ -1,0 +1,1 @@
+"""hhtsim.render (see DESIGN.md)."""
