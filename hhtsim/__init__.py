@@ -4,7 +4,11 @@ from . import _headless  # noqa: F401  (sets MUJOCO_GL / PYOPENGL_PLATFORM befor
 from .errors import BVHError, ConvergenceError, HHTSimError, ParameterError, ScenarioError
 from .io.bvh import read_bvh, write_bvh
 from .motion.kinematics import forward_kinematics
+from .motion.demo import demo_motion, demo_skeleton
+from .motion.groups import joint_groups, select_joints
 from .motion.motion import Motion
+from .motion.ops import detect_rest_frame, drop_rest_frame, resample, trim
+from .motion.represent import Signals, from_signals, to_signals
 from .motion.skeleton import Skeleton
 
 __version__ = "0.1.0"
@@ -14,6 +18,17 @@ __all__ = [
     "ConvergenceError",
     "HHTSimError",
     "Motion",
+    "Signals",
+    "demo_motion",
+    "demo_skeleton",
+    "detect_rest_frame",
+    "drop_rest_frame",
+    "from_signals",
+    "joint_groups",
+    "resample",
+    "select_joints",
+    "to_signals",
+    "trim",
     "ParameterError",
     "ScenarioError",
     "Skeleton",

@@ -79,15 +79,19 @@ def _decode(data: bytes, path) -> str:
     if not data.strip():
         raise BVHError("file is empty; expected a BVH file starting with 'HIERARCHY'", path, 1)
     if b"\x00" in data[:65536]:
-        raise BVHError("file is binary (contains NUL bytes), not a text BVH file", path)
+        line = data[: data.index(b"\x00")].count(b"\n") + 1
+        raise BVHError("file is binary (contains NUL bytes), not a text BVH file", path, line)
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError:
         text = data.decode("latin-1")
         # Text BVH is ASCII in practice; many control bytes mean this is not text at all.
-        ctrl = sum(ch < " " and ch not in "\r\n\t" for ch in text[:65536])
-        if ctrl > 0:
-            raise BVHError("file is not text (control bytes found), not a BVH file", path) from None
+        ctrl = [k for k, ch in enumerate(text[:65536]) if ch < " " and ch not in "\r\n\t"]
+        if ctrl:
+            line = text[: ctrl[0]].count("\n") + 1
+            raise BVHError(
+                "file is not text (control bytes found), not a BVH file", path, line
+            ) from None
         return text
 
 
@@ -104,8 +108,10 @@ def _parse_hierarchy(tok: _Tokens):
         tok.take("OFFSET")
         return tuple(tok.number(f"OFFSET of {owner}") for _ in range(3))
 
-    def joint(parent: int, name_line: tuple[str, int]) -> None:
+    def joint(parent: int, name_line: tuple[str, int], kind: tuple[str, int]) -> None:
         name, line = name_line
+        if name in ("{", "}"):
+            raise BVHError(f"{kind[0]} has no name; expected '{kind[0]} <name>'", path, kind[1])
         if name in names:
             raise BVHError(f"joint name {name!r} is used twice", path, line)
         tok.take("{")
@@ -149,8 +155,8 @@ def _parse_hierarchy(tok: _Tokens):
                 tok.take()
                 return
             if up == "JOINT":
-                tok.take()
-                joint(idx, tok.take())
+                kind = tok.take()
+                joint(idx, tok.take(), kind)
             elif up == "END":
                 tok.take()
                 tok.take("Site")
@@ -172,8 +178,8 @@ def _parse_hierarchy(tok: _Tokens):
             break
         if word.upper() != "ROOT":
             raise BVHError(f"expected 'ROOT' or 'MOTION', found {word!r}", path, line)
-        tok.take()
-        joint(-1, tok.take())
+        kind = tok.take()
+        joint(-1, tok.take(), kind)
     if not names:
         raise BVHError("hierarchy has no ROOT joint", path, line)
     if tok.motion_line is None:

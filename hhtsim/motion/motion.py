@@ -62,8 +62,8 @@ class Motion:
 
     @property
     def duration_s(self) -> float:
-        """Time from the first to the last frame, seconds: (T - 1) / fps."""
-        return max(self.n_frames - 1, 0) / self.fps
+        """Length in seconds, T / fps (each frame lasts one frame period)."""
+        return self.n_frames / self.fps
 
     @property
     def times_s(self) -> np.ndarray:

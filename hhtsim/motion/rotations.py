@@ -196,7 +196,7 @@ def repair_euler(euler_deg: np.ndarray) -> np.ndarray:
     e = np.array(euler_deg, dtype=np.float64, copy=True)
     if e.shape[0] < 2:
         return e
-    twin_shift = np.array([180.0, 0.0, 180.0])
+    twin_shift = np.array([180.0, 180.0, 180.0])
     twin_sign = np.array([1.0, -1.0, 1.0])
     prev = e[0]
     for t in range(1, e.shape[0]):

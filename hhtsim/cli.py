@@ -1,0 +1,206 @@
+"""The ``hhtsim`` command line (also ``python -m hhtsim``).
+
+The only module that reads argv or exits. Every error hhtsim knows about is printed as one
+line on stderr with exit status 2; no traceback reaches the user.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from pathlib import Path
+
+from . import __version__
+from .errors import HHTSimError
+
+__all__ = ["main", "build_parser"]
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, exit 2 (argparse prints usage too)
+        raise _UsageError(f"{self.prog}: {message} (see --help)")
+
+
+class _UsageError(Exception):
+    pass
+
+
+def _cmd_info(args) -> int:
+    from .io.bvh import read_bvh
+    from .motion.summary import format_summary, motion_summary
+
+    for path in args.files:
+        info = motion_summary(read_bvh(path))
+        if args.json:
+            print(json.dumps(info, indent=2))
+        else:
+            print(format_summary(info))
+            if len(args.files) > 1:
+                print()
+    return 0
+
+
+def _demo_input(out_dir: Path) -> Path:
+    """The demo's BVH: the built-in dance, or the first BVH under $HHTSIM_DATA."""
+    data = os.environ.get("HHTSIM_DATA")
+    if data:
+        found = sorted(Path(data).rglob("*.bvh"))
+        if not found:
+            raise HHTSimError(f"HHTSIM_DATA={data} holds no .bvh file; unset it to use the built-in demo")
+        return found[0]
+    from .io.bvh import write_bvh
+    from .motion.demo import demo_motion
+
+    path = out_dir / "demo_dance.bvh"
+    write_bvh(demo_motion(), path)
+    print(f"wrote {path} (built-in demo dance: 20 s, 120 BPM, 60 fps)")
+    return path
+
+
+def _cmd_demo(args) -> int:
+    out = Path(args.output)
+    out.mkdir(parents=True, exist_ok=True)
+    bvh = _demo_input(out)
+    steps = [("info", ["info", str(bvh)])]
+    if _has_decompose():
+        steps.append(("decompose", ["decompose", str(bvh), "--joints", "Hips", "-o", str(out / "demo_decomposition.npz")]))
+    for title, argv in steps:
+        print(f"\n$ hhtsim {' '.join(argv)}")
+        rc = main(argv)
+        if rc:
+            return rc
+    return 0
+
+
+def _has_decompose() -> bool:
+    try:
+        from .hht import memd  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="hhtsim", description="Dance motion analysis and synthesis with the Hilbert-Huang transform.")
+    p.add_argument("--version", action="version", version=f"hhtsim {__version__}")
+    sub = p.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub.required = True
+
+    info = sub.add_parser("info", help="describe BVH files: joints, channels, fps, units, rest frame, Euler flips")
+    info.add_argument("files", nargs="+", metavar="FILE.bvh")
+    info.add_argument("--json", action="store_true", help="print JSON instead of text")
+    info.set_defaults(func=_cmd_info)
+
+    demo = sub.add_parser("demo", help="run the pipeline on the built-in demo dance (or $HHTSIM_DATA)")
+    demo.add_argument("-o", "--output", default="demo_out", help="output folder (default demo_out)")
+    demo.set_defaults(func=_cmd_demo)
+
+    _add_decompose(sub)
+    return p
+
+
+def _add_decompose(sub) -> None:
+    """Registered here so `hhtsim --help` lists it; its body lives in _cmd_decompose."""
+    d = sub.add_parser("decompose", help="NA-MEMD / MEMD / EMD decomposition of a BVH file to .npz")
+    d.add_argument("file", metavar="FILE.bvh")
+    d.add_argument("--joints", default=None, help="a group (upper, lower, left_leg, ...) or comma-separated joint names")
+    d.add_argument("--representation", choices=("rotvec", "euler"), default="rotvec")
+    d.add_argument("--method", choices=("na-memd", "memd", "emd", "eemd", "ceemdan"), default="na-memd")
+    d.add_argument("--dirs", type=int, default=None, help="number of projection directions (MEMD)")
+    d.add_argument("--noise", type=float, default=0.1, help="NA-MEMD noise std as a fraction of the signal std")
+    d.add_argument("--seed", type=int, default=0, help="random seed (NA-MEMD noise, EEMD/CEEMDAN)")
+    d.add_argument("--keep-rest-frame", action="store_true", help="do not drop a detected rest-pose frame 0")
+    d.add_argument("-o", "--output", required=True, metavar="OUT.npz")
+    d.set_defaults(func=_cmd_decompose)
+
+
+def _load_for_decomposition(path, *, keep_rest_frame: bool):
+    from .io.bvh import read_bvh
+    from .motion.ops import drop_rest_frame
+
+    motion = read_bvh(path)
+    if not keep_rest_frame and motion.n_frames >= 4:
+        motion = drop_rest_frame(motion)
+    return motion
+
+
+def _decompose_signals(signals, args):
+    from . import hht
+
+    if args.method in ("na-memd", "memd"):
+        kwargs = dict(n_dirs=args.dirs, progress=True)
+        if args.method == "na-memd":
+            return hht.na_memd(signals, noise_ratio=args.noise, seed=args.seed, **kwargs)
+        return hht.memd(signals, **kwargs)
+    if args.dirs is not None:
+        raise HHTSimError(f"--dirs applies to memd and na-memd, not to --method {args.method}")
+    return hht.emd(signals, method=args.method, seed=args.seed)
+
+
+def _cmd_decompose(args) -> int:
+    from .hht.summary import imf_summary
+    from .motion.represent import to_signals
+
+    out = Path(args.output)
+    if out.suffix != ".npz":
+        raise HHTSimError(f"-o {out}: the decomposition is written as .npz; use a name ending in .npz")
+    if out.resolve() == Path(args.file).resolve():
+        raise HHTSimError(f"-o {out} is the input file; choose another output")
+    motion = _load_for_decomposition(args.file, keep_rest_frame=args.keep_rest_frame)
+    signals = to_signals(motion, args.representation, joints=args.joints)
+    print(
+        f"{args.file}: {signals.values.shape[0]} frames x {signals.values.shape[1]} channels "
+        f"({args.representation}), {args.method}"
+        + (" (rest frame 0 dropped)" if motion.meta.get("rest_frame_dropped") else "")
+    )
+    dec = _decompose_signals(signals, args)
+    from dataclasses import replace as dc_replace
+
+    provenance = {
+        "source": str(args.file), "joints": args.joints, "representation": args.representation,
+        "rest_frame_dropped": bool(motion.meta.get("rest_frame_dropped")),
+    }
+    dec = dc_replace(dec, config={**dict(dec.config), "provenance": provenance})
+    dec.save(out)
+    summ = imf_summary(dec.imfs, dec.trend, dec.fps)
+    print(f"\n{'IMF':>4} {'mean freq (Hz)':>15} {'energy share':>13}")
+    for k, (f, e) in enumerate(zip(summ.mean_freq_hz, summ.energy_share), start=1):
+        print(f"{k:>4} {f:>15.3f} {100 * e:>12.1f}%")
+    print(f"{'trend':>5} {'':>14} {'(variation ' + format(summ.trend_energy_ratio, '.2f') + ' x IMF energy)':>13}")
+    iters = dec.stats.get("n_iterations")
+    print(f"\n{dec.n_imfs} IMFs + trend" + (f", {iters} sifting iterations" if iters is not None else "") + f"; wrote {out}")
+    return 0
+
+
+def main(argv=None) -> int:
+    """Run the CLI; returns the exit status (0 ok, 2 bad input)."""
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+        return int(args.func(args) or 0)
+    except _UsageError as exc:
+        print(str(exc), file=sys.stderr)
+        return 2
+    except HHTSimError as exc:
+        print(f"hhtsim: error: {exc}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:  # output piped into `head`: not an error
+        sys.stderr.close()
+        return 0
+    except OSError as exc:
+        where = f"{exc.filename}: " if getattr(exc, "filename", None) else ""
+        print(f"hhtsim: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("hhtsim: interrupted", file=sys.stderr)
+        return 130
+
+
+def _entry() -> None:
+    sys.exit(main())
+
+
+if __name__ == "__main__":
+    _entry()

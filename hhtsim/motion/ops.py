@@ -1,0 +1,107 @@
+"""Operations on motions: rest-frame removal, trimming, resampling. Each returns a new Motion."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..errors import ParameterError
+from .kinematics import local_rotations
+from .motion import Motion
+from .rotations import euler_to_quat, quat_to_euler, slerp_quats
+
+__all__ = ["rest_frame_score", "detect_rest_frame", "drop_rest_frame", "trim", "resample"]
+
+REST_SCORE_THRESHOLD = 1.5
+
+
+def _frame_jumps_deg(motion: Motion) -> np.ndarray:
+    """(T - 1, J_rot) geodesic angle each rotating joint turns between consecutive frames."""
+    sk = motion.skeleton
+    R = local_rotations(motion)[:, sk.has_rotation]
+    rel = np.einsum("tjba,tjbc->tjac", R[:-1], R[1:])
+    cos = (np.trace(rel, axis1=2, axis2=3) - 1.0) / 2.0
+    return np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
+
+
+def rest_frame_score(motion: Motion) -> float:
+    """How much frame 0 stands apart from the rest of the clip.
+
+    The mean geodesic angle (over joints that move at all) by which the pose changes from
+    frame 0 to frame 1, divided by the 99.9th percentile of the same per-frame change over the
+    rest of the clip. A calibration T-pose prepended to a take (Perfume, CMU salsa) scores
+    2.3-8.2 on the shared data; ordinary first frames score at most 0.51.
+    """
+    if motion.n_frames < 4:
+        return 0.0
+    ang = _frame_jumps_deg(motion)
+    moving = ang[1:].max(axis=0) > 1e-3
+    if not moving.any():
+        return 0.0
+    per_frame = ang[:, moving].mean(axis=1)
+    typical = np.percentile(per_frame[1:], 99.9)
+    return float(per_frame[0] / typical) if typical > 0 else float("inf") * (per_frame[0] > 0)
+
+
+def detect_rest_frame(motion: Motion, threshold: float = REST_SCORE_THRESHOLD) -> bool:
+    """True when frame 0 is a rest (calibration) pose: ``rest_frame_score > threshold``."""
+    return rest_frame_score(motion) > threshold
+
+
+def drop_rest_frame(motion: Motion, *, force: bool = False) -> Motion:
+    """Remove a rest-pose frame 0 if :func:`detect_rest_frame` finds one (always with ``force``).
+
+    Returns the motion unchanged when frame 0 is part of the performance. The result's
+    ``meta["rest_frame_dropped"]`` says which happened.
+    """
+    if motion.n_frames < 2:
+        raise ParameterError(f"{motion!r} has {motion.n_frames} frame(s); nothing to drop")
+    if force or detect_rest_frame(motion):
+        return motion.with_values(motion.values[1:], rest_frame_dropped=True)
+    return motion.with_values(motion.values, rest_frame_dropped=False)
+
+
+def trim(motion: Motion, start_s: float = 0.0, end_s: float | None = None) -> Motion:
+    """Frames with time t (from frame 0) in ``[start_s, end_s)``; ``end_s=None`` keeps the end."""
+    end = motion.duration_s if end_s is None else float(end_s)
+    if not (0.0 <= start_s < end):
+        raise ParameterError(
+            f"trim needs 0 <= start_s < end_s; got start_s={start_s}, end_s={end_s}"
+        )
+    t = motion.times_s
+    keep = (t >= start_s - 1e-9) & (t < end - 1e-9)
+    if not keep.any():
+        raise ParameterError(
+            f"trim [{start_s}, {end}) s holds no frame of a {motion.duration_s:.3f} s motion"
+        )
+    return motion.with_values(motion.values[keep], trimmed_s=(float(start_s), float(end)))
+
+
+def resample(motion: Motion, fps: float) -> Motion:
+    """Resample to another frame rate: slerp for rotations, linear for positions.
+
+    The new frames lie at ``k / fps`` for every ``k`` with ``k / fps`` up to the time of the
+    last old frame, so the first frame is kept and the clip length changes by less than one
+    new frame.
+    """
+    fps = float(fps)
+    if not (np.isfinite(fps) and fps > 0):
+        raise ParameterError(f"fps={fps} must be > 0")
+    if motion.n_frames < 2:
+        raise ParameterError("resample needs a motion with at least 2 frames")
+    sk = motion.skeleton
+    t_old = motion.times_s
+    n_new = int(np.floor(t_old[-1] * fps + 1e-9)) + 1
+    t_new = np.arange(n_new) / fps
+    out = np.empty((n_new, sk.n_channels))
+    for c in range(sk.n_channels):
+        out[:, c] = np.interp(t_new, t_old, motion.values[:, c])
+    rot = np.flatnonzero(sk.has_rotation)
+    if rot.size:
+        q = np.stack(
+            [euler_to_quat(motion.values[:, sk.rotation_columns[j]], sk.rotation_orders[j]) for j in rot],
+            axis=1,
+        )
+        q_new = slerp_quats(q, t_old, t_new)
+        for k, j in enumerate(rot):
+            out[:, sk.rotation_columns[j]] = quat_to_euler(q_new[:, k], sk.rotation_orders[j])
+    return Motion(sk, out, fps, {**motion.meta, "resampled_from_fps": motion.fps})
