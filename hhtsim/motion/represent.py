@@ -271,8 +271,9 @@ def to_signals(
                 cols.append(rv[:, k])
                 names += [f"{name}/rotvec_{a}_rad" for a in axes]
     else:
+        if rot_joints:  # one pass over time for all joints
+            cols.append(repair_euler(motion.values[:, sk.rotation_columns[list(rot_joints)]]).reshape(motion.n_frames, -1))
         for j in rot_joints:
-            cols.append(repair_euler(motion.values[:, sk.rotation_columns[j]]))
             names += [f"{sk.joint_names[j]}/{sk.rotation_orders[j][k]}rotation_deg" for k in range(3)]
     layout = SignalLayout(
         skeleton=sk,

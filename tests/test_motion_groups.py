@@ -1,0 +1,85 @@
+"""Joint groups from names and hierarchy, with presets and overrides."""
+
+from __future__ import annotations
+
+import pytest
+from conftest import real_bvh, real_bvh_params
+
+import hhtsim
+from hhtsim import ParameterError
+from hhtsim.motion.groups import detect_naming, joint_groups
+
+EXPECTED_NAMING = {
+    "perfume/aachan.bvh": "perfume",
+    "cmu/131_01.bvh": "cmu",
+    "cmu/60_01_scaled.bvh": "cmu_daz",
+    "cmu/005_02.bvh": "iclone_cmu",
+    "cmu/007_01.bvh": "iclone_cmu",
+    "bandai/dataset-1_walk_normal_001.bvh": "bandai",
+}
+
+LIMB_HEADS = {  # first joint of each limb and the end effector per family
+    "perfume/aachan.bvh": ("LeftCollar", "LeftWrist", "RightHip", "RightToe"),
+    "cmu/131_01.bvh": ("LeftCollar", "LThumb", "RHipJoint", "RightToe"),
+    "cmu/60_01_scaled.bvh": ("lCollar", "lPinky2", "rButtock", "rFoot"),
+    "cmu/005_02.bvh": ("CC_Base_L_Clavicle", "CC_Base_L_Thumb3", "CC_Base_R_Thigh", "CC_Base_R_BigToe1"),
+    "bandai/dataset-1_walk_normal_001.bvh": ("Shoulder_L", "Hand_L", "UpperLeg_R", "Toes_R"),
+}
+
+
+@pytest.mark.parametrize("rel", sorted(EXPECTED_NAMING))
+def test_presets_are_recognised(rel):
+    assert detect_naming(hhtsim.read_bvh(real_bvh(rel)).skeleton) == EXPECTED_NAMING[rel]
+
+
+@pytest.mark.parametrize("rel", sorted(LIMB_HEADS))
+def test_limbs_hold_their_joints(rel):
+    sk = hhtsim.read_bvh(real_bvh(rel)).skeleton
+    g = joint_groups(sk)
+    arm_start, hand, leg_start, foot = LIMB_HEADS[rel]
+    assert arm_start in g["left_arm"] and hand in g["left_arm"]
+    assert leg_start in g["right_leg"] and foot in g["right_leg"]
+    # the limb is a subtree: everything below the collar/hip belongs to it
+    assert set(g["left_arm"]) >= {sk.joint_names[j] for j in sk.descendants(arm_start)}
+    assert set(g["right_leg"]) >= {sk.joint_names[j] for j in sk.descendants(leg_start)}
+
+
+@pytest.mark.parametrize("path", real_bvh_params())
+def test_groups_partition_every_real_skeleton(path):
+    sk = hhtsim.read_bvh(path).skeleton
+    g = joint_groups(sk)
+    names = set(sk.joint_names)
+    assert set(g["upper"]) | set(g["lower"]) == names
+    assert not set(g["upper"]) & set(g["lower"])
+    assert not set(g["left"]) & set(g["right"])
+    for side in ("left", "right"):
+        assert g[f"{side}_arm"] and g[f"{side}_leg"], f"{side} limbs missing"
+    assert len(g["left_leg"]) == len(g["right_leg"])
+    assert len(g["root"]) >= 1
+
+
+def test_demo_groups_and_mirrored_sizes():
+    sk = hhtsim.demo_skeleton()
+    g = joint_groups(sk)
+    assert g["left_leg"] == ("LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToe")
+    assert g["root"] == ("Hips",)
+    assert g["head"] == ("Neck", "Head")
+    assert "Hips" in g["lower"] and "Chest" in g["upper"]
+
+
+def test_overrides_and_custom_groups():
+    sk = hhtsim.demo_skeleton()
+    g = joint_groups(sk, overrides={"Neck": "spine", "LeftHand": "right_arm"}, groups={"hands": ["LeftHand", "RightHand"]})
+    assert "Neck" in g["spine"] and "Neck" not in g["head"]
+    assert "LeftHand" in g["right_arm"]
+    assert g["hands"] == ("LeftHand", "RightHand")
+    assert hhtsim.select_joints(sk, "hands,Head", groups={"hands": ["LeftHand", "RightHand"]}) == (
+        "Head", "LeftHand", "RightHand")
+    with pytest.raises(ParameterError, match=r"no joint named 'Nek'"):
+        joint_groups(sk, overrides={"Nek": "spine"})
+    with pytest.raises(ParameterError, match=r"must be a part or side_part"):
+        joint_groups(sk, overrides={"Neck": "tail"})
+    with pytest.raises(ParameterError, match=r"joints='uper' is neither a joint nor a group \(did you mean upper"):
+        hhtsim.select_joints(sk, "uper")
+    with pytest.raises(ParameterError, match=r"selection is empty"):
+        hhtsim.select_joints(sk, " , ")
