@@ -1,0 +1,125 @@
+"""Shared test fixtures: a seeded rng, data paths and the real-BVH parametrisation.
+
+Real motion capture lives outside the repository (it may not be committed): by default in
+``../shared/data`` relative to the repo root, or wherever ``HHTSIM_SHARED_DATA`` points.
+
+Use in other test modules::
+
+    from conftest import REAL_BVH, real_bvh_params, requires_data
+
+    @requires_data
+    def test_something(data_dir): ...
+
+    @pytest.mark.parametrize("bvh_path", real_bvh_params())
+    def test_every_file(bvh_path): ...      # skipped (one clear reason) without the data
+
+or ask for the ``real_bvh_files`` fixture (a list of every file, skips without the data).
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+__all__ = [
+    "DATA_DIR",
+    "FIXTURES_DIR",
+    "HAVE_DATA",
+    "MISSING_DATA_REASON",
+    "REAL_BVH",
+    "RNG_SEED",
+    "real_bvh",
+    "real_bvh_params",
+    "requires_data",
+]
+
+RNG_SEED = 20261201
+REPO_ROOT = Path(__file__).resolve().parents[1]
+FIXTURES_DIR = Path(__file__).resolve().parent / "fixtures"
+
+
+def _data_dir() -> Path:
+    env = os.environ.get("HHTSIM_SHARED_DATA")
+    return Path(env).expanduser() if env else REPO_ROOT.parent / "shared" / "data"
+
+
+DATA_DIR: Path = _data_dir()
+HAVE_DATA: bool = DATA_DIR.is_dir()
+MISSING_DATA_REASON = (
+    f"../shared/data not found: real-data tests need the shared motion capture; "
+    f"set HHTSIM_SHARED_DATA (looked in {DATA_DIR})"
+)
+
+#: Every ``*.bvh`` under DATA_DIR (recursively), sorted; empty when the folder is absent.
+REAL_BVH: list[Path] = sorted(DATA_DIR.rglob("*.bvh")) if HAVE_DATA else []
+
+#: Skip marker for tests that need ../shared/data.
+requires_data = pytest.mark.skipif(not HAVE_DATA, reason=MISSING_DATA_REASON)
+
+
+def _rel_id(p: Path) -> str:
+    return p.relative_to(DATA_DIR).as_posix()
+
+
+def real_bvh_params(pattern: str = "*") -> list:
+    """``pytest.param`` per real BVH file whose path (relative to DATA_DIR) matches ``pattern``.
+
+    Without the data folder this is one skipped parameter carrying ``MISSING_DATA_REASON``,
+    so parametrised tests show a clear skip instead of silently vanishing.
+    """
+    if not HAVE_DATA:
+        return [pytest.param(None, id="no-shared-data", marks=pytest.mark.skip(reason=MISSING_DATA_REASON))]
+    files = [p for p in REAL_BVH if Path(_rel_id(p)).match(pattern)]
+    if not files:
+        return [
+            pytest.param(
+                None, id=f"no-match-{pattern}",
+                marks=pytest.mark.skip(reason=f"no real BVH file in {DATA_DIR} matches {pattern!r}"),
+            )
+        ]
+    return [pytest.param(p, id=_rel_id(p)) for p in files]
+
+
+def real_bvh(relative: str) -> Path:
+    """Path of one real file (e.g. ``"cmu/005_02.bvh"``); skips the test when it is absent."""
+    p = DATA_DIR / relative
+    if not p.is_file():
+        pytest.skip(MISSING_DATA_REASON if not HAVE_DATA else f"{p} not found")
+    return p
+
+
+@pytest.fixture
+def rng() -> np.random.Generator:
+    """A fresh ``np.random.default_rng`` with a fixed seed (same numbers in every test run)."""
+    return np.random.default_rng(RNG_SEED)
+
+
+@pytest.fixture(scope="session")
+def data_dir() -> Path:
+    """The shared data folder; skips the test when it is absent."""
+    if not HAVE_DATA:
+        pytest.skip(MISSING_DATA_REASON)
+    return DATA_DIR
+
+
+@pytest.fixture(scope="session")
+def real_bvh_files(data_dir) -> list[Path]:
+    """Every real ``*.bvh`` file (recursively under ``data_dir``); skips without the data."""
+    if not REAL_BVH:
+        pytest.skip(f"no *.bvh files under {data_dir}")
+    return list(REAL_BVH)
+
+
+@pytest.fixture(scope="session")
+def fixtures_dir() -> Path:
+    """``tests/fixtures``: small hand-written files owned by the project."""
+    return FIXTURES_DIR
+
+
+@pytest.fixture(scope="session")
+def tiny_bvh(fixtures_dir) -> Path:
+    """The hand-written 3-joint fixture whose forward kinematics the tests know exactly."""
+    return fixtures_dir / "tiny.bvh"
