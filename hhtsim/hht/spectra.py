@@ -1,0 +1,670 @@
+"""Instantaneous amplitude, frequency and phase of IMFs; Hilbert and marginal spectra.
+
+Three ways to get the instantaneous attributes of an IMF ``x(t) = a(t) cos(theta(t))``
+(Huang et al. 2009, "On instantaneous frequency", Adv. Adapt. Data Anal. 1(2)):
+
+- ``"hilbert"``: the analytic signal ``z = x + i H[x]`` (``scipy.signal.hilbert``);
+  amplitude ``|z|``, phase ``unwrap(angle(z))``. Exact only when the AM and FM spectra do not
+  overlap (Bedrosian) and the FM part is nearly a quadrature pair (Nuttall).
+- ``"nht"``: the normalised Hilbert transform. The IMF is divided by a cubic-spline envelope
+  through the maxima of ``|x|`` repeatedly until ``|F| <= 1``; ``F`` is the FM part, the product
+  of the envelopes the AM part (the amplitude). The Hilbert transform of ``F`` gives the phase,
+  so Bedrosian's condition no longer matters.
+- ``"dq"``: direct quadrature. Same normalisation; the quadrature of ``F = cos(theta)`` is
+  ``sqrt(1 - F^2)`` with the sign of ``-dF/dt`` (the quadrant correction of
+  ``phi = arctan(F / sqrt(1 - F^2))``), so ``theta = atan2(q, F)`` with no transform at all.
+
+In every method the instantaneous frequency is ``d theta / dt / (2 pi)`` (central differences of
+the unwrapped phase, in Hz).
+
+End effects. The FFT-based Hilbert transform treats the signal as periodic, so a clip that does
+not end where it started leaks a jump into both ends. With ``edge="mirror"`` (the default) each
+IMF is extended at each end by its mirror image about the extremum nearest that end, the
+boundary idea of EMD sifting (Rilling et al. 2003): an oscillation is locally symmetric about an
+extremum, so the extension continues it with matching value and slope. The centre is the clip's
+end itself when the parabola through the three end samples peaks within 3/4 sample of it (the
+clip starts on a crest), otherwise the first (last) interior extremum; it is placed on the
+whole or half sample nearest the parabolic vertex. The extension is ``pad`` samples long
+(default: the clip length; the mirror repeats beyond the available samples); the transforms
+and the phase derivative run on the extended signal and the result is cropped back to the clip.
+A monotone IMF is reflected about its end sample. ``edge="none"`` transforms the clip as it is
+(best only for clips holding whole periods). Measured: an FM tone 20 +- 5 Hz at 1 kHz over
+3.73 s has median IF error 0.002 Hz with mirroring and 0.017 Hz without.
+
+Masking. Negative frequencies (a phase running backwards, e.g. where a mode-mixed IMF is
+dominated by a riding wave) and frequencies above the Nyquist rate ``fps / 2`` have no physical
+meaning. They are replaced by NaN in ``freq_hz`` (a plain float array, so NumPy's ``nan*``
+functions and the spectra here simply skip them; masked arrays are easy to lose in arithmetic).
+Amplitude and phase stay unmasked. The spectra and WAFA give masked samples no weight.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import interpolate, signal
+
+from ..errors import ParameterError
+from .decomposition import Decomposition
+
+__all__ = [
+    "Instantaneous",
+    "HilbertSpectrum",
+    "MarginalSpectrum",
+    "instantaneous",
+    "hilbert_spectrum",
+    "marginal_spectrum",
+    "frequency_edges",
+]
+
+_METHODS = ("hilbert", "nht", "dq")
+_EDGES = ("mirror", "none")
+_TWO_PI = 2.0 * np.pi
+
+
+def _readonly(a, dtype=np.float64) -> np.ndarray:
+    out = np.array(a, dtype=dtype, copy=True)
+    out.setflags(write=False)
+    return out
+
+
+# --------------------------------------------------------------------------------------------
+# Result objects
+
+
+@dataclass(frozen=True, eq=False)
+class Instantaneous:
+    """Instantaneous attributes of a set of IMFs, time on axis 1.
+
+    Parameters
+    ----------
+    amplitude : np.ndarray [shape=(n_imf, n_frames, n_channels)]
+        Instantaneous amplitude ``a(t) >= 0``, in the signal's units.
+    freq_hz : np.ndarray [shape=(n_imf, n_frames, n_channels)]
+        Instantaneous frequency in Hz; NaN where it was negative or above ``fps / 2``.
+    phase : np.ndarray [shape=(n_imf, n_frames, n_channels)]
+        Unwrapped instantaneous phase in radians (``x = a cos(phase)``), the first sample of
+        each series in ``(-pi, pi]``.
+    fps : float
+        Sampling rate, Hz.
+    method : str
+        ``"hilbert"``, ``"nht"`` or ``"dq"`` (``"given"`` when built by hand).
+    channel_names : tuple of str [length n_channels]
+    """
+
+    amplitude: np.ndarray
+    freq_hz: np.ndarray
+    phase: np.ndarray
+    fps: float
+    method: str = "given"
+    channel_names: tuple[str, ...] = ()
+
+    def __post_init__(self):
+        amp = _readonly(self.amplitude)
+        freq = _readonly(self.freq_hz)
+        phase = _readonly(self.phase)
+        if amp.ndim != 3 or freq.shape != amp.shape or phase.shape != amp.shape:
+            raise ParameterError(
+                f"amplitude {amp.shape}, freq_hz {freq.shape} and phase {phase.shape} must all "
+                "be (n_imf, n_frames, n_channels)"
+            )
+        fps = _check_fps(self.fps)
+        names = tuple(str(n) for n in self.channel_names) or tuple(
+            f"ch{c}" for c in range(amp.shape[2])
+        )
+        if len(names) != amp.shape[2]:
+            raise ParameterError(f"{len(names)} channel_names for {amp.shape[2]} channels")
+        object.__setattr__(self, "amplitude", amp)
+        object.__setattr__(self, "freq_hz", freq)
+        object.__setattr__(self, "phase", phase)
+        object.__setattr__(self, "fps", fps)
+        object.__setattr__(self, "channel_names", names)
+
+    @property
+    def n_imfs(self) -> int:
+        return self.amplitude.shape[0]
+
+    @property
+    def n_samples(self) -> int:
+        return self.amplitude.shape[1]
+
+    @property
+    def n_channels(self) -> int:
+        return self.amplitude.shape[2]
+
+    @property
+    def energy(self) -> np.ndarray:
+        """Instantaneous energy ``amplitude**2`` [shape=(n_imf, n_frames, n_channels)]."""
+        return self.amplitude**2
+
+    @property
+    def times_s(self) -> np.ndarray:
+        """Sample times ``t / fps`` in seconds [shape=(n_frames,)]."""
+        return np.arange(self.n_samples) / self.fps
+
+
+@dataclass(frozen=True, eq=False)
+class HilbertSpectrum:
+    """Energy (or amplitude) of the IMFs on a time x frequency grid.
+
+    ``energy[i, j, c]`` is the sum, over the samples of time bin ``i`` and over the selected
+    IMFs, of ``a^2`` (``mode="energy"``) or ``a`` (``mode="amplitude"``) wherever the
+    instantaneous frequency of channel ``c`` falls in ``[freq_edges_hz[j], freq_edges_hz[j+1])``.
+    Frequencies outside the edges, and masked (NaN) ones, are dropped.
+
+    Parameters
+    ----------
+    times_s : np.ndarray [shape=(n_times,)]
+        Mean sample time of each time bin, s.
+    time_edges_s : np.ndarray [shape=(n_times + 1,)]
+        Bin edges half a sample outside the first and last sample of each bin, s.
+    freqs_hz : np.ndarray [shape=(n_freqs,)]
+        Bin centres, Hz (geometric centres for log bins).
+    freq_edges_hz : np.ndarray [shape=(n_freqs + 1,)]
+        Increasing bin edges, Hz; each bin includes its lower edge and excludes its upper one.
+    energy : np.ndarray [shape=(n_times, n_freqs, n_channels)]
+        Summed ``a^2`` (signal units squared) or ``a`` per bin, see ``mode``.
+    mode : str
+        ``"energy"`` or ``"amplitude"``.
+    scale : str
+        ``"linear"``, ``"log"`` or ``"given"`` (explicit edges).
+    imf_indices : tuple of int
+        The IMFs summed into the spectrum.
+    channel_names : tuple of str [length n_channels]
+    fps : float
+    """
+
+    times_s: np.ndarray
+    time_edges_s: np.ndarray
+    freqs_hz: np.ndarray
+    freq_edges_hz: np.ndarray
+    energy: np.ndarray
+    mode: str
+    scale: str
+    imf_indices: tuple[int, ...]
+    channel_names: tuple[str, ...]
+    fps: float
+
+    def __post_init__(self):
+        for name in ("times_s", "time_edges_s", "freqs_hz", "freq_edges_hz", "energy"):
+            object.__setattr__(self, name, _readonly(getattr(self, name)))
+
+    def marginal(self) -> "MarginalSpectrum":
+        """The marginal spectrum (energy summed over time); see :func:`marginal_spectrum`."""
+        return marginal_spectrum(self)
+
+
+@dataclass(frozen=True, eq=False)
+class MarginalSpectrum:
+    """Hilbert spectrum summed over time: how much energy each frequency carries.
+
+    Parameters
+    ----------
+    freqs_hz : np.ndarray [shape=(n_freqs,)]
+        Bin centres, Hz.
+    freq_edges_hz : np.ndarray [shape=(n_freqs + 1,)]
+    energy : np.ndarray [shape=(n_freqs, n_channels)]
+        Summed ``a^2`` (or ``a``, see ``mode``) over all samples and selected IMFs per bin.
+    mode : str
+    channel_names : tuple of str [length n_channels]
+    duration_s : float
+        Length of the analysed clip, s (to compare clips of different lengths).
+    """
+
+    freqs_hz: np.ndarray
+    freq_edges_hz: np.ndarray
+    energy: np.ndarray
+    mode: str
+    channel_names: tuple[str, ...]
+    duration_s: float
+
+    def __post_init__(self):
+        for name in ("freqs_hz", "freq_edges_hz", "energy"):
+            object.__setattr__(self, name, _readonly(getattr(self, name)))
+
+    @property
+    def total(self) -> np.ndarray:
+        """Energy summed over channels [shape=(n_freqs,)]."""
+        return self.energy.sum(axis=1)
+
+
+# --------------------------------------------------------------------------------------------
+# Input validation shared by spectra, wafa and modes
+
+
+def _check_fps(fps) -> float:
+    try:
+        f = float(fps)
+    except (TypeError, ValueError):
+        raise ParameterError(f"fps={fps!r} must be a number > 0 (Hz)") from None
+    if not (np.isfinite(f) and f > 0):
+        raise ParameterError(f"fps={fps} must be > 0 (Hz)")
+    return f
+
+
+def _as_imfs(source, fps=None, *, name: str = "imfs"):
+    """Normalise a Decomposition or an IMF array to ``(imfs (K, T, C), fps, channel_names)``.
+
+    A Decomposition supplies its fps (an explicit ``fps`` must agree with it); arrays need
+    ``fps``. ``(K, T)`` arrays are one channel and become ``(K, T, 1)``.
+    """
+    if isinstance(source, Decomposition):
+        if fps is not None and not np.isclose(float(fps), source.fps):
+            raise ParameterError(
+                f"fps={fps} disagrees with the Decomposition's fps={source.fps}; "
+                "leave fps out when passing a Decomposition"
+            )
+        return np.asarray(source.imfs, dtype=np.float64), source.fps, source.channel_names
+    if fps is None:
+        raise ParameterError(
+            f"fps is required when {name} is an array; pass fps=<sampling rate in Hz> "
+            "or a Decomposition"
+        )
+    fps = _check_fps(fps)
+    try:
+        imfs = np.asarray(source, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise ParameterError(
+            f"{name} must be a Decomposition or an array (K, T, C); got {type(source).__name__}"
+        ) from None
+    if imfs.ndim == 2:
+        imfs = imfs[:, :, None]
+    if imfs.ndim != 3:
+        raise ParameterError(
+            f"{name} must be (n_imf, n_frames, n_channels) or (n_imf, n_frames); got shape "
+            f"{imfs.shape} (a single 1-D IMF x is x[None])"
+        )
+    K, T, C = imfs.shape
+    if K < 1 or C < 1:
+        raise ParameterError(f"{name} has shape {imfs.shape}: need at least one IMF and channel")
+    if T < 4:
+        raise ParameterError(f"{name} need at least 4 samples in time (axis 1); got {T}")
+    if not np.all(np.isfinite(imfs)):
+        k, t, c = np.argwhere(~np.isfinite(imfs))[0]
+        raise ParameterError(f"{name} must be finite; IMF {k}, sample {t}, channel {c} is "
+                             f"{imfs[k, t, c]}")
+    return imfs, fps, tuple(f"ch{c}" for c in range(C))
+
+
+def _as_instantaneous(source, fps=None, method="hilbert", **kwargs) -> Instantaneous:
+    """An Instantaneous as it is, or computed from a Decomposition / IMF array."""
+    if isinstance(source, Instantaneous):
+        if fps is not None and not np.isclose(float(fps), source.fps):
+            raise ParameterError(
+                f"fps={fps} disagrees with the Instantaneous' fps={source.fps}; leave fps out"
+            )
+        return source
+    return instantaneous(source, fps, method=method, **kwargs)
+
+
+# --------------------------------------------------------------------------------------------
+# Instantaneous attributes
+
+
+def _first_extremum(y: np.ndarray) -> tuple[int, float] | None:
+    """First strict interior extremum of a 1-D series and its parabolic vertex offset."""
+    d = np.diff(y)
+    hits = np.flatnonzero(d[:-1] * d[1:] < 0)
+    if hits.size == 0:
+        return None
+    e = int(hits[0]) + 1
+    curv = y[e - 1] - 2.0 * y[e] + y[e + 1]
+    delta = 0.5 * (y[e - 1] - y[e + 1]) / curv if curv != 0 else 0.0
+    return e, float(np.clip(delta, -0.5, 0.5))
+
+
+def _left_extension_1d(y: np.ndarray, pad: int) -> np.ndarray:
+    """``pad`` samples before y: y mirrored about the extremum nearest its start.
+
+    A mirror about an extremum continues an oscillation smoothly (value and slope), so the
+    centre is the clip start when the parabola through the first three samples has its vertex
+    within three quarters of a sample of it (the clip begins on a peak or trough), and otherwise
+    the first interior extremum (Rilling's boundary rule in spirit). The centre is placed on
+    the nearest whole or half sample to the parabolic vertex: a mirror about sample ``c``
+    ("reflect", position ``-j`` takes ``y[2c + j]``) or about ``c - 1/2`` ("symmetric",
+    ``y[2c - 1 + j]``). Beyond the available samples the mirror repeats (``np.pad``).
+    """
+    T = y.shape[0]
+    curv = y[0] - 2.0 * y[1] + y[2]
+    v = 1.0 + 0.5 * (y[0] - y[2]) / curv if curv != 0 else np.inf  # vertex position
+    if -0.75 <= v < -0.25:
+        a, mode = 0, "symmetric"  # centre -1/2
+    elif -0.25 <= v <= 0.25:
+        a, mode = 0, "reflect"  # centre 0
+    elif 0.25 < v <= 0.75:
+        a, mode = 1, "symmetric"  # centre 1/2
+    else:
+        ext = _first_extremum(y)
+        if ext is None:  # monotone: reflect about the end sample
+            a, mode = 0, "reflect"
+        else:
+            e, delta = ext
+            if delta > 0.25:
+                a, mode = e + 1, "symmetric"  # centre e + 1/2
+            elif delta < -0.25:
+                a, mode = e, "symmetric"  # centre e - 1/2
+            else:
+                a, mode = e, "reflect"
+    if T - a < 2:
+        a, mode = 0, "reflect"
+    # pad y[a:] by pad + a so that y[:a] coincides with the mirror's first part
+    return np.pad(y[a:], (pad + a, 0), mode=mode)[:pad]
+
+
+def _mirror_extend(x: np.ndarray, pad: int) -> np.ndarray:
+    """x (T, N) with ``pad`` mirrored samples before and after each column."""
+    T, N = x.shape
+    out = np.empty((T + 2 * pad, N))
+    out[pad:pad + T] = x
+    for n in range(N):
+        out[:pad, n] = _left_extension_1d(x[:, n], pad)
+        out[pad + T:, n] = _left_extension_1d(x[::-1, n], pad)[::-1]
+    return out
+
+
+def _envelope(absx: np.ndarray) -> np.ndarray:
+    """Cubic spline through the maxima of |x| (1-D), ends held at the nearest maximum.
+
+    Each maximum is refined to its parabolic vertex through the three samples around it: a
+    sampled peak lies below and beside the true one, and knots at the samples would make
+    |F| = 1 exactly there, which direct quadrature turns into a phase error of up to half a
+    sample step.
+    """
+    T = absx.shape[0]
+    peaks = signal.find_peaks(absx)[0]  # interior; plateaus give their middle sample
+    if peaks.size == 0:
+        return np.full(T, max(absx.max(), np.finfo(float).tiny))
+    y0, y1, y2 = absx[peaks - 1], absx[peaks], absx[peaks + 1]
+    curv = y0 - 2.0 * y1 + y2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        delta = np.where(curv < 0, 0.5 * (y0 - y2) / curv, 0.0)
+    delta = np.clip(delta, -0.5, 0.5)
+    tp = peaks + delta
+    vp = y1 - 0.25 * (y0 - y2) * delta
+    t = np.concatenate([[0.0], tp, [T - 1.0]])
+    v = np.concatenate([[vp[0]], vp, [vp[-1]]])
+    t, first = np.unique(t, return_index=True)
+    v = v[first]
+    if t.size < 2:
+        return np.full(T, v[0])
+    kind = "not-a-knot" if t.size >= 4 else "natural"
+    return interpolate.CubicSpline(t, v, bc_type=kind)(np.arange(T))
+
+
+def _normalise_am(x: np.ndarray, max_iter: int = 10):
+    """Split x (T, N) into FM part F (|F| <= 1) and AM envelope a (x = a F), Huang 2009 §3.1.
+
+    Divides by the spline envelope of |x| at least once and repeats until |F| <= 1 (spline
+    undershoot between maxima leaves values above 1); after ``max_iter`` rounds F is clipped.
+    """
+    F = np.array(x, copy=True)
+    env = np.ones_like(F)
+    for n in range(F.shape[1]):
+        col = F[:, n]
+        scale = np.max(np.abs(col))
+        if scale == 0:
+            continue
+        for it in range(max_iter):
+            absx = np.abs(col)
+            if it > 0 and np.all(absx <= 1.0):
+                break
+            # a spline dipping to ~0 between maxima must not blow the FM part up
+            e = np.maximum(_envelope(absx), 1e-6 * np.max(absx))
+            col = col / e
+            env[:, n] *= e
+        F[:, n] = np.clip(col, -1.0, 1.0)
+    return F, env
+
+
+def _transform_block(x: np.ndarray, method: str):
+    """Amplitude and (wrapped) phase of a (T, N) block of IMF series."""
+    if method == "hilbert":
+        z = signal.hilbert(x, axis=0)
+        return np.abs(z), np.angle(z)
+    F, env = _normalise_am(x)
+    if method == "nht":
+        return env, np.angle(signal.hilbert(F, axis=0))
+    # direct quadrature: sin(theta) has the sign of -dF/dt for an increasing phase
+    q = -np.sign(np.gradient(F, axis=0)) * np.sqrt(np.clip(1.0 - F**2, 0.0, None))
+    return env, np.arctan2(q, F)
+
+
+def instantaneous(imfs, fps: float | None = None, *, method: str = "hilbert",
+                  edge: str = "mirror", pad: int | None = None) -> Instantaneous:
+    """Instantaneous amplitude, frequency and phase of each IMF.
+
+    Parameters
+    ----------
+    imfs : Decomposition or np.ndarray [shape=(n_imf, n_frames, n_channels) or (n_imf, n_frames)]
+        Time on axis 1. A ``(K, T)`` array is one channel. The trend of a Decomposition is not
+        an IMF and is not transformed.
+    fps : float, optional
+        Sampling rate in Hz; required for arrays, taken from a Decomposition.
+    method : {"hilbert", "nht", "dq"}
+        Analytic signal, normalised Hilbert transform, or direct quadrature (module docstring).
+    edge : {"mirror", "none"}
+        End-effect treatment: mirror extension about the end extrema, or none.
+    pad : int, optional
+        Length of the mirror extension at each end, samples (default: the clip length).
+
+    Returns
+    -------
+    Instantaneous
+        ``amplitude``, ``freq_hz`` (NaN where negative or above ``fps / 2``) and ``phase``
+        (radians), each ``[shape=(n_imf, n_frames, n_channels)]``.
+
+    Examples
+    --------
+    >>> t = np.arange(1000) / 100.0
+    >>> inst = instantaneous(np.cos(2 * np.pi * 5 * t)[None], fps=100.0)
+    >>> inst.freq_hz.shape
+    (1, 1000, 1)
+    >>> round(float(np.nanmedian(inst.freq_hz)), 3)
+    5.0
+    """
+    x, fps, names = _as_imfs(imfs, fps)
+    if method not in _METHODS:
+        raise ParameterError(f"method={method!r} is not one of {_METHODS}")
+    if edge not in _EDGES:
+        raise ParameterError(f"edge={edge!r} is not one of {_EDGES}")
+    K, T, C = x.shape
+    if pad is None:
+        pad = T
+    elif isinstance(pad, bool) or not isinstance(pad, (int, np.integer)) or pad < 0:
+        raise ParameterError(f"pad={pad!r} must be an int >= 0 (samples of mirror extension)")
+    pad = int(pad) if edge == "mirror" else 0
+
+    amp = np.empty_like(x)
+    phase = np.empty_like(x)
+    freq = np.empty_like(x)
+    for k in range(K):  # one IMF at a time keeps the complex work array small
+        block = x[k]
+        if pad:
+            block = _mirror_extend(block, pad)
+        a, ph = _transform_block(block, method)
+        ph = np.unwrap(ph, axis=0)
+        # central differences on the extended series: no one-sided estimates at the clip ends
+        f = np.gradient(ph, axis=0) * (fps / _TWO_PI)
+        sl = slice(pad, pad + T)
+        ph = ph[sl]
+        ph = ph - _TWO_PI * np.round(ph[0] / _TWO_PI)
+        amp[k], phase[k], freq[k] = a[sl], ph, f[sl]
+    bad = (freq < 0) | (freq > fps / 2.0)
+    freq[bad] = np.nan
+    return Instantaneous(amplitude=amp, freq_hz=freq, phase=phase, fps=fps, method=method,
+                         channel_names=names)
+
+
+# --------------------------------------------------------------------------------------------
+# Spectra
+
+
+def frequency_edges(fmin: float, fmax: float, n_bins: int, scale: str = "linear") -> np.ndarray:
+    """Bin edges for a spectrum.
+
+    Parameters
+    ----------
+    fmin, fmax : float
+        Lowest and highest edge, Hz (``0 <= fmin < fmax``; ``fmin > 0`` for log bins).
+    n_bins : int
+        Number of bins (>= 1).
+    scale : {"linear", "log"}
+        Equal widths in Hz, or equal ratios.
+
+    Returns
+    -------
+    np.ndarray [shape=(n_bins + 1,)]
+        Increasing edges, Hz.
+    """
+    if isinstance(n_bins, bool) or not isinstance(n_bins, (int, np.integer)) or n_bins < 1:
+        raise ParameterError(f"n_bins={n_bins!r} must be an int >= 1")
+    fmin, fmax = float(fmin), float(fmax)
+    if not (np.isfinite(fmin) and np.isfinite(fmax) and 0 <= fmin < fmax):
+        raise ParameterError(f"fmin={fmin}, fmax={fmax}: need 0 <= fmin < fmax (Hz)")
+    if scale == "linear":
+        return np.linspace(fmin, fmax, int(n_bins) + 1)
+    if scale == "log":
+        if fmin <= 0:
+            raise ParameterError(f"fmin={fmin} must be > 0 for log bins; pass e.g. fmin=0.05")
+        return np.geomspace(fmin, fmax, int(n_bins) + 1)
+    raise ParameterError(f"scale={scale!r} is not one of ('linear', 'log')")
+
+
+def _select(n: int, which, what: str) -> np.ndarray:
+    if which is None:
+        return np.arange(n)
+    idx = np.atleast_1d(np.asarray(which))
+    if idx.dtype.kind not in "iu" or idx.ndim != 1 or idx.size == 0:
+        raise ParameterError(f"{what} must be an int or a sequence of ints; got {which!r}")
+    if idx.min() < -n or idx.max() >= n:
+        raise ParameterError(f"{what}={which!r} out of range for {n}")
+    return np.mod(idx, n)
+
+
+def hilbert_spectrum(source, fps: float | None = None, *, method: str = "hilbert",
+                     freq_edges_hz=None, fmin: float | None = None, fmax: float | None = None,
+                     n_freqs: int = 128, scale: str = "linear", time_bin_s: float | None = None,
+                     mode: str = "energy", imf_indices=None, channels=None) -> HilbertSpectrum:
+    """Hilbert spectrum: IMF energy ``a^2`` on a time x frequency grid.
+
+    Each sample of each IMF puts its energy (``mode="energy"``, ``a^2``) or amplitude
+    (``mode="amplitude"``) into the frequency bin its instantaneous frequency falls in. Bins
+    include the lower edge and exclude the upper one; frequencies outside the edges and
+    masked ones (NaN) are dropped. Samples are summed within each time bin and over IMFs.
+
+    Parameters
+    ----------
+    source : Instantaneous, Decomposition or np.ndarray [shape=(n_imf, n_frames, n_channels)]
+        Instantaneous attributes, or IMFs to transform with ``method``.
+    fps : float, optional
+        Sampling rate, Hz; required for arrays only.
+    method : {"hilbert", "nht", "dq"}
+        Used when ``source`` is not an Instantaneous.
+    freq_edges_hz : np.ndarray [shape=(n_freqs + 1,)], optional
+        Explicit increasing bin edges, Hz; overrides fmin, fmax, n_freqs and scale.
+    fmin, fmax : float, optional
+        Range, Hz. Defaults: fmax = fps / 2; fmin = 0 (linear) or fps / n_frames, one cycle per
+        clip (log).
+    n_freqs : int
+        Number of frequency bins.
+    scale : {"linear", "log"}
+    time_bin_s : float, optional
+        Width of a time bin, s, rounded to whole samples (default: one bin per sample).
+    mode : {"energy", "amplitude"}
+    imf_indices : int or sequence of int, optional
+        IMFs to include (default all).
+    channels : int or sequence of int, optional
+        Channels to keep (default all).
+
+    Returns
+    -------
+    HilbertSpectrum
+        ``energy [shape=(n_times, n_freqs, n_channels)]`` with ``times_s``, ``freqs_hz`` and
+        their edges.
+    """
+    inst = _as_instantaneous(source, fps, method)
+    fps = inst.fps
+    if mode not in ("energy", "amplitude"):
+        raise ParameterError(f"mode={mode!r} is not one of ('energy', 'amplitude')")
+    K, T, C = inst.amplitude.shape
+    kk = _select(K, imf_indices, "imf_indices")
+    cc = _select(C, channels, "channels")
+
+    if freq_edges_hz is not None:
+        edges = np.asarray(freq_edges_hz, dtype=np.float64)
+        if edges.ndim != 1 or edges.size < 2 or not np.all(np.isfinite(edges)) \
+                or np.any(np.diff(edges) <= 0):
+            raise ParameterError(
+                "freq_edges_hz must be a 1-D strictly increasing array of >= 2 finite edges (Hz)"
+            )
+        scale_used = "given"
+    else:
+        hi = fps / 2.0 if fmax is None else fmax
+        lo = (0.0 if scale == "linear" else fps / T) if fmin is None else fmin
+        edges = frequency_edges(lo, hi, n_freqs, scale)
+        scale_used = scale
+    nf = edges.size - 1
+
+    if time_bin_s is None:
+        step = 1
+    else:
+        tb = float(time_bin_s)
+        if not (np.isfinite(tb) and tb > 0):
+            raise ParameterError(f"time_bin_s={time_bin_s} must be > 0 (seconds)")
+        step = max(1, int(round(tb * fps)))
+    starts = np.arange(0, T, step)
+    nt = starts.size
+    ends = np.minimum(starts + step, T)  # exclusive
+
+    freq = inst.freq_hz[kk][:, :, cc]  # (k, T, c)
+    w = inst.amplitude[kk][:, :, cc]
+    if mode == "energy":
+        w = w**2
+    fbin = np.searchsorted(edges, np.nan_to_num(freq, nan=np.inf), side="right") - 1
+    ok = np.isfinite(freq) & (fbin >= 0) & (fbin < nf)
+    tbin = np.broadcast_to((np.arange(T) // step)[None, :, None], freq.shape)
+    cidx = np.broadcast_to(np.arange(cc.size)[None, None, :], freq.shape)
+    energy = np.zeros((nt, nf, cc.size))
+    np.add.at(energy, (tbin[ok], fbin[ok], cidx[ok]), w[ok])
+
+    centres = np.sqrt(edges[:-1] * edges[1:]) if scale_used == "log" else \
+        0.5 * (edges[:-1] + edges[1:])
+    times = 0.5 * (starts + ends - 1) / fps
+    tedges = (np.concatenate([starts, [T]]) - 0.5) / fps
+    return HilbertSpectrum(
+        times_s=times, time_edges_s=tedges, freqs_hz=centres, freq_edges_hz=edges,
+        energy=energy, mode=mode, scale=scale_used, imf_indices=tuple(int(k) for k in kk),
+        channel_names=tuple(inst.channel_names[c] for c in cc), fps=fps,
+    )
+
+
+def marginal_spectrum(spectrum, fps: float | None = None, **kwargs) -> MarginalSpectrum:
+    """Marginal Hilbert spectrum: the Hilbert spectrum summed over time.
+
+    Parameters
+    ----------
+    spectrum : HilbertSpectrum, Instantaneous, Decomposition or np.ndarray
+        A computed spectrum, or anything :func:`hilbert_spectrum` accepts (then ``fps`` and
+        ``kwargs`` go to it).
+    fps : float, optional
+        Sampling rate, Hz, for arrays.
+    **kwargs
+        Passed to :func:`hilbert_spectrum` when ``spectrum`` is not one.
+
+    Returns
+    -------
+    MarginalSpectrum
+        ``energy [shape=(n_freqs, n_channels)]``: summed ``a^2`` (or ``a``) per frequency bin.
+    """
+    if not isinstance(spectrum, HilbertSpectrum):
+        spectrum = hilbert_spectrum(spectrum, fps, **kwargs)
+    elif kwargs or fps is not None:
+        raise ParameterError("fps and spectrum options apply only when spectrum is not a "
+                             "HilbertSpectrum; recompute it with hilbert_spectrum(...)")
+    duration = float(spectrum.time_edges_s[-1] - spectrum.time_edges_s[0])
+    return MarginalSpectrum(
+        freqs_hz=spectrum.freqs_hz, freq_edges_hz=spectrum.freq_edges_hz,
+        energy=spectrum.energy.sum(axis=0), mode=spectrum.mode,
+        channel_names=spectrum.channel_names, duration_s=duration,
+    )
