@@ -1,0 +1,195 @@
+"""Beats from the motion alone, for dances whose music is not available (Perfume, CMU salsa).
+
+A motion onset envelope is built from joint speeds and fed to the same dynamic-programming
+tracker as music (:func:`hhtsim.beats.audio.beats_from_envelope`).
+
+Envelope choice (measured with librosa 0.11, 100 Hz envelope, default settings, on
+``demo_motion`` at 100/120/140 BPM and 30/60 fps, and on Perfume ``aachan.bvh`` without frame 0):
+
+* ``"rise"`` (default): positive part of the time derivative of the summed joint speed, i.e.
+  where the body *starts* to move (accents, hits). Demo: within 0.3 % at all six tempo/fps
+  pairs; Perfume: 130.4 BPM (the paper reports about 130).
+* ``"fall"``: positive part of minus that derivative (decelerations into stops). Demo: within
+  0.3 %; Perfume: 122.4 BPM.
+* ``"stillness"``: ``max(speed) - speed``, peaks where the dancer stops. Demo: up to 3.4 % off
+  (100 BPM at 30 fps); Perfume: 125.0 BPM.
+* Raw speed is not offered: a joint oscillating at the beat has two speed peaks per cycle, so
+  it locks to half beats or wanders (demo 120 BPM -> 122-145 BPM).
+
+CMU salsa 60_01 (no music either; the paper estimates a slow salsa, ~150 BPM) is weakly
+periodic in 18.7 s and gives 95.2 BPM by default (61_01: 117.6); a feet-only envelope
+(``joints=["rShin", "rFoot", "lShin", "lFoot"], tempo_range_bpm=(120, 240)``) gives 146.3 BPM
+(median beat interval: 150 BPM). Treat salsa tempi from motion as uncertain. Perfume
+``kashiyuka.bvh`` (same song as aachan) gives 122.4 BPM.
+
+Octave errors: a dancer accents beats, half beats and bars, so the envelope's periodicity is
+ambiguous by factors of 2. ``tempo_range_bpm=(80, 160)`` (default, one octave) adds a soft
+preference for that range to librosa's log-normal prior around ``start_bpm``
+(:func:`hhtsim.beats.audio._tempo_prior`): a tempo a whole octave outside it needs a far
+stronger periodicity to win, one just outside (75, 170 BPM) is still found. Pass a different
+range, None (librosa's prior only) or a fixed ``bpm`` when the tempo is known.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from ..errors import ParameterError
+from .audio import beats_from_envelope
+from .segment import Beats, check_positive
+
+__all__ = ["ENVELOPE_RATE_HZ", "ENVELOPE_KINDS", "motion_onset_envelope", "beats_from_motion"]
+
+#: The motion envelope is resampled to this rate (tracker sr = 100, hop = 1): independent of the
+#: capture fps, and fine enough that the estimated tempo (quantised to 6000 / lag BPM) is within
+#: 0.7 % at 120 BPM and 1.3 % at 160 BPM, where 30 fps frames would give steps of 4-7 %.
+ENVELOPE_RATE_HZ = 100.0
+ENVELOPE_KINDS = ("rise", "fall", "stillness")
+#: The envelope is divided by this percentile of itself and clipped at 1.
+CLIP_PERCENTILE = 99.0
+
+
+def _smooth(x: np.ndarray, sigma_frames: float) -> np.ndarray:
+    from scipy.ndimage import gaussian_filter1d
+
+    return gaussian_filter1d(x, sigma_frames, mode="nearest") if sigma_frames > 0 else x
+
+
+def motion_onset_envelope(
+    motion,
+    *,
+    joints=None,
+    kind: str = "rise",
+    smooth_s: float = 0.03,
+    rate_hz: float = ENVELOPE_RATE_HZ,
+) -> tuple[np.ndarray, float]:
+    """A beat-tracking onset envelope from joint speeds.
+
+    Parameters
+    ----------
+    motion : Motion
+        Any frame rate; positions from forward kinematics in metres.
+    joints : sequence of str or int, optional
+        Joints whose speeds are summed (default: all). Hands/feet only, for example, ignore
+        the slow trunk.
+    kind : {"rise", "fall", "stillness"}
+        ``"rise"``: positive part of d(speed)/dt (default, see module notes); ``"fall"``:
+        positive part of -d(speed)/dt; ``"stillness"``: max(speed) - speed.
+    smooth_s : float
+        Standard deviation of the Gaussian smoothing of the summed speed, seconds (>= 0):
+        removes capture jitter, which a derivative would amplify, and anti-aliases the
+        resampling.
+    rate_hz : float
+        Output frame rate, Hz (> 0).
+
+    Returns
+    -------
+    envelope : np.ndarray [shape=(N,)]
+        Onset strength in [0, 1]: divided by its 99th percentile and clipped at 1, so a single
+        glitch cannot dominate (all zeros for a motionless clip);
+        sample ``n`` at time ``n / rate_hz`` seconds from frame 0,
+        ``N = floor((T - 1) / fps * rate_hz) + 1``.
+    rate_hz : float
+        Its frame rate, Hz.
+    """
+    from ..motion.kinematics import forward_kinematics
+    from ..motion.motion import Motion
+
+    if not isinstance(motion, Motion):
+        raise ParameterError(f"motion must be a hhtsim Motion, got {type(motion).__name__}")
+    if motion.n_frames < 3:
+        raise ParameterError(f"motion has {motion.n_frames} frames; beat tracking needs at least 3")
+    if kind not in ENVELOPE_KINDS:
+        raise ParameterError(f"kind={kind!r} must be one of {ENVELOPE_KINDS}")
+    if not (np.isfinite(smooth_s) and smooth_s >= 0):
+        raise ParameterError(f"smooth_s={smooth_s} must be a finite number of seconds >= 0")
+    rate_hz = check_positive("rate_hz", rate_hz)
+    fps = motion.fps
+    p = forward_kinematics(motion)  # (T, J, 3) metres
+    if joints is not None:
+        if isinstance(joints, (str, int, np.integer)):
+            joints = [joints]
+        idx = [motion.skeleton.index(j) for j in joints]
+        if not idx:
+            raise ParameterError("joints must name at least one joint (or be None for all)")
+        p = p[:, idx]
+    # Central differences keep speed on the frame clock (no half-frame shift).
+    speed = np.linalg.norm(np.gradient(p, axis=0), axis=-1).sum(axis=1) * fps  # (T,) m/s
+    speed = _smooth(speed, smooth_s * fps)
+    if kind == "stillness":
+        env = speed.max() - speed
+    else:
+        d = np.gradient(speed) * fps  # m/s^2
+        env = np.maximum(d if kind == "rise" else -d, 0.0)
+    t = np.arange(motion.n_frames) / fps
+    t_new = np.arange(int(np.floor(t[-1] * rate_hz + 1e-9)) + 1) / rate_hz
+    env = np.interp(t_new, t, env)
+    # Robust scale: one glitch (a marker swap, the jump out of a rest pose) must not dwarf
+    # every beat, since the tracker normalises by the envelope's std and trims weak beats.
+    top = np.percentile(env, CLIP_PERCENTILE)
+    if not top > 0:
+        top = env.max()
+    return (np.minimum(env / top, 1.0) if top > 0 else np.zeros_like(env)), rate_hz
+
+
+def beats_from_motion(
+    motion,
+    *,
+    start_bpm: float = 120.0,
+    tightness: float = 100.0,
+    bpm: float | None = None,
+    beats_per_bar: int = 4,
+    tempo_range_bpm: tuple[float, float] | None = (80.0, 160.0),
+    trim: bool = True,
+    joints=None,
+    kind: str = "rise",
+    smooth_s: float = 0.03,
+) -> Beats:
+    """Beats of a dance from its motion alone (no music).
+
+    Parameters
+    ----------
+    motion : Motion
+        Drop a T-pose rest frame first (``motion.with_values(motion.values[1:])``): its jump
+        into the dance is a huge false onset.
+    start_bpm : float
+        Centre of the tempo prior, BPM (> 0).
+    tightness : float
+        DP tightness (> 0).
+    bpm : float, optional
+        Fixed tempo, BPM: the DP places beats at exactly this tempo.
+    beats_per_bar : int
+        Beats per bar (>= 1). Downbeats: the bar phase with the largest mean envelope at its
+        beats (the dancer's strongest accents).
+    tempo_range_bpm : (float, float) or None
+        Preferred tempo range, BPM, with soft edges; default (80, 160), one octave, against
+        octave errors (module notes). None: librosa's prior around ``start_bpm`` only.
+    trim : bool
+        Drop weak beats at the start and end.
+    joints, kind, smooth_s
+        Passed to :func:`motion_onset_envelope`.
+
+    Returns
+    -------
+    Beats
+        ``source="motion"``, times in seconds from frame 0, ``duration_s = T / fps``.
+
+    Examples
+    --------
+    >>> from hhtsim.motion.demo import demo_motion
+    >>> b = beats_from_motion(demo_motion(20.0, bpm=120, fps=30))
+    >>> round(b.tempo_bpm)
+    120
+    """
+    env, rate = motion_onset_envelope(motion, joints=joints, kind=kind, smooth_s=smooth_s)
+    beats = beats_from_envelope(
+        env, rate, 1, start_bpm=start_bpm, tightness=tightness, bpm=bpm,
+        beats_per_bar=beats_per_bar, trim=trim, tempo_range_bpm=tempo_range_bpm,
+        source="motion", duration_s=motion.n_frames / motion.fps,
+    )
+    if joints is not None:
+        joints = (joints,) if isinstance(joints, (str, int, np.integer)) else tuple(joints)
+    settings = {**beats.settings, "kind": kind, "smooth_s": float(smooth_s), "joints": joints}
+    return replace(beats, settings=settings)
