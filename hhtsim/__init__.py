@@ -10,6 +10,8 @@ from .motion.motion import Motion
 from .motion.ops import detect_rest_frame, drop_rest_frame, resample, trim
 from .motion.represent import Signals, from_signals, to_signals
 from .motion.skeleton import Skeleton
+from .hht.memd import memd, na_memd
+from .hht.emd import emd
 
 __version__ = "0.1.0"
 
@@ -35,4 +37,7 @@ __all__ = [
     "forward_kinematics",
     "read_bvh",
     "write_bvh",
+    "memd",
+    "na_memd",
+    "emd",
 ]

@@ -12,6 +12,8 @@ import os
 import sys
 from pathlib import Path
 
+import numpy as np
+
 from . import __version__
 from .errors import HHTSimError
 
@@ -98,7 +100,61 @@ def build_parser() -> argparse.ArgumentParser:
     demo.set_defaults(func=_cmd_demo)
 
     _add_decompose(sub)
+    _add_analyze(sub)
     return p
+
+
+def _add_analyze(sub) -> None:
+    a = sub.add_parser(
+        "analyze",
+        help="Hilbert spectral analysis of one or more dances: spectra, WAFA, Fibonacci relation, beats",
+    )
+    a.add_argument("files", nargs="+", metavar="FILE.bvh")
+    a.add_argument("--joints", default="root", help="joints to decompose (group or names; default root = the hips)")
+    a.add_argument("--channel", default=None, help="channel to plot, e.g. Xrotation (default: most energetic)")
+    a.add_argument("--representation", choices=("euler", "rotvec"), default="euler",
+                   help="euler (the paper's, default) or rotvec")
+    a.add_argument("--positions", action="store_true", help="also decompose the joints' varying positions")
+    a.add_argument("--method", choices=("na-memd", "memd", "emd", "eemd", "ceemdan"), default="na-memd")
+    a.add_argument("--dirs", type=int, default=None, help="projection directions (MEMD)")
+    a.add_argument("--noise", type=float, default=0.1, help="NA-MEMD noise std / signal std (default 0.1)")
+    a.add_argument("--seed", type=int, default=0)
+    a.add_argument("--separate", action="store_true",
+                   help="decompose each file on its own (default: one joint decomposition, same fps needed)")
+    a.add_argument("--audio", default=None, metavar="MUSIC", help="music file (ogg/wav/flac) for beat tracking")
+    a.add_argument("--bpm", type=float, default=None, help="fixed tempo for the beat tracker")
+    a.add_argument("--beats-per-bar", type=int, default=4)
+    a.add_argument("--keep-rest-frame", action="store_true", help="do not drop a detected rest-pose frame 0")
+    a.add_argument("-o", "--output", required=True, metavar="OUTDIR")
+    a.set_defaults(func=_cmd_analyze)
+
+
+def _cmd_analyze(args) -> int:
+    from .batch.analysis import analyze_motions, format_comparison, write_analysis
+
+    motions = {}
+    for path in args.files:
+        label = Path(path).stem
+        if label in motions:
+            label = f"{label}_{len(motions) + 1}"
+        motions[label] = _load_for_decomposition(path, keep_rest_frame=args.keep_rest_frame)
+    if args.audio is not None and not Path(args.audio).is_file():
+        raise HHTSimError(f"--audio {args.audio}: no such file")
+    report = analyze_motions(
+        motions, joints=args.joints, representation=args.representation,
+        include_positions=args.positions, method=args.method, noise_ratio=args.noise,
+        seed=args.seed, n_dirs=args.dirs, mode="separate" if args.separate else "joint",
+        channel=args.channel, audio=args.audio, bpm=args.bpm, beats_per_bar=args.beats_per_bar,
+        progress=True,
+    )
+    written = write_analysis(report, args.output)
+    print(format_comparison(report))
+    for d in report.dances:
+        print(f"\n{d.label} ({d.channel}): WAFA per IMF (Hz) " + " ".join(f"{f:.3g}" for f in d.wafa_hz))
+        print(f"  Fibonacci triples holding: {int(np.sum(d.fibonacci.holds))}/{len(d.fibonacci.holds)}"
+              + (f"; singular IMFs {[i + 1 for i in d.singular.indices]}" if d.singular.indices else ""))
+    print(f"\nwrote {len(written)} files to {args.output}: " + ", ".join(p.name for p in written.values()))
+    return 0
 
 
 def _add_decompose(sub) -> None:

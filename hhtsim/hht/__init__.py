@@ -3,6 +3,21 @@
 This layer works on (T, C) arrays (time first) and knows nothing of skeletons.
 """
 
-from .decomposition import Decomposition
+from .decomposition import Decomposition, as_signal_array
+from .directions import hammersley_directions
+from .emd import EMDConfig, emd
+from .memd import ConvergenceWarning, MEMDConfig, NAMEMDConfig, mean_envelope, memd, na_memd
 
-__all__ = ["Decomposition"]
+__all__ = [
+    "ConvergenceWarning",
+    "Decomposition",
+    "EMDConfig",
+    "MEMDConfig",
+    "NAMEMDConfig",
+    "as_signal_array",
+    "emd",
+    "hammersley_directions",
+    "mean_envelope",
+    "memd",
+    "na_memd",
+]

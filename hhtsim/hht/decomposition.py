@@ -95,6 +95,9 @@ class Decomposition:
     stats : Mapping
         At least ``n_iterations`` (total sifting iterations = mean envelopes computed) and
         ``iterations_per_imf`` (list of K ints).
+    provenance : Mapping
+        Where the result came from (library versions, input hash and shape); JSON-serialisable.
+        :meth:`save` adds the hhtsim version and the time of writing.
     """
 
     imfs: np.ndarray
@@ -104,6 +107,7 @@ class Decomposition:
     method: str
     config: Mapping = field(default_factory=dict)
     stats: Mapping = field(default_factory=dict)
+    provenance: Mapping = field(default_factory=dict)
 
     def __post_init__(self):
         imfs = _readonly(self.imfs)
@@ -121,6 +125,7 @@ class Decomposition:
         object.__setattr__(self, "channel_names", names)
         object.__setattr__(self, "config", MappingProxyType(dict(self.config)))
         object.__setattr__(self, "stats", MappingProxyType(dict(self.stats)))
+        object.__setattr__(self, "provenance", MappingProxyType(dict(self.provenance)))
 
     @property
     def n_imfs(self) -> int:
@@ -175,6 +180,7 @@ class Decomposition:
             "method": self.method,
             "config": dict(self.config),
             "stats": dict(self.stats),
+            "provenance": {**dict(self.provenance), **_save_provenance()},
         }
         with atomic_path(p, suffix=".npz") as tmp:
             np.savez_compressed(
@@ -200,6 +206,7 @@ class Decomposition:
         return cls(
             imfs=imfs, trend=trend, fps=header["fps"], channel_names=header["channel_names"],
             method=header["method"], config=header["config"], stats=header["stats"],
+            provenance=header.get("provenance", {}),
         )
 
     def __repr__(self) -> str:
@@ -207,6 +214,17 @@ class Decomposition:
             f"Decomposition(method={self.method!r}, imfs={self.n_imfs}, "
             f"samples={self.n_samples}, channels={self.n_channels}, fps={self.fps:g})"
         )
+
+
+def _save_provenance() -> dict:
+    import datetime
+
+    from .. import __version__
+
+    return {
+        "saved_by": f"hhtsim {__version__}",
+        "saved_at": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
+    }
 
 
 def _json_default(o):
