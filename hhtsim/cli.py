@@ -64,24 +64,19 @@ def _demo_input(out_dir: Path) -> Path:
 def _cmd_demo(args) -> int:
     out = Path(args.output)
     out.mkdir(parents=True, exist_ok=True)
-    bvh = _demo_input(out)
-    steps = [("info", ["info", str(bvh)])]
-    if _has_decompose():
-        steps.append(("decompose", ["decompose", str(bvh), "--joints", "Hips", "-o", str(out / "demo_decomposition.npz")]))
-    for title, argv in steps:
-        print(f"\n$ hhtsim {' '.join(argv)}")
+    bvh = str(_demo_input(out))
+    steps = [
+        ["info", bvh],
+        ["decompose", bvh, "-o", str(out / "demo_decomposition.npz")],
+        ["analyze", bvh, "--channel", "Xrotation", "-o", str(out / "analysis")],
+    ]
+    for argv in steps:
+        print(f"\n$ hhtsim {' '.join(argv)}", flush=True)
         rc = main(argv)
         if rc:
             return rc
+    print(f"\ndemo finished: see {out}/")
     return 0
-
-
-def _has_decompose() -> bool:
-    try:
-        from .hht import memd  # noqa: F401
-    except ImportError:
-        return False
-    return True
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -286,7 +286,7 @@ def _progress_bar(progress: bool, desc: str):
         return None
     from tqdm.auto import tqdm
 
-    return tqdm(desc=desc, unit="sift", leave=False)
+    return tqdm(desc=desc, unit="sift", leave=True)  # one finished line per IMF stays
 
 
 def _decompose(x: np.ndarray, V: np.ndarray, cfg: MEMDConfig, *, progress: bool = False,

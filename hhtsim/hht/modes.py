@@ -16,7 +16,6 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy import stats
 
 from ..errors import ParameterError
 from .decomposition import Decomposition
@@ -351,6 +350,8 @@ def singular_imfs(wafa_hz, *, factor: float = 1.5) -> SingularIMFReport:
     expected = np.full(K, np.nan)
     if ok.sum() >= 3:
         y = np.log(f[ok])
+        from scipy import stats  # scipy.stats costs ~0.7 s to import: only when needed
+
         slope = stats.theilslopes(y, k[ok])[0]
         # intercept as the median of the residual offsets, robust like the slope
         expected = np.exp(np.median(y - slope * k[ok]) + slope * k)
