@@ -11,6 +11,7 @@ __all__ = [
     "ParameterError",
     "BVHError",
     "ConvergenceError",
+    "ConvergenceWarning",
     "ScenarioError",
     "DependencyError",
 ]
@@ -49,6 +50,10 @@ class BVHError(HHTSimError, ValueError):
 
 class ConvergenceError(HHTSimError, RuntimeError):
     """An iterative algorithm did not converge and the caller asked for that to be an error."""
+
+
+class ConvergenceWarning(RuntimeWarning):
+    """An iterative algorithm stopped at its iteration limit; the result is kept and flagged."""
 
 
 class ScenarioError(HHTSimError, ValueError):

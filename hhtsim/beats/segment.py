@@ -18,17 +18,12 @@ from typing import Iterator, Mapping
 
 import numpy as np
 
+from .._arrays import readonly as _readonly
 from ..errors import ParameterError
 
 __all__ = ["Beats", "Segments", "fixed_beats", "segment", "segment_bounds_s", "strong_beats"]
 
 _PER = ("beat", "bar")
-
-
-def _readonly(a, dtype) -> np.ndarray:
-    out = np.array(a, dtype=dtype, copy=True)
-    out.setflags(write=False)
-    return out
 
 
 def check_beats_per_bar(beats_per_bar) -> int:

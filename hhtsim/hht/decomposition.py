@@ -11,15 +11,10 @@ from typing import Mapping
 
 import numpy as np
 
+from .._arrays import readonly as _readonly
 from ..errors import HHTSimError, ParameterError
 
 __all__ = ["Decomposition", "as_signal_array"]
-
-
-def _readonly(a) -> np.ndarray:
-    out = np.array(a, dtype=np.float64, copy=True)
-    out.setflags(write=False)
-    return out
 
 
 def as_signal_array(signals, fps: float | None = None, channel_names=None):

@@ -38,7 +38,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-from ..errors import ConvergenceError, ParameterError
+from ..errors import ConvergenceError, ConvergenceWarning, ParameterError
 from . import _sift_kernels as _k
 from ._config import ConfigMixin, check_float, check_int
 from .decomposition import Decomposition, as_signal_array
@@ -59,13 +59,15 @@ _ON_MAX = ("warn", "raise", "ignore")
 #: Upper bound of the spline-slope storage of one batch of directions (bytes).
 BATCH_BYTES = 64 * 2**20
 #: Samples per parallel work item in the envelope evaluation.
-TIME_BLOCK = 256
+# Samples per parallel block of the envelope sum: the block's rows of M (block x C doubles)
+# should stay in L1 while every direction adds to them (about 32 KiB; measured best here).
+TIME_BLOCK_BYTES = 32 * 1024
+
+
+def _time_block(C: int) -> int:
+    return int(max(16, min(512, TIME_BLOCK_BYTES // (8 * max(C, 1)))))
 #: A mode whose max |value| is below this fraction of the (mean-removed) input's is not sifted.
 SMALL_MODE = 1e-10
-
-
-class ConvergenceWarning(RuntimeWarning):
-    """Sifting hit ``max_iterations`` before the stopping rule held (recorded in stats)."""
 
 
 @dataclass(frozen=True)
@@ -233,7 +235,7 @@ def _envelope(m: np.ndarray, Vt: np.ndarray, need_amp: bool,
         Sn = np.empty((int(cn.sum()), C))
         _k.solve_batch(m, dirs, tkx, skx, nkx, offx, Sx, tkn, skn, nkn, offn, Sn)
         _k.accumulate(m, dirs, tkx, skx, nkx, offx, Sx, tkn, skn, nkn, offn, Sn, M, A,
-                      need_amp, TIME_BLOCK)
+                      need_amp, _time_block(C))
     M /= n_used
     A /= n_used
     return Envelope(M, A, n_used, next_, nz)

@@ -17,6 +17,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from .._arrays import readonly as _ro
 from ..errors import ParameterError
 from .decomposition import Decomposition
 from .spectra import _as_imfs
@@ -34,12 +35,6 @@ __all__ = [
 ]
 
 _CRITERIA = ("wafa_ratio", "correlation")
-
-
-def _ro(a, dtype=np.float64) -> np.ndarray:
-    out = np.array(a, dtype=dtype, copy=True)
-    out.setflags(write=False)
-    return out
 
 
 @dataclass(frozen=True, eq=False)

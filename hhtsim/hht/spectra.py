@@ -45,6 +45,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import interpolate, signal
 
+from .._arrays import readonly as _readonly
 from ..errors import ParameterError
 from .decomposition import Decomposition
 
@@ -61,12 +62,6 @@ __all__ = [
 _METHODS = ("hilbert", "nht", "dq")
 _EDGES = ("mirror", "none")
 _TWO_PI = 2.0 * np.pi
-
-
-def _readonly(a, dtype=np.float64) -> np.ndarray:
-    out = np.array(a, dtype=dtype, copy=True)
-    out.setflags(write=False)
-    return out
 
 
 # --------------------------------------------------------------------------------------------

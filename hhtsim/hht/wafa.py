@@ -45,18 +45,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._arrays import readonly as _ro
 from ..errors import ParameterError
 from .spectra import _as_instantaneous
 
 __all__ = ["WAFA", "wafa", "segment_bounds"]
 
 _WEIGHTINGS = ("energy", "amplitude")
-
-
-def _ro(a) -> np.ndarray:
-    out = np.array(a, dtype=np.float64, copy=True)
-    out.setflags(write=False)
-    return out
 
 
 @dataclass(frozen=True, eq=False)

@@ -7,19 +7,13 @@ from functools import cached_property
 
 import numpy as np
 
+from .._arrays import readonly
 from ..errors import ParameterError
 
 __all__ = ["Skeleton", "POSITION_CHANNELS", "ROTATION_CHANNELS", "readonly"]
 
 POSITION_CHANNELS = ("Xposition", "Yposition", "Zposition")
 ROTATION_CHANNELS = ("Xrotation", "Yrotation", "Zrotation")
-
-
-def readonly(a, dtype=np.float64) -> np.ndarray:
-    """A read-only copy of ``a`` (so frozen objects really are immutable)."""
-    out = np.array(a, dtype=dtype, copy=True)
-    out.setflags(write=False)
-    return out
 
 
 @dataclass(frozen=True, eq=False)
