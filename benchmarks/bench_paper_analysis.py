@@ -1,0 +1,94 @@
+"""The paper's dance analysis on ../shared/data, with the measurements that explain where our
+numbers differ from Dong, Cai & Asai (2017). Prints figures; asserts nothing.
+
+    .venv/bin/python benchmarks/bench_paper_analysis.py
+
+Perfume aachan + kashiyuka (frame 0 dropped): the three hip Euler angles of both dancers in
+one NA-MEMD at 10 % noise; CMU salsa 60_01 on its own. Then: the same Perfume analysis on the
+paper's clip length (60.5 s), salsa resampled to the paper's 40 fps, the WAFA weighting
+variants, and white noise of the same shape, whose Fibonacci score shows what a dyadic filter
+bank gives by construction.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+import hhtsim  # noqa: E402
+from hhtsim.batch.analysis import analyze_motions, format_comparison  # noqa: E402
+
+DATA = Path(os.environ.get("HHTSIM_SHARED_DATA", ROOT.parent / "shared" / "data"))
+
+
+def _load(rel: str) -> hhtsim.Motion:
+    return hhtsim.drop_rest_frame(hhtsim.read_bvh(DATA / rel))
+
+
+def _fmt(a) -> str:
+    return "[" + ", ".join(f"{v:.3g}" for v in a) + "]"
+
+
+def main() -> int:
+    if not (DATA / "perfume" / "aachan.bvh").exists():
+        print(f"skipped: {DATA} has no perfume/aachan.bvh (set HHTSIM_SHARED_DATA)")
+        return 0
+    t0 = time.perf_counter()
+    a, k = _load("perfume/aachan.bvh"), _load("perfume/kashiyuka.bvh")
+    salsa = _load("cmu/60_01_scaled.bvh")
+    perfume = analyze_motions({"aachan": a, "kashiyuka": k}, channel="Xrotation")
+    sal = analyze_motions({"salsa 60_01": salsa}, channel="Zrotation")
+    print("Perfume (joint NA-MEMD of both dancers' hip Euler angles, 10 % noise, seed 0):")
+    print(format_comparison(perfume))
+    print("CMU salsa 60_01 (hip Euler angles, 120 fps):")
+    print(format_comparison(sal))
+    d = perfume.dances[0]
+    print(f"\naachan {d.channel} WAFA per IMF (Hz): {_fmt(d.wafa_hz)}")
+    print(f"aachan energy share per IMF (%):      {_fmt(100 * d.energy_share)}")
+    print(f"aachan Fibonacci residuals:           {_fmt(d.fibonacci.residuals)}")
+    s = sal.dances[0]
+    print(f"salsa {s.channel} WAFA per IMF (Hz):    {_fmt(s.wafa_hz)}")
+    print(f"salsa energy share per IMF (%):       {_fmt(100 * s.energy_share)}")
+
+    print("\nWhy the numbers differ:")
+    short = analyze_motions({"aachan": hhtsim.trim(a, 0, 60.5), "kashiyuka": hhtsim.trim(k, 0, 60.5)},
+                            channel="Xrotation")
+    ds = short.dances[0]
+    print(f"  Perfume cut to the paper's 60.5 s: {ds.n_imfs} IMFs (log2 of {ds.decomposition.n_samples} "
+          f"samples = {np.log2(ds.decomposition.n_samples):.1f}); WAFA {_fmt(ds.wafa_hz)}")
+    alone = analyze_motions({"aachan": a}, channel="Xrotation").dances[0]
+    print(f"  aachan decomposed alone: {alone.n_imfs} IMFs, Fibonacci {alone.fibonacci.score:.2f}")
+    w_amp = hhtsim.wafa(d.decomposition, weighting="amplitude").freq_hz[:, d.decomposition.channel_names.index(d.channel)]
+    print(f"  aachan WAFA weighted by amplitude instead of energy: {_fmt(w_amp)}")
+    s40 = analyze_motions({"salsa 40 fps": hhtsim.resample(salsa, 40.0)}, channel="Zrotation").dances[0]
+    print(f"  salsa resampled to the paper's 40 fps: {s40.n_imfs} IMFs, WAFA {_fmt(s40.wafa_hz)}, "
+          f"Fibonacci {s40.fibonacci.score:.2f}")
+    legs = hhtsim.beats_from_motion(salsa, joints=["rShin", "rFoot", "lShin", "lFoot"], tempo_range_bpm=(120, 240))
+    print(f"  salsa tempo from the feet only, tracker range 120-240 BPM: {legs.tempo_bpm:.1f} BPM "
+          f"(median beat interval: {legs.median_tempo_bpm:.1f})")
+    rng = np.random.default_rng(1)
+    scores, ratios = [], []
+    for seed in range(3):
+        x = rng.standard_normal((d.decomposition.n_samples, 6))
+        dn = hhtsim.na_memd(x, fps=40.0, noise_ratio=0.1, seed=seed)
+        w = hhtsim.wafa(dn)
+        scores.append(hhtsim.fibonacci_relation(w.freq_hz[:, 0]).score)
+        ratios.append(np.median(w.pooled_hz[:-1] / w.pooled_hz[1:]))
+    print(f"  white noise, same shape (3 seeds): Fibonacci scores {_fmt(scores)}, "
+          f"median successive WAFA ratio {_fmt(ratios)}")
+    r = np.array(ratios).mean()
+    print(f"  with a constant ratio r = {r:.2f}: |1 - 1/r - 1/r^2| = {abs(1 - 1 / r - 1 / r**2):.3f} "
+          "(holds at the 15 % tolerance when 1.47 < r < 1.86)")
+    print(f"\ntotal {time.perf_counter() - t0:.1f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
