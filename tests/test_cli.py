@@ -6,6 +6,7 @@ import json
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 from conftest import real_bvh
 
@@ -93,3 +94,22 @@ def test_headless_gl_environment_is_consistent():
 
     assert gl_backend() in ("egl", "osmesa")
     assert os.environ["MUJOCO_GL"] == os.environ["PYOPENGL_PLATFORM"] == gl_backend()
+
+
+@pytest.mark.parametrize("method, extra", [("na-memd", ["--dirs", "16", "--seed", "3"]), ("emd", [])])
+def test_decompose_writes_a_loadable_decomposition(demo_bvh, tmp_path, method, extra, capsys):
+    out = tmp_path / f"{method}.npz"
+    argv = ["decompose", str(demo_bvh), "--joints", "lower", "--method", method, *extra, "-o", str(out)]
+    assert main(argv) == 0
+    text = capsys.readouterr().out
+    assert "mean freq (Hz)" in text and "energy share" in text and f"wrote {out}" in text
+    dec = hhtsim.Decomposition.load(out)
+    assert dec.method == method
+    sig = hhtsim.to_signals(hhtsim.read_bvh(demo_bvh), joints="lower")
+    assert dec.channel_names == sig.channel_names
+    np.testing.assert_allclose(dec.reconstruct(), sig.values, atol=1e-10)
+    assert dec.config["provenance"]["joints"] == "lower"
+    # the table lists one row per IMF, with the energy shares adding up to 100 %
+    shares = [float(line.split()[-1].rstrip("%")) for line in text.splitlines()
+              if line.strip()[:1].isdigit() and line.strip().endswith("%")]
+    assert len(shares) == dec.n_imfs and sum(shares) == pytest.approx(100.0, abs=0.5)
