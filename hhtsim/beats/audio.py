@@ -19,7 +19,8 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import HHTSimError, ParameterError
-from .segment import Beats, check_beats_per_bar, check_positive, strong_beats
+from .._validate import check_positive
+from .segment import Beats, check_beats_per_bar, strong_beats
 
 __all__ = [
     "AudioError",

@@ -38,7 +38,8 @@ import numpy as np
 
 from ..errors import ParameterError
 from .audio import beats_from_envelope
-from .segment import Beats, check_positive
+from .._validate import check_positive
+from .segment import Beats
 
 __all__ = ["ENVELOPE_RATE_HZ", "ENVELOPE_KINDS", "motion_onset_envelope", "beats_from_motion"]
 

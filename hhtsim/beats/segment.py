@@ -19,6 +19,7 @@ from typing import Iterator, Mapping
 import numpy as np
 
 from .._arrays import readonly as _readonly
+from .._validate import check_positive
 from ..errors import ParameterError
 
 __all__ = ["Beats", "Segments", "fixed_beats", "segment", "segment_bounds_s", "strong_beats"]
@@ -33,19 +34,6 @@ def check_beats_per_bar(beats_per_bar) -> int:
     if beats_per_bar < 1:
         raise ParameterError(f"beats_per_bar={beats_per_bar} must be >= 1 (e.g. 4, or 3 for a waltz)")
     return int(beats_per_bar)
-
-
-def check_positive(name: str, value, *, optional: bool = False) -> float | None:
-    """``value`` as a finite float > 0 (or None when ``optional``), else a ParameterError."""
-    if value is None and optional:
-        return None
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ParameterError(f"{name}={value!r} must be a number > 0") from None
-    if not (np.isfinite(v) and v > 0):
-        raise ParameterError(f"{name}={value} must be a finite number > 0")
-    return v
 
 
 def strong_beats(strength: np.ndarray, beats_per_bar: int) -> np.ndarray:

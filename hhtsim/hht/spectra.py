@@ -46,6 +46,7 @@ import numpy as np
 from scipy import interpolate, signal
 
 from .._arrays import readonly as _readonly
+from .._validate import check_positive
 from ..errors import ParameterError
 from .decomposition import Decomposition
 
@@ -229,13 +230,7 @@ class MarginalSpectrum:
 
 
 def _check_fps(fps) -> float:
-    try:
-        f = float(fps)
-    except (TypeError, ValueError):
-        raise ParameterError(f"fps={fps!r} must be a number > 0 (Hz)") from None
-    if not (np.isfinite(f) and f > 0):
-        raise ParameterError(f"fps={fps} must be > 0 (Hz)")
-    return f
+    return check_positive("fps", fps, unit="Hz")
 
 
 def _as_imfs(source, fps=None, *, name: str = "imfs"):
