@@ -239,8 +239,7 @@ def _parse_motion(lines: list[str], start: int, n_channels: int, path):
         )
     if n_frames == 0:
         return np.zeros((0, n_channels)), frame_time
-    words = [ln.split() for ln in body]
-    counts = np.fromiter((len(w) for w in words), dtype=np.int64, count=len(words))
+    counts = np.fromiter((len(ln.split()) for ln in body), dtype=np.int64, count=len(body))
     bad = np.flatnonzero(counts != n_channels)
     if bad.size:
         k = int(bad[0])
@@ -249,18 +248,23 @@ def _parse_motion(lines: list[str], start: int, n_channels: int, path):
             path,
             first_line + k,
         )
+    # numpy's C parser in one pass (no list of millions of strings); if it stops early or
+    # splits a token differently from str.split, find the offending line the slow way.
     try:
-        values = np.array([v for w in words for v in w], dtype=np.float64).reshape(n_frames, n_channels)
+        values = np.fromstring("\n".join(body), dtype=np.float64, sep=" ")
+        if values.size != n_frames * n_channels:
+            raise ValueError("token count differs")
     except ValueError:
-        for k, w in enumerate(words):
-            for v in w:
+        for k, ln in enumerate(body):
+            for v in ln.split():
                 try:
                     float(v)
                 except ValueError:
                     raise BVHError(
                         f"frame {k} holds {v!r}, which is not a number", path, first_line + k
                     ) from None
-        raise
+        values = np.array([float(v) for ln in body for v in ln.split()])
+    values = values.reshape(n_frames, n_channels)
     finite = np.isfinite(values)
     if not finite.all():
         k, c = np.argwhere(~finite)[0]
