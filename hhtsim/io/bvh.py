@@ -64,6 +64,21 @@ class _Tokens:
         self.pos += 1
         return tok, line
 
+    def take_name(self, kind: tuple[str, int]) -> tuple[str, int]:
+        """The joint name after ROOT/JOINT: the rest of that line, so names with spaces
+        ("Bip01 L Thigh", written by some exporters) survive; a "{" on the same line ends it."""
+        words = []
+        line = kind[1]
+        while self.pos < len(self.items):
+            tok, tline = self.items[self.pos]
+            if tline != line or tok in ("{", "}"):
+                break
+            words.append(tok)
+            self.pos += 1
+        if not words:  # the name is missing, or on the next line
+            return self.take()
+        return " ".join(words), line
+
     def number(self, what: str) -> float:
         tok, line = self.take()
         try:
@@ -156,7 +171,7 @@ def _parse_hierarchy(tok: _Tokens):
                 return
             if up == "JOINT":
                 kind = tok.take()
-                joint(idx, tok.take(), kind)
+                joint(idx, tok.take_name(kind), kind)
             elif up == "END":
                 tok.take()
                 tok.take("Site")
@@ -179,7 +194,7 @@ def _parse_hierarchy(tok: _Tokens):
         if word.upper() != "ROOT":
             raise BVHError(f"expected 'ROOT' or 'MOTION', found {word!r}", path, line)
         kind = tok.take()
-        joint(-1, tok.take(), kind)
+        joint(-1, tok.take_name(kind), kind)
     if not names:
         raise BVHError("hierarchy has no ROOT joint", path, line)
     if tok.motion_line is None:
