@@ -31,7 +31,7 @@ from .motion.ops import detect_rest_frame, drop_rest_frame, resample, trim
 from .motion.represent import Signals, from_signals, to_signals
 from .motion.skeleton import Skeleton
 
-__version__ = "0.1.0"
+from ._version import __version__
 
 __all__ = [
     "BVHError",

@@ -214,7 +214,7 @@ class Decomposition:
 def _save_provenance() -> dict:
     import datetime
 
-    from .. import __version__
+    from .._version import __version__
 
     return {
         "saved_by": f"hhtsim {__version__}",

@@ -399,7 +399,7 @@ def _provenance(x: np.ndarray) -> dict:
     import numba
     import scipy
 
-    from .. import __version__
+    from .._version import __version__
 
     return {
         "hhtsim": __version__,

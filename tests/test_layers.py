@@ -1,0 +1,67 @@
+"""The architecture: a module imports only from layers below its own (DESIGN.md section 1)."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PKG = Path(__file__).resolve().parents[1] / "hhtsim"
+LAYER = {  # lowest first; equal numbers may import each other
+    "errors": 0, "_arrays": 0, "_validate": 0, "_headless": 0, "_version": 0,
+    "motion": 1, "io": 2, "hht": 3, "beats": 4, "edit": 4, "physics": 5, "render": 6,
+    "batch": 7, "cli": 8, "__main__": 8, "__init__": 9,
+}
+MODULES = sorted(p for p in PKG.rglob("*.py"))
+
+
+def _layer_of(parts: list[str]) -> str:
+    return parts[0] if parts else "__init__"
+
+
+def _imports(path: Path) -> list[tuple[str, int]]:
+    """(top-level hhtsim subpackage, line) of every hhtsim import in a module."""
+    rel = path.relative_to(PKG).with_suffix("").parts
+    package = list(rel[:-1]) if rel[-1] != "__init__" else list(rel[:-1])
+    out = []
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:  # relative: resolve against this module's package
+                base = package[: len(package) - (node.level - 1)] if node.level > 1 else package
+                target = base + (node.module.split(".") if node.module else [])
+                if not target:  # "from . import x" in the top package
+                    target = [a.name for a in node.names][:1]
+            elif node.module and node.module.split(".")[0] == "hhtsim":
+                target = node.module.split(".")[1:]
+            else:
+                continue
+            out.append((_layer_of(target), node.lineno))
+        elif isinstance(node, ast.Import):
+            for a in node.names:
+                if a.name.split(".")[0] == "hhtsim":
+                    out.append((_layer_of(a.name.split(".")[1:]), node.lineno))
+    return out
+
+
+@pytest.mark.parametrize("path", MODULES, ids=[p.relative_to(PKG).as_posix() for p in MODULES])
+def test_imports_go_down_the_layers(path):
+    rel = path.relative_to(PKG).with_suffix("").parts
+    own = rel[0] if len(rel) > 1 else rel[0]
+    for target, line in _imports(path):
+        assert target in LAYER, f"{path.name}:{line} imports unknown layer {target}"
+        assert LAYER[target] <= LAYER[own], f"{path.relative_to(PKG)}:{line} ({own}) imports {target}"
+
+
+@pytest.mark.parametrize("path", sorted((PKG / "hht").glob("*.py")), ids=lambda p: p.name)
+def test_hht_knows_nothing_of_skeletons(path):
+    for target, line in _imports(path):
+        assert target != "motion", f"hht/{path.name}:{line} imports hhtsim.motion"
+
+
+def test_only_the_cli_reads_argv_or_exits():
+    for path in MODULES:
+        if path.name in ("cli.py", "__main__.py"):
+            continue
+        text = path.read_text()
+        assert "sys.argv" not in text and "sys.exit" not in text and "exit(" not in text.replace("_exit(", ""), path
