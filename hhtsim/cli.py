@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from ._version import __version__
-from .errors import HHTSimError
+from .errors import BVHError, HHTSimError
 
 __all__ = ["main", "build_parser"]
 
@@ -126,13 +126,16 @@ def _add_analyze(sub) -> None:
 
 def _cmd_analyze(args) -> int:
     from .batch.analysis import analyze_motions, format_comparison, write_analysis
+    from .motion.represent import to_signals
 
     motions = {}
     for path in args.files:
         label = Path(path).stem
         if label in motions:
             label = f"{label}_{len(motions) + 1}"
-        motions[label] = _load_for_decomposition(path, keep_rest_frame=args.keep_rest_frame)
+        with _InFile(path):
+            motions[label] = _load_for_decomposition(path, keep_rest_frame=args.keep_rest_frame)
+            to_signals(motions[label], args.representation, joints=args.joints)  # fail early, per file
     if args.audio is not None and not Path(args.audio).is_file():
         raise HHTSimError(f"--audio {args.audio}: no such file")
     report = analyze_motions(
@@ -167,6 +170,21 @@ def _add_decompose(sub) -> None:
     d.set_defaults(func=_cmd_decompose)
 
 
+class _InFile:
+    """Prefix errors raised while working on one input file with that file's name."""
+
+    def __init__(self, path):
+        self.path = str(path)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, exc, tb):
+        if isinstance(exc, HHTSimError) and not isinstance(exc, BVHError) and self.path not in str(exc):
+            raise type(exc)(f"{self.path}: {exc}") from None
+        return False
+
+
 def _load_for_decomposition(path, *, keep_rest_frame: bool):
     from .io.bvh import read_bvh
     from .motion.ops import drop_rest_frame
@@ -199,14 +217,16 @@ def _cmd_decompose(args) -> int:
         raise HHTSimError(f"-o {out}: the decomposition is written as .npz; use a name ending in .npz")
     if out.resolve() == Path(args.file).resolve():
         raise HHTSimError(f"-o {out} is the input file; choose another output")
-    motion = _load_for_decomposition(args.file, keep_rest_frame=args.keep_rest_frame)
-    signals = to_signals(motion, args.representation, joints=args.joints)
+    with _InFile(args.file):
+        motion = _load_for_decomposition(args.file, keep_rest_frame=args.keep_rest_frame)
+        signals = to_signals(motion, args.representation, joints=args.joints)
     print(
         f"{args.file}: {signals.values.shape[0]} frames x {signals.values.shape[1]} channels "
         f"({args.representation}), {args.method}"
         + (" (rest frame 0 dropped)" if motion.meta.get("rest_frame_dropped") else "")
     )
-    dec = _decompose_signals(signals, args)
+    with _InFile(args.file):
+        dec = _decompose_signals(signals, args)
     from dataclasses import replace as dc_replace
 
     provenance = {
