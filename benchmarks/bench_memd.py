@@ -37,8 +37,9 @@ def _peak_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
-def _median_time(f, n: int) -> float:
-    f()  # warm-up (JIT cache load, allocations)
+def _median_time(f, n: int, warmup: int = 1) -> float:
+    for _ in range(warmup):  # JIT cache load; the allocator settling on reusable buffers
+        f()
     ts = []
     for _ in range(n):
         t0 = time.perf_counter()
@@ -70,7 +71,7 @@ def case_a() -> dict:
     x = _tones(T, C, 120.0)
     V = hammersley_directions(K, C)
     m = x - x.mean(axis=0)
-    t_iter = _median_time(lambda: mean_envelope(m, V), 5)
+    t_iter = _median_time(lambda: mean_envelope(m, V), 7, warmup=3)
     t0 = time.perf_counter()
     d = hhtsim.memd(x, n_dirs=K, fps=120.0)
     wall = time.perf_counter() - t0
@@ -173,7 +174,7 @@ def _print(res: dict) -> None:
               "(tones 8/2/0.5 Hz + noise)")
         print(f"    full run: wall {res['wall_s']:.2f} s, {res['n_iterations']} sifting iterations,"
               f" {res['n_imfs']} IMFs, {res['s_per_iteration_run']:.4f} s per iteration")
-        print(f"    one iteration (median of 5): {res['s_per_iteration_median']:.4f} s")
+        print(f"    one iteration (median of 7 after 3 warm-ups): {res['s_per_iteration_median']:.4f} s")
         print(f"    reference port (loop + CubicSpline), median of {res['ref_iterations_timed']}"
               f" iterations after 1 warm-up: {res['ref_s_per_iteration']:.2f} s per iteration")
         print(f"    speed-up {res['speedup']:.1f}x; max |fast - reference| / max|x| = "

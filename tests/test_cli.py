@@ -113,3 +113,10 @@ def test_decompose_writes_a_loadable_decomposition(demo_bvh, tmp_path, method, e
     shares = [float(line.split()[-1].rstrip("%")) for line in text.splitlines()
               if line.strip()[:1].isdigit() and line.strip().endswith("%")]
     assert len(shares) == dec.n_imfs and sum(shares) == pytest.approx(100.0, abs=0.5)
+
+
+def test_errors_after_reading_name_the_file(tmp_path):
+    short = tmp_path / "short_clip.bvh"
+    hhtsim.write_bvh(hhtsim.demo_motion(seconds=0.03), short)  # 3 frames: too short to sift
+    _one_line_error(run("decompose", short, "-o", tmp_path / "x.npz"), "short_clip.bvh:", "at least 4 samples")
+    _one_line_error(run("analyze", short, "--joints", "Tail", "-o", tmp_path / "o"), "short_clip.bvh:", "Tail")

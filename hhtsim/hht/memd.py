@@ -56,9 +56,10 @@ __all__ = [
 
 STOP_RULES = ("rilling", "fixed", "s-number", "sd")
 _ON_MAX = ("warn", "raise", "ignore")
-#: Upper bound of the spline-slope storage of one batch of directions (bytes).
+#: Upper bound of the spline-slope storage of one batch of directions (bytes). Fewer, larger
+#: batches parallelise better; the storage is kept between the iterations of one
+#: decomposition (a fresh 100 MB array per iteration costs ~1600 page faults each time).
 BATCH_BYTES = 64 * 2**20
-#: Samples per parallel work item in the envelope evaluation.
 # Samples per parallel block of the envelope sum: the block's rows of M (block x C doubles)
 # should stay in L1 while every direction adds to them (about 32 KiB; measured best here).
 TIME_BLOCK_BYTES = 32 * 1024
@@ -213,8 +214,18 @@ def _batches(sizes: np.ndarray, budget: int) -> list[np.ndarray]:
     return out
 
 
+def _buffer(workspace: dict | None, name: str, rows: int, C: int) -> np.ndarray:
+    """A (rows, C) scratch array, reused from ``workspace`` when it is large enough."""
+    if workspace is None:
+        return np.empty((rows, C))
+    buf = workspace.get(name)
+    if buf is None or buf.shape[0] < rows or buf.shape[1] != C:
+        buf = workspace[name] = np.empty((max(rows, int(1.25 * rows)), C))
+    return buf[:rows]
+
+
 def _envelope(m: np.ndarray, Vt: np.ndarray, need_amp: bool,
-              batch_bytes: int = BATCH_BYTES) -> Envelope:
+              batch_bytes: int = BATCH_BYTES, workspace: dict | None = None) -> Envelope:
     T, C = m.shape
     PT = _k.project(m, Vt)
     next_, nz, tkx, skx, nkx, tkn, skn, nkn = _k.knots(PT, _k.NBSYM)
@@ -231,8 +242,8 @@ def _envelope(m: np.ndarray, Vt: np.ndarray, need_amp: bool,
         cx, cn = nkx[dirs], nkn[dirs]
         offx = np.concatenate([[0], np.cumsum(cx)[:-1]]).astype(np.int64)
         offn = np.concatenate([[0], np.cumsum(cn)[:-1]]).astype(np.int64)
-        Sx = np.empty((int(cx.sum()), C))
-        Sn = np.empty((int(cn.sum()), C))
+        Sx = _buffer(workspace, "Sx", int(cx.sum()), C)
+        Sn = _buffer(workspace, "Sn", int(cn.sum()), C)
         _k.solve_batch(m, dirs, tkx, skx, nkx, offx, Sx, tkn, skn, nkn, offn, Sn)
         _k.accumulate(m, dirs, tkx, skx, nkx, offx, Sx, tkn, skn, nkn, offn, Sn, M, A,
                       need_amp, _time_block(C))
@@ -301,6 +312,7 @@ def _decompose(x: np.ndarray, V: np.ndarray, cfg: MEMDConfig, *, progress: bool 
     Vt = np.ascontiguousarray(V.T)
     need_amp = cfg.stop == "rilling"
     S = cfg.resolved_n_sifts
+    workspace: dict = {}  # spline-slope storage shared by all iterations
     imfs: list[np.ndarray] = []
     per_imf: list[int] = []
     hit: list[int] = []
@@ -324,7 +336,7 @@ def _decompose(x: np.ndarray, V: np.ndarray, cfg: MEMDConfig, *, progress: bool 
                 if it == cfg.max_iterations:
                     converged = False
                     break
-                env = _envelope(m, Vt, need_amp)
+                env = _envelope(m, Vt, need_amp, workspace=workspace)
                 it += 1
                 if bar is not None:
                     bar.update(1)
