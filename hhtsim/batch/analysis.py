@@ -226,7 +226,7 @@ def _freq_ranges(inst, channel: int, trim: float = 0.05, q=(0.05, 0.95)) -> np.n
     return out
 
 
-def _beats_for(motion: Motion, duration_s: float, *, audio, bpm, beats_per_bar):
+def _beats_for(motion: Motion | None, *, audio, bpm, beats_per_bar):
     from ..beats import beats_from_audio, beats_from_motion
 
     if audio is not None:
@@ -331,6 +331,16 @@ def analyze_motions(
                channel=channel, audio=None if audio is None else str(audio), bpm=bpm,
                beats_per_bar=beats_per_bar)
     kw = dict(method=method, noise_ratio=noise_ratio, seed=seed, n_dirs=n_dirs, progress=progress)
+    # beats first: a bad music file fails before minutes of sifting
+    if audio is not None:
+        shared = _beats_for(None, audio=audio, bpm=bpm, beats_per_bar=beats_per_bar)
+        beats = {k: shared for k in labels}
+    else:
+        beats = {k: _beats_for(m, audio=None, bpm=bpm, beats_per_bar=beats_per_bar)
+                 for k, m in motions.items()}
+    if channel:
+        for k in labels:
+            _pick_channel(sigs[k].channel_names, channel, None)
     decs: dict[str, Decomposition] = {}
     if mode == "joint":
         fps = {round(s.fps, 6) for s in sigs.values()}
@@ -353,12 +363,7 @@ def analyze_motions(
         for k in labels:
             s = sigs[k]
             decs[k] = _decompose(s.values, s.fps, s.channel_names, **kw)
-    dances = []
-    for k in labels:
-        m = motions[k]
-        beats = _beats_for(m, decs[k].n_samples / decs[k].fps, audio=audio, bpm=bpm,
-                           beats_per_bar=beats_per_bar)
-        dances.append(_analyse_dance(k, m, decs[k], channel=channel, beats=beats))
+    dances = [_analyse_dance(k, motions[k], decs[k], channel=channel, beats=beats[k]) for k in labels]
     return AnalysisReport(tuple(dances), mode, cfg)
 
 
