@@ -35,7 +35,7 @@ demo: venv
 	$(VENV)/bin/hhtsim demo -o $(OUT)
 
 test: venv
-	$(PY) -m pytest -q tests
+	$(PY) -m pytest -q
 
 bench: venv
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(PY) $$b || exit 1; done

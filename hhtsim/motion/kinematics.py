@@ -97,8 +97,10 @@ def forward_kinematics(motion: Motion, *, end_sites: bool = False) -> np.ndarray
     --------
     >>> import hhtsim
     >>> m = hhtsim.demo_motion(seconds=1.0)
-    >>> hhtsim.forward_kinematics(m).shape
-    (31, 19, 3)
+    >>> hhtsim.forward_kinematics(m).shape  # 61 frames, 21 joints
+    (61, 21, 3)
+    >>> hhtsim.forward_kinematics(m, end_sites=True).shape  # + 5 End Sites
+    (61, 26, 3)
     """
     if not isinstance(motion, Motion):
         raise ParameterError(f"forward_kinematics needs a Motion, got {type(motion).__name__}")
