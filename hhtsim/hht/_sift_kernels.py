@@ -209,34 +209,29 @@ def _boundary(imax, nmax, imin, nmin, y, nbsym, tmax, smax, tmin, smin):
             nrn = _rev(imin, max(nmin - nbsym, 0), nmin, rmin, 0)
         rsym = lx
     # ---- assemble
+    nkx = _assemble(lmax, nlx, imax, nmax, rmax, nrx, lsym, rsym, tmax, smax)
+    nkn = _assemble(lmin, nln, imin, nmin, rmin, nrn, lsym, rsym, tmin, smin)
+    return nkx, nkn
+
+
+@njit(cache=True, inline="always")
+def _assemble(left, nl, mid, nm, right, nr, lsym, rsym, tk, src):
+    """Knot times ``tk`` and source samples ``src`` of one envelope: the left mirrored
+    extrema (reflected about ``lsym``), the extrema themselves, the right mirrored ones."""
     n = 0
-    for i in range(nlx):
-        tmax[n] = 2 * lsym - lmax[i]
-        smax[n] = lmax[i]
+    for i in range(nl):
+        tk[n] = 2 * lsym - left[i]
+        src[n] = left[i]
         n += 1
-    for i in range(nmax):
-        tmax[n] = imax[i]
-        smax[n] = imax[i]
+    for i in range(nm):
+        tk[n] = mid[i]
+        src[n] = mid[i]
         n += 1
-    for i in range(nrx):
-        tmax[n] = 2 * rsym - rmax[i]
-        smax[n] = rmax[i]
+    for i in range(nr):
+        tk[n] = 2 * rsym - right[i]
+        src[n] = right[i]
         n += 1
-    nkx = n
-    n = 0
-    for i in range(nln):
-        tmin[n] = 2 * lsym - lmin[i]
-        smin[n] = lmin[i]
-        n += 1
-    for i in range(nmin):
-        tmin[n] = imin[i]
-        smin[n] = imin[i]
-        n += 1
-    for i in range(nrn):
-        tmin[n] = 2 * rsym - rmin[i]
-        smin[n] = rmin[i]
-        n += 1
-    return nkx, n
+    return n
 
 
 @njit(cache=True)
