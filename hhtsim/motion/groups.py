@@ -121,7 +121,7 @@ def classify_joints(
     for name, spec in (overrides or {}).items():
         skeleton.index(name)  # error for unknown names
         fixed[name] = spec
-    moving_roots = _moving_roots(skeleton)
+    moving_roots = set(skeleton.moving_roots)
     out: dict[str, tuple[str, str]] = {}
     for j, name in enumerate(skeleton.joint_names):
         parent = skeleton.parents[j]
@@ -147,16 +147,6 @@ def classify_joints(
             raise ParameterError(f"override for joint {name!r} must be a part or side_part, got {spec!r}")
         out[name] = (side, part)
     return out
-
-
-def _moving_roots(skeleton: Skeleton) -> set[int]:
-    """Roots, and children of dummy roots that carry the global translation (Bandai Hips)."""
-    roots = set(skeleton.roots)
-    for r in list(roots):
-        for c in skeleton.children[r]:
-            if skeleton.has_position[c]:
-                roots.add(c)
-    return roots
 
 
 def joint_groups(

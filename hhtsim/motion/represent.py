@@ -186,12 +186,6 @@ def _from_heading_swing(block: np.ndarray, ref: np.ndarray, up: np.ndarray) -> n
     return quat_multiply(h, ref[None])
 
 
-def _moving_roots(sk: Skeleton) -> set[int]:
-    from .groups import _moving_roots as moving
-
-    return moving(sk)
-
-
 def to_signals(
     motion: Motion,
     representation: str = "rotvec",
@@ -257,7 +251,7 @@ def to_signals(
         q = _rotation_quats(motion, rot_joints)
         if rot_joints:
             ref = quat_mean(q, axis=0)
-        roots = _moving_roots(sk)
+        roots = set(sk.moving_roots)
         up = _up_vector(sk)
         rv = quat_log(_bounded_lift(quat_multiply(quat_conjugate(ref)[None], q)))
         axes = "xyz"
@@ -328,7 +322,7 @@ def from_signals(signals: Signals, *, wrap_degrees: bool = True) -> Motion:
             )
         out = np.repeat(src[:1], T, axis=0)
     v = signals.values
-    roots = _moving_roots(sk)
+    roots = set(sk.moving_roots)
     col = 0
     for j in lay.position_joints:
         out[:, sk.position_columns[j]] = v[:, col : col + 3] / sk.length_unit_m

@@ -175,6 +175,22 @@ class Skeleton:
         return tuple(int(j) for j in np.flatnonzero(self.parents < 0))
 
     @cached_property
+    def placeholder_roots(self) -> tuple[int, ...]:
+        """Roots that are placeholders: a child carries its own position channels, so the
+        root stays at the origin or on the floor (Bandai's ``joint_Root``, iClone's
+        ``RL_BoneRoot``) while that child is the body's real root."""
+        return tuple(r for r in self.roots if any(self.has_position[c] for c in self.children[r]))
+
+    @cached_property
+    def moving_roots(self) -> tuple[int, ...]:
+        """Joints that move the whole body: the roots, and each child of a placeholder root
+        that carries position channels."""
+        out = set(self.roots)
+        for r in self.placeholder_roots:
+            out.update(c for c in self.children[r] if self.has_position[c])
+        return tuple(sorted(out))
+
+    @cached_property
     def end_site_names(self) -> tuple[str, ...]:
         """A name per End Site: ``"<parent>_End"`` (numbered when a joint has several)."""
         names = []

@@ -71,15 +71,9 @@ def _file_points(motion: Motion) -> np.ndarray:
 
 
 def _body_points(sk) -> np.ndarray:
-    """Mask over joints + End Sites without dummy roots.
-
-    A root whose child carries its own position channels (Bandai's ``joint_Root``, iClone's
-    ``RL_BoneRoot``) is a placeholder that stays at the origin or on the floor, not a body part.
-    """
+    """Mask over joints + End Sites without placeholder roots (they are no body part)."""
     keep = np.ones(sk.n_joints + sk.end_site_parents.size, dtype=bool)
-    for r in sk.roots:
-        if any(sk.has_position[c] for c in sk.children[r]):
-            keep[r] = False
+    keep[list(sk.placeholder_roots)] = False
     return keep
 
 
