@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import os
 import re
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -339,29 +340,17 @@ def parse_bvh_text(
         position_replaces_offset=_position_modes(channels, offsets, values, col0, position_channels),
     )
     fps = 1.0 / frame_time
-    probe = Motion(skeleton, values, fps)
+    # axis and unit come from ~120 evenly spaced frames; only the result copies all values
+    n = values.shape[0]
+    sample = values[np.unique(np.linspace(0, n - 1, min(n, 120)).round().astype(int))] if n else values
     if up_axis is None:
-        up_axis = detect_up_axis(probe)
-    skeleton = Skeleton(**{**_fields(skeleton), "up_axis": up_axis})
+        up_axis = detect_up_axis(Motion(skeleton, sample, fps))
+    skeleton = replace(skeleton, up_axis=up_axis)
     if length_unit_m is None:
-        length_unit_m = detect_length_unit(Motion(skeleton, values, fps)).length_unit_m
+        length_unit_m = detect_length_unit(Motion(skeleton, sample, fps)).length_unit_m
     skeleton = skeleton.with_units(length_unit_m)
     meta = {"source": None if path is None else str(path), "frame_time_s": frame_time}
     return Motion(skeleton, values, fps, meta)
-
-
-def _fields(sk: Skeleton) -> dict:
-    return {
-        "joint_names": sk.joint_names,
-        "parents": sk.parents,
-        "offsets": sk.offsets,
-        "channels": sk.channels,
-        "end_site_parents": sk.end_site_parents,
-        "end_site_offsets": sk.end_site_offsets,
-        "position_replaces_offset": sk.position_replaces_offset,
-        "length_unit_m": sk.length_unit_m,
-        "up_axis": sk.up_axis,
-    }
 
 
 def read_bvh(
