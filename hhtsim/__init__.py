@@ -2,74 +2,52 @@
 
 The names here are the everyday API; each also lives in its layer's package
 (``hhtsim.motion``, ``hhtsim.io``, ``hhtsim.hht``, ``hhtsim.beats``, ``hhtsim.render``).
+They are imported on first use (PEP 562), so ``import hhtsim`` and the command line start
+fast; scipy.signal, numba and librosa load only when something needs them.
 """
 
+from __future__ import annotations
+
+import importlib
+
 from . import _headless  # noqa: F401  (sets MUJOCO_GL / PYOPENGL_PLATFORM before any GL import)
-from .beats import Beats, beats_from_audio, beats_from_motion, segment
-from .errors import BVHError, ConvergenceError, HHTSimError, ParameterError, ScenarioError
-from .hht import (
-    Decomposition,
-    detect_over_decomposition,
-    emd,
-    fibonacci_relation,
-    hilbert_spectrum,
-    instantaneous,
-    marginal_spectrum,
-    memd,
-    merge_imfs,
-    na_memd,
-    singular_imfs,
-    stft_spectrogram,
-    wafa,
-)
-from .io.bvh import read_bvh, write_bvh
-from .motion.demo import demo_motion, demo_skeleton
-from .motion.groups import joint_groups, select_joints
-from .motion.kinematics import forward_kinematics
-from .motion.motion import Motion
-from .motion.ops import detect_rest_frame, drop_rest_frame, resample, trim
-from .motion.represent import Signals, from_signals, to_signals
-from .motion.skeleton import Skeleton
-
 from ._version import __version__
+from .errors import BVHError, ConvergenceError, HHTSimError, ParameterError, ScenarioError
 
-__all__ = [
-    "BVHError",
-    "Beats",
-    "ConvergenceError",
-    "Decomposition",
-    "HHTSimError",
-    "Motion",
-    "ParameterError",
-    "ScenarioError",
-    "Signals",
-    "Skeleton",
-    "beats_from_audio",
-    "beats_from_motion",
-    "demo_motion",
-    "demo_skeleton",
-    "detect_over_decomposition",
-    "detect_rest_frame",
-    "drop_rest_frame",
-    "emd",
-    "fibonacci_relation",
-    "forward_kinematics",
-    "from_signals",
-    "hilbert_spectrum",
-    "instantaneous",
-    "joint_groups",
-    "marginal_spectrum",
-    "memd",
-    "merge_imfs",
-    "na_memd",
-    "read_bvh",
-    "resample",
-    "segment",
-    "select_joints",
-    "singular_imfs",
-    "stft_spectrogram",
-    "to_signals",
-    "trim",
-    "wafa",
-    "write_bvh",
-]
+_LAZY = {
+    "hhtsim.beats": ("Beats", "beats_from_audio", "beats_from_motion", "segment"),
+    "hhtsim.hht": (
+        "Decomposition", "detect_over_decomposition", "emd", "fibonacci_relation",
+        "hilbert_spectrum", "instantaneous", "marginal_spectrum", "memd", "merge_imfs",
+        "na_memd", "singular_imfs", "stft_spectrogram", "wafa",
+    ),
+    "hhtsim.io.bvh": ("read_bvh", "write_bvh"),
+    "hhtsim.motion.demo": ("demo_motion", "demo_skeleton"),
+    "hhtsim.motion.groups": ("joint_groups", "select_joints"),
+    "hhtsim.motion.kinematics": ("forward_kinematics",),
+    "hhtsim.motion.motion": ("Motion",),
+    "hhtsim.motion.ops": ("detect_rest_frame", "drop_rest_frame", "resample", "trim"),
+    "hhtsim.motion.represent": ("Signals", "from_signals", "to_signals"),
+    "hhtsim.motion.skeleton": ("Skeleton",),
+}
+_WHERE = {name: module for module, names in _LAZY.items() for name in names}
+_SUBPACKAGES = ("motion", "io", "hht", "beats", "edit", "physics", "render", "batch", "cli")
+
+__all__ = sorted(
+    ["BVHError", "ConvergenceError", "HHTSimError", "ParameterError", "ScenarioError", *_WHERE]
+)
+
+
+def __getattr__(name: str):
+    if name in _WHERE:
+        value = getattr(importlib.import_module(_WHERE[name]), name)
+    elif name in _SUBPACKAGES:
+        value = importlib.import_module(f"{__name__}.{name}")
+    else:
+        raise AttributeError(f"module 'hhtsim' has no attribute {name!r}")
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_WHERE) | set(_SUBPACKAGES))

@@ -65,3 +65,15 @@ def test_only_the_cli_reads_argv_or_exits():
             continue
         text = path.read_text()
         assert "sys.argv" not in text and "sys.exit" not in text and "exit(" not in text.replace("_exit(", ""), path
+
+
+def test_import_hhtsim_is_light():
+    """The top-level names load on first use: importing hhtsim pulls in no heavy library."""
+    import subprocess
+    import sys
+
+    code = ("import sys, hhtsim; heavy = [m for m in ('scipy.signal', 'numba', 'librosa', "
+            "'matplotlib', 'mujoco') if m in sys.modules]; print(heavy); "
+            "assert hhtsim.read_bvh.__module__ == 'hhtsim.io.bvh'; assert 'read_bvh' in dir(hhtsim)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
