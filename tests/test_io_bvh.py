@@ -487,3 +487,13 @@ def test_zero_frames_is_valid(tiny_bvh, tmp_path):
     m = read_bvh(p, length_unit_m=0.01)
     assert m.values.shape == (0, 12)
     assert m.skeleton.joint_names == TINY_NAMES
+
+
+def test_channel_names_in_any_case(tmp_path, tiny_bvh):
+    text = tiny_bvh.read_text()
+    shouted = text.replace("Xrotation", "XROTATION").replace("Yposition", "yposition")
+    path = tmp_path / "case.bvh"
+    path.write_text(shouted)
+    a, b = hhtsim.read_bvh(tiny_bvh), hhtsim.read_bvh(path)
+    assert b.skeleton.channels == a.skeleton.channels
+    np.testing.assert_array_equal(b.values, a.values)

@@ -30,6 +30,7 @@ from .atomic import atomic_write_text
 __all__ = ["read_bvh", "write_bvh", "parse_bvh_text"]
 
 _VALID_CHANNELS = POSITION_CHANNELS + ROTATION_CHANNELS
+_CANONICAL_CHANNEL = {c.lower(): c for c in _VALID_CHANNELS}
 _FRAMES_RE = re.compile(r"^\s*Frames\s*:\s*(\S+)\s*$", re.IGNORECASE)
 _FRAME_TIME_RE = re.compile(r"^\s*Frame\s+Time\s*:\s*(\S+)\s*$", re.IGNORECASE)
 
@@ -145,6 +146,7 @@ def _parse_hierarchy(tok: _Tokens):
             got = []
             for _ in range(int(n_ch)):
                 c, cline = tok.take()
+                c = _CANONICAL_CHANNEL.get(c.lower(), c)  # "XROTATION", "xrotation" occur too
                 if c not in _VALID_CHANNELS:
                     raise BVHError(
                         f"unknown channel {c!r} on joint {name}; expected one of "
