@@ -400,6 +400,20 @@ def _find(tk, n, t):
     return lo
 
 
+@njit(cache=True, inline="always")
+def _hermite(tk, src, n, i, t):
+    """Cubic Hermite weights (value 0, value 1, slope 0, slope 1) at sample t in knot
+    interval i, and the two source rows; a single knot gives a constant."""
+    if n < 2:
+        return 1.0, 0.0, 0.0, 0.0, src[0], src[0]
+    h = float(tk[i + 1] - tk[i])
+    u = (t - tk[i]) / h
+    u2 = u * u
+    u3 = u2 * u
+    return (2.0 * u3 - 3.0 * u2 + 1.0, 3.0 * u2 - 2.0 * u3, (u3 - 2.0 * u2 + u) * h,
+            (u3 - u2) * h, src[i], src[i + 1])
+
+
 @njit(parallel=True, cache=True, fastmath={"contract", "reassoc"})
 def accumulate(m, dirs, tkx, skx, nkx, offx, Sx, tkn, skn, nkn, offn, Sn, M, A, need_amp,
                block):
@@ -430,33 +444,8 @@ def accumulate(m, dirs, tkx, skx, nkx, offx, Sx, tkn, skn, nkn, offn, Sn, M, A, 
                     ix += 1
                 while jn < nn - 2 and tn[jn + 1] <= t:
                     jn += 1
-                # Hermite weights, maxima envelope
-                if nx >= 2:
-                    h = float(tx[ix + 1] - tx[ix])
-                    u = (t - tx[ix]) / h
-                    u2 = u * u
-                    u3 = u2 * u
-                    xa0 = 2.0 * u3 - 3.0 * u2 + 1.0
-                    xa1 = 3.0 * u2 - 2.0 * u3
-                    xb0 = (u3 - 2.0 * u2 + u) * h
-                    xb1 = (u3 - u2) * h
-                    xr0 = sx[ix]
-                    xr1 = sx[ix + 1]
-                else:
-                    xa0, xa1, xb0, xb1, xr0, xr1 = 1.0, 0.0, 0.0, 0.0, sx[0], sx[0]
-                if nn >= 2:
-                    h = float(tn[jn + 1] - tn[jn])
-                    u = (t - tn[jn]) / h
-                    u2 = u * u
-                    u3 = u2 * u
-                    na0 = 2.0 * u3 - 3.0 * u2 + 1.0
-                    na1 = 3.0 * u2 - 2.0 * u3
-                    nb0 = (u3 - 2.0 * u2 + u) * h
-                    nb1 = (u3 - u2) * h
-                    nr0 = sn[jn]
-                    nr1 = sn[jn + 1]
-                else:
-                    na0, na1, nb0, nb1, nr0, nr1 = 1.0, 0.0, 0.0, 0.0, sn[0], sn[0]
+                xa0, xa1, xb0, xb1, xr0, xr1 = _hermite(tx, sx, nx, ix, t)
+                na0, na1, nb0, nb1, nr0, nr1 = _hermite(tn, sn, nn, jn, t)
                 ixs = ox + ix
                 jns = on + jn
                 ixs1 = ixs + 1 if nx >= 2 else ixs
