@@ -9,7 +9,7 @@ import pytest
 
 PKG = Path(__file__).resolve().parents[1] / "hhtsim"
 LAYER = {  # lowest first; equal numbers may import each other
-    "errors": 0, "_arrays": 0, "_validate": 0, "_headless": 0, "_version": 0,
+    "errors": 0, "_arrays": 0, "_validate": 0, "_headless": 0, "_version": 0, "_progress": 0,
     "motion": 1, "io": 2, "hht": 3, "beats": 4, "edit": 4, "physics": 5, "render": 6,
     "batch": 7, "cli": 8, "__main__": 8, "__init__": 9,
 }
@@ -61,7 +61,7 @@ def test_hht_knows_nothing_of_skeletons(path):
 
 def test_only_the_cli_reads_argv_or_exits():
     for path in MODULES:
-        if path.name in ("cli.py", "__main__.py"):
+        if path.relative_to(PKG).parts[0] in ("cli", "__main__.py"):
             continue
         text = path.read_text()
         assert "sys.argv" not in text and "sys.exit" not in text and "exit(" not in text.replace("_exit(", ""), path

@@ -1,37 +1,30 @@
-"""The ``hhtsim`` command line (also ``python -m hhtsim``).
-
-The only module that reads argv or exits. Every error hhtsim knows about is printed as one
-line on stderr with exit status 2; no traceback reaches the user.
-"""
+"""``hhtsim info``, ``decompose`` and ``analyze``: the analysis half of the command line."""
 
 from __future__ import annotations
 
-import argparse
 import json
-import os
-import sys
 from pathlib import Path
 
 import numpy as np
 
-from ._version import __version__
-from .errors import BVHError, HHTSimError
+from ..errors import HHTSimError
+from ._common import InFile, load_for_decomposition
 
-__all__ = ["main", "build_parser"]
-
-
-class _Parser(argparse.ArgumentParser):
-    def error(self, message):  # one line, exit 2 (argparse prints usage too)
-        raise _UsageError(f"{self.prog}: {message} (see --help)")
+__all__ = ["register"]
 
 
-class _UsageError(Exception):
-    pass
+def register(sub) -> None:
+    info = sub.add_parser("info", help="describe BVH files: joints, channels, fps, units, rest frame, Euler flips")
+    info.add_argument("files", nargs="+", metavar="FILE.bvh")
+    info.add_argument("--json", action="store_true", help="print JSON instead of text")
+    info.set_defaults(func=_cmd_info)
+    _add_decompose(sub)
+    _add_analyze(sub)
 
 
 def _cmd_info(args) -> int:
-    from .io.bvh import read_bvh
-    from .motion.summary import format_summary, motion_summary
+    from ..io.bvh import read_bvh
+    from ..motion.summary import format_summary, motion_summary
 
     for path in args.files:
         info = motion_summary(read_bvh(path))
@@ -42,61 +35,6 @@ def _cmd_info(args) -> int:
             if len(args.files) > 1:
                 print()
     return 0
-
-
-def _demo_input(out_dir: Path) -> Path:
-    """The demo's BVH: the built-in dance, or the first BVH under $HHTSIM_DATA."""
-    data = os.environ.get("HHTSIM_DATA")
-    if data:
-        found = sorted(Path(data).rglob("*.bvh"))
-        if not found:
-            raise HHTSimError(f"HHTSIM_DATA={data} holds no .bvh file; unset it to use the built-in demo")
-        return found[0]
-    from .io.bvh import write_bvh
-    from .motion.demo import demo_motion
-
-    path = out_dir / "demo_dance.bvh"
-    write_bvh(demo_motion(), path)
-    print(f"wrote {path} (built-in demo dance: 20 s, 120 BPM, 60 fps)")
-    return path
-
-
-def _cmd_demo(args) -> int:
-    out = Path(args.output)
-    out.mkdir(parents=True, exist_ok=True)
-    bvh = str(_demo_input(out))
-    steps = [
-        ["info", bvh],
-        ["decompose", bvh, "-o", str(out / "demo_decomposition.npz")],
-        ["analyze", bvh, "--channel", "Xrotation", "-o", str(out / "analysis")],
-    ]
-    for argv in steps:
-        print(f"\n$ hhtsim {' '.join(argv)}", flush=True)
-        rc = main(argv)
-        if rc:
-            return rc
-    print(f"\ndemo finished: see {out}/")
-    return 0
-
-
-def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="hhtsim", description="Dance motion analysis and synthesis with the Hilbert-Huang transform.")
-    p.add_argument("--version", action="version", version=f"hhtsim {__version__}")
-    sub = p.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
-    sub.required = True
-
-    info = sub.add_parser("info", help="describe BVH files: joints, channels, fps, units, rest frame, Euler flips")
-    info.add_argument("files", nargs="+", metavar="FILE.bvh")
-    info.add_argument("--json", action="store_true", help="print JSON instead of text")
-    info.set_defaults(func=_cmd_info)
-
-    demo = sub.add_parser("demo", help="run the pipeline on the built-in demo dance (or $HHTSIM_DATA)")
-    demo.add_argument("-o", "--output", default="demo_out", help="output folder (default demo_out)")
-    demo.set_defaults(func=_cmd_demo)
-
-    _add_decompose(sub)
-    _add_analyze(sub)
-    return p
 
 
 def _add_analyze(sub) -> None:
@@ -125,16 +63,16 @@ def _add_analyze(sub) -> None:
 
 
 def _cmd_analyze(args) -> int:
-    from .batch.analysis import analyze_motions, format_comparison, write_analysis
-    from .motion.represent import to_signals
+    from ..batch.analysis import analyze_motions, format_comparison, write_analysis
+    from ..motion.represent import to_signals
 
     motions = {}
     for path in args.files:
         label = Path(path).stem
         if label in motions:
             label = f"{label}_{len(motions) + 1}"
-        with _InFile(path):
-            motions[label] = _load_for_decomposition(path, keep_rest_frame=args.keep_rest_frame)
+        with InFile(path):
+            motions[label] = load_for_decomposition(path, keep_rest_frame=args.keep_rest_frame)
             to_signals(motions[label], args.representation, joints=args.joints)  # fail early, per file
     if args.audio is not None and not Path(args.audio).is_file():
         raise HHTSimError(f"--audio {args.audio}: no such file")
@@ -170,33 +108,8 @@ def _add_decompose(sub) -> None:
     d.set_defaults(func=_cmd_decompose)
 
 
-class _InFile:
-    """Prefix errors raised while working on one input file with that file's name."""
-
-    def __init__(self, path):
-        self.path = str(path)
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, kind, exc, tb):
-        if isinstance(exc, HHTSimError) and not isinstance(exc, BVHError) and self.path not in str(exc):
-            raise type(exc)(f"{self.path}: {exc}") from None
-        return False
-
-
-def _load_for_decomposition(path, *, keep_rest_frame: bool):
-    from .io.bvh import read_bvh
-    from .motion.ops import drop_rest_frame
-
-    motion = read_bvh(path)
-    if not keep_rest_frame and motion.n_frames >= 4:
-        motion = drop_rest_frame(motion)
-    return motion
-
-
 def _decompose_signals(signals, args):
-    from . import hht
+    from .. import hht
 
     if args.method in ("na-memd", "memd"):
         kwargs = dict(n_dirs=args.dirs, progress=True)
@@ -209,23 +122,23 @@ def _decompose_signals(signals, args):
 
 
 def _cmd_decompose(args) -> int:
-    from .hht.summary import imf_summary
-    from .motion.represent import to_signals
+    from ..hht.summary import imf_summary
+    from ..motion.represent import to_signals
 
     out = Path(args.output)
     if out.suffix != ".npz":
         raise HHTSimError(f"-o {out}: the decomposition is written as .npz; use a name ending in .npz")
     if out.resolve() == Path(args.file).resolve():
         raise HHTSimError(f"-o {out} is the input file; choose another output")
-    with _InFile(args.file):
-        motion = _load_for_decomposition(args.file, keep_rest_frame=args.keep_rest_frame)
+    with InFile(args.file):
+        motion = load_for_decomposition(args.file, keep_rest_frame=args.keep_rest_frame)
         signals = to_signals(motion, args.representation, joints=args.joints)
     print(
         f"{args.file}: {signals.values.shape[0]} frames x {signals.values.shape[1]} channels "
         f"({args.representation}), {args.method}"
         + (" (rest frame 0 dropped)" if motion.meta.get("rest_frame_dropped") else "")
     )
-    with _InFile(args.file):
+    with InFile(args.file):
         dec = _decompose_signals(signals, args)
     from dataclasses import replace as dc_replace
 
@@ -243,35 +156,3 @@ def _cmd_decompose(args) -> int:
     iters = dec.stats.get("n_iterations")
     print(f"\n{dec.n_imfs} IMFs + trend" + (f", {iters} sifting iterations" if iters is not None else "") + f"; wrote {out}")
     return 0
-
-
-def main(argv=None) -> int:
-    """Run the CLI; returns the exit status (0 ok, 2 bad input)."""
-    parser = build_parser()
-    try:
-        args = parser.parse_args(argv)
-        return int(args.func(args) or 0)
-    except _UsageError as exc:
-        print(str(exc), file=sys.stderr)
-        return 2
-    except HHTSimError as exc:
-        print(f"hhtsim: error: {exc}", file=sys.stderr)
-        return 2
-    except BrokenPipeError:  # output piped into `head`: not an error
-        sys.stderr.close()
-        return 0
-    except OSError as exc:
-        where = f"{exc.filename}: " if getattr(exc, "filename", None) else ""
-        print(f"hhtsim: error: {where}{exc.strerror or exc}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print("hhtsim: interrupted", file=sys.stderr)
-        return 130
-
-
-def _entry() -> None:
-    sys.exit(main())
-
-
-if __name__ == "__main__":
-    _entry()

@@ -1,0 +1,144 @@
+"""What every command shares: the one-line-error parser, input and output checks.
+
+Checks here run before any heavy work, and their messages name the flag the user typed
+(``-o results: not a writable folder``), so a bad option costs no sifting time.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+from pathlib import Path
+
+from ..errors import BVHError, HHTSimError
+
+__all__ = [
+    "Parser",
+    "UsageError",
+    "InFile",
+    "load_for_decomposition",
+    "check_input_file",
+    "check_output_dir",
+    "check_output_file",
+    "number",
+]
+
+
+class UsageError(Exception):
+    """A command-line usage error (bad flag or value): one line, exit 2."""
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, exit 2 (argparse would print the usage too)
+        raise UsageError(f"{self.prog}: {message} (see --help)")
+
+
+class InFile:
+    """Prefix errors raised while working on one input file with that file's name."""
+
+    def __init__(self, path):
+        self.path = str(path)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, exc, tb):
+        if isinstance(exc, HHTSimError) and not isinstance(exc, BVHError) and self.path not in str(exc):
+            raise type(exc)(f"{self.path}: {exc}") from None
+        return False
+
+
+def load_for_decomposition(path, *, keep_rest_frame: bool):
+    """Read a BVH file and drop a detected rest-pose frame 0 (unless ``keep_rest_frame``)."""
+    from ..io.bvh import read_bvh
+    from ..motion.ops import drop_rest_frame
+
+    motion = read_bvh(path)
+    if not keep_rest_frame and motion.n_frames >= 4:
+        motion = drop_rest_frame(motion)
+    return motion
+
+
+def check_input_file(path, flag: str) -> Path:
+    """An existing regular file, or an error naming ``flag`` (e.g. ``--audio music/``)."""
+    p = Path(path)
+    if p.is_dir():
+        raise HHTSimError(f"{flag} {path}: is a folder; give a file")
+    if not p.is_file():
+        raise HHTSimError(f"{flag} {path}: no such file")
+    if not os.access(p, os.R_OK):
+        raise HHTSimError(f"{flag} {path}: not readable")
+    return p
+
+
+def _nearest_existing(p: Path) -> Path:
+    q = p.absolute()
+    while not q.exists() and q != q.parent:
+        q = q.parent
+    return q
+
+
+def check_output_dir(path, flag: str = "-o", *, create: bool = True) -> Path:
+    """A folder that exists (or can be made) and is writable; made when ``create``.
+
+    Errors name the flag: ``-o results: not a writable folder``, ``-o out.txt: is a file,
+    not a folder``, ``-o a/b: parent folder a does not exist``.
+    """
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise HHTSimError(f"{flag} {path}: is a file, not a folder")
+    if p.is_dir():
+        if not os.access(p, os.W_OK | os.X_OK):
+            raise HHTSimError(f"{flag} {path}: not a writable folder")
+        return p
+    base = _nearest_existing(p)
+    if not base.is_dir():
+        raise HHTSimError(f"{flag} {path}: {base} is a file, not a folder")
+    if not os.access(base, os.W_OK | os.X_OK):
+        raise HHTSimError(f"{flag} {path}: cannot create it, {base} is not writable")
+    if create:
+        p.mkdir(parents=True, exist_ok=True)
+    return p
+
+
+def check_output_file(path, flag: str = "-o", *, suffixes: tuple[str, ...] = (),
+                      inputs=()) -> Path:
+    """A file that can be written: its folder exists and is writable, the suffix is one of
+    ``suffixes`` (when given), it is no folder, and it is none of ``inputs`` (inputs are
+    never overwritten)."""
+    p = Path(path)
+    if suffixes and p.suffix.lower() not in suffixes:
+        raise HHTSimError(f"{flag} {path}: use a name ending in {' or '.join(suffixes)}")
+    if p.is_dir():
+        raise HHTSimError(f"{flag} {path}: is a folder; give a file name")
+    parent = p.parent if str(p.parent) else Path(".")
+    if not parent.is_dir():
+        raise HHTSimError(f"{flag} {path}: folder {parent} does not exist")
+    if not os.access(parent, os.W_OK | os.X_OK):
+        raise HHTSimError(f"{flag} {path}: folder {parent} is not writable")
+    for src in inputs:
+        if src is not None and Path(src).exists() and p.exists() and p.resolve() == Path(src).resolve():
+            raise HHTSimError(f"{flag} {path} is an input file; choose another output")
+    return p
+
+
+def number(kind=float, *, lo=None, hi=None, lo_open: bool = False):
+    """An argparse ``type=`` that checks a range: ``--noise -0.5`` fails at parse time with
+    ``argument --noise: -0.5: must be >= 0`` (the flag comes from argparse)."""
+    name = "an integer" if kind is int else "a number"
+
+    def parse(text: str):
+        try:
+            v = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r}: must be {name}") from None
+        if kind is float and not (v == v and abs(v) != float("inf")):
+            raise argparse.ArgumentTypeError(f"{text}: must be a finite number")
+        if lo is not None and (v <= lo if lo_open else v < lo):
+            raise argparse.ArgumentTypeError(f"{text}: must be {'>' if lo_open else '>='} {lo}")
+        if hi is not None and v > hi:
+            raise argparse.ArgumentTypeError(f"{text}: must be <= {hi}")
+        return v
+
+    parse.__name__ = kind.__name__
+    return parse
