@@ -83,3 +83,22 @@ def test_overrides_and_custom_groups():
         hhtsim.select_joints(sk, "uper")
     with pytest.raises(ParameterError, match=r"selection is empty"):
         hhtsim.select_joints(sk, " , ")
+
+
+@pytest.mark.parametrize("path", real_bvh_params())
+def test_feet_and_hands_are_the_extremities_of_every_real_skeleton(path):
+    sk = hhtsim.read_bvh(path).skeleton
+    g = joint_groups(sk)
+    for group, limb in (("feet", "legs"), ("hands", "arms")):
+        assert g[group], f"no {group} found"
+        assert set(g[group]) < set(g[limb])
+        # closed under descendants, and both sides present
+        for name in g[group]:
+            assert {sk.joint_names[j] for j in sk.descendants(name)} <= set(g[group])
+        assert set(g[group]) & set(g["left"]) and set(g[group]) & set(g["right"])
+
+
+def test_demo_feet_and_hands():
+    g = joint_groups(hhtsim.demo_skeleton())
+    assert g["feet"] == ("LeftFoot", "LeftToe", "RightFoot", "RightToe")
+    assert g["hands"] == ("LeftHand", "RightHand")

@@ -8,7 +8,8 @@ iClone CC_Base, Bandai Namco); users can override any joint or group.
 
 Groups: ``root``, ``spine``, ``head``, ``left_arm``, ``right_arm``, ``left_leg``,
 ``right_leg``, ``arms``, ``legs``, ``upper`` (spine + head + arms), ``lower`` (root + legs),
-``left``, ``right``, ``all``.
+``left``, ``right``, ``feet`` (ankles/feet and everything below them), ``hands`` (wrists/hands
+and everything below them), ``all``.
 """
 
 from __future__ import annotations
@@ -23,8 +24,11 @@ __all__ = ["PRESETS", "GROUP_NAMES", "detect_naming", "classify_joints", "joint_
 
 GROUP_NAMES = (
     "root", "spine", "head", "left_arm", "right_arm", "left_leg", "right_leg",
-    "arms", "legs", "upper", "lower", "left", "right", "all",
+    "arms", "legs", "upper", "lower", "left", "right", "feet", "hands", "all",
 )
+# Extremities: a joint whose name says foot or hand, and everything below it.
+_FOOT = re.compile(r"ankle|foot|feet|toe", re.I)
+_HAND = re.compile(r"wrist|hand|carpal", re.I)
 
 # Name-part rules, checked in order on the lower-cased name with side marks removed.
 _PART_RULES = [
@@ -182,6 +186,8 @@ def joint_groups(
         "lower": pick(lambda s, p: p in ("root", "leg")),
         "left": pick(lambda s, p: s == "left"),
         "right": pick(lambda s, p: s == "right"),
+        "feet": _extremities(skeleton, cls, "leg", _FOOT),
+        "hands": _extremities(skeleton, cls, "arm", _HAND),
         "all": tuple(skeleton.joint_names),
     }
     for name, members in (groups or {}).items():
@@ -190,6 +196,15 @@ def joint_groups(
             skeleton.index(m)
         out[str(name)] = tuple(n for n in skeleton.joint_names if n in set(members))
     return out
+
+
+def _extremities(skeleton: Skeleton, cls, part: str, pattern) -> tuple[str, ...]:
+    """Joints of ``part`` whose name matches ``pattern``, with all their descendants."""
+    inside: set[int] = set()
+    for j, name in enumerate(skeleton.joint_names):
+        if j not in inside and cls[name][1] == part and pattern.search(_strip(name)):
+            inside.update(skeleton.descendants(j))
+    return tuple(n for j, n in enumerate(skeleton.joint_names) if j in inside)
 
 
 def select_joints(skeleton: Skeleton, spec, **group_options) -> tuple[str, ...]:
