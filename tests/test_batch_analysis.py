@@ -33,7 +33,7 @@ def salsa():
 
 def test_perfume_joint_decomposition(perfume, capsys):
     a, k = perfume.dances
-    assert a.channel == "aachan:Hips/Xrotation_deg" and k.channel == "kashiyuka:Hips/Xrotation_deg"
+    assert a.channel == k.channel == "Hips/Xrotation_deg"
     # one joint NA-MEMD: both dancers have the same IMFs count and aligned bands
     assert a.n_imfs == k.n_imfs
     assert 10 <= a.n_imfs <= 13  # the paper: 11 on a 60.5 s clip; ours is 70.5 s

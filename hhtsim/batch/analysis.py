@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import json
 import os
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Mapping
 
@@ -19,6 +19,7 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..hht.decomposition import Decomposition, _json_default
+from ..hht.joint import decompose_together
 from ..hht.modes import detect_over_decomposition, fibonacci_relation, singular_imfs
 from ..hht.spectra import hilbert_spectrum, instantaneous
 from ..hht.stft import stft_spectrogram
@@ -177,25 +178,13 @@ def format_comparison(report: AnalysisReport) -> str:
     return "\n".join(lines)
 
 
-def _decompose(x, fps, names, *, method, noise_ratio, seed, n_dirs, progress) -> Decomposition:
-    from .. import hht
-
+def _method_options(method: str, *, noise_ratio, seed, n_dirs) -> dict:
+    """The analysis options that apply to ``method`` (keywords of decompose_together)."""
     if method == "na-memd":
-        return hht.na_memd(x, fps=fps, channel_names=names, noise_ratio=noise_ratio, seed=seed,
-                           n_dirs=n_dirs, progress=progress)
+        return dict(noise_ratio=noise_ratio, seed=seed, n_dirs=n_dirs)
     if method == "memd":
-        return hht.memd(x, fps=fps, channel_names=names, n_dirs=n_dirs, progress=progress)
-    return hht.emd(x, fps=fps, channel_names=names, method=method, seed=seed)
-
-
-def _subset(dec: Decomposition, cols) -> Decomposition:
-    cols = list(cols)
-    return replace(
-        dec,
-        imfs=dec.imfs[:, :, cols],
-        trend=dec.trend[:, cols],
-        channel_names=tuple(dec.channel_names[c] for c in cols),
-    )
+        return dict(n_dirs=n_dirs)
+    return dict(seed=seed)
 
 
 def _pick_channel(names, want: str | None, imfs: np.ndarray) -> int:
@@ -330,7 +319,15 @@ def analyze_motions(
                method=method, noise_ratio=noise_ratio, seed=seed, n_dirs=n_dirs, mode=mode,
                channel=channel, audio=None if audio is None else str(audio), bpm=bpm,
                beats_per_bar=beats_per_bar)
-    kw = dict(method=method, noise_ratio=noise_ratio, seed=seed, n_dirs=n_dirs, progress=progress)
+    kw = dict(method=method, progress=progress,
+              **_method_options(method, noise_ratio=noise_ratio, seed=seed, n_dirs=n_dirs))
+    if mode == "joint":
+        fps = {round(s.fps, 6) for s in sigs.values()}
+        if len(fps) > 1:
+            raise ParameterError(
+                f"joint analysis needs one frame rate, got {sorted(fps)} fps; "
+                "use mode='separate' (--separate) or resample the motions"
+            )
     # beats first: a bad music file fails before minutes of sifting
     if audio is not None:
         shared = _beats_for(None, audio=audio, bpm=bpm, beats_per_bar=beats_per_bar)
@@ -341,28 +338,13 @@ def analyze_motions(
     if channel:
         for k in labels:
             _pick_channel(sigs[k].channel_names, channel, None)
-    decs: dict[str, Decomposition] = {}
     if mode == "joint":
-        fps = {round(s.fps, 6) for s in sigs.values()}
-        if len(fps) > 1:
-            raise ParameterError(
-                f"joint analysis needs one frame rate, got {sorted(fps)} fps; "
-                "use mode='separate' (--separate) or resample the motions"
-            )
-        T = min(s.n_frames for s in sigs.values())
-        names, blocks, spans = [], [], {}
-        for k in labels:
-            s = sigs[k]
-            spans[k] = range(len(names), len(names) + len(s.channel_names))
-            names += [f"{k}:{n}" for n in s.channel_names] if len(labels) > 1 else list(s.channel_names)
-            blocks.append(s.values[:T])
-        joint = _decompose(np.hstack(blocks), sigs[labels[0]].fps, names, **kw)
-        decs = {k: _subset(joint, spans[k]) for k in labels}
-        cfg["n_frames_used"] = T
+        # synchronised takes (the Perfume trio): one NA-MEMD, IMF k the same band in every dance
+        joint = decompose_together([sigs[k] for k in labels], labels=labels, on_length="crop", **kw)
+        decs = dict(zip(labels, joint))
+        cfg["n_frames_used"] = joint[0].n_samples
     else:
-        for k in labels:
-            s = sigs[k]
-            decs[k] = _decompose(s.values, s.fps, s.channel_names, **kw)
+        decs = {k: decompose_together([sigs[k]], labels=[k], **kw)[0] for k in labels}
     dances = [_analyse_dance(k, motions[k], decs[k], channel=channel, beats=beats[k]) for k in labels]
     return AnalysisReport(tuple(dances), mode, cfg)
 

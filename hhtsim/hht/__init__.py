@@ -6,6 +6,7 @@ This layer works on (T, C) arrays (time first) and knows nothing of skeletons.
 from .decomposition import Decomposition, as_signal_array
 from .directions import hammersley_directions
 from .emd import EMDConfig, emd
+from .joint import decompose_together
 from .memd import ConvergenceWarning, MEMDConfig, NAMEMDConfig, mean_envelope, memd, na_memd
 from .modes import (
     FibonacciReport,
@@ -40,6 +41,7 @@ __all__ = [
     "STFTSpectrogram",
     "SingularIMFReport",
     "WAFA",
+    "decompose_together",
     "detect_over_decomposition",
     "fibonacci_relation",
     "frequency_edges",
