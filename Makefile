@@ -6,6 +6,8 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 # Headless OpenGL: EGL (Mesa) by default, OSMesa as the fallback (hhtsim picks at import time).
 DEB_PACKAGES := libegl1 libgl1 libegl-mesa0 libosmesa6
+# Headless Chromium + ChromeDriver: the batch report's browser test.
+DEB_PACKAGES += chromium chromium-driver
 OUT    ?= demo_out
 
 .PHONY: demo test bench system venv clean

@@ -1,0 +1,201 @@
+"""Where a batch runs: a LocalCluster of worker processes (the default), or a running cluster.
+
+Local workers are separate processes (one thread each: the stages are numpy/numba/MuJoCo
+bound and hold the GIL much of the time), started with dask's ``spawn`` method (the default;
+``forkserver`` is also kept, ``fork`` is replaced by ``spawn``) because numba's OpenMP layer
+dies in forked children. Each worker's memory is bounded by ``memory_limit``: dask's nanny
+pauses a worker at 80 % of it and restarts it at 95 %; the task it was running goes to another
+worker, and a task that kills ``distributed.scheduler.allowed-failures + 1`` workers (default
+4) becomes that scenario's error row instead of sinking the batch.
+
+A remote cluster (``dask scheduler`` / ``dask worker tcp://HOST:8786``) needs, on every worker,
+the same hhtsim version (``pip install hhtsim``) and the data root, cache and output folders
+at the same paths (a shared file system): this module checks the version and the data root on
+every worker before any scenario is sent.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import re
+from contextlib import contextmanager
+from dataclasses import dataclass
+
+from distributed.diagnostics.plugin import WorkerPlugin
+
+from .._version import __version__
+from ..errors import HHTSimError, ParameterError
+
+__all__ = [
+    "ClusterInfo",
+    "check_scheduler_address",
+    "client_info",
+    "default_memory_per_worker",
+    "open_client",
+    "parse_memory",
+]
+
+_ADDRESS = re.compile(r"^(tcp|tls|ucx|inproc)://[^\s/:]+(:\d+)?$|^[^\s/:]+:\d+$")
+_UNITS = {"": 1, "B": 1, "KB": 10**3, "MB": 10**6, "GB": 10**9, "TB": 10**12,
+          "KIB": 2**10, "MIB": 2**20, "GIB": 2**30, "TIB": 2**40}
+#: Per-worker memory bound when none is given: a share of this machine's memory, at most this.
+DEFAULT_MEMORY_CAP = 6 * 10**9
+
+
+@dataclass(frozen=True)
+class ClusterInfo:
+    """What the batch ran on (recorded in the report)."""
+
+    kind: str  # "local" or "remote"
+    address: str
+    n_workers: int
+    threads: int
+    memory_per_worker: int | None  # bytes; None when the cluster sets no bound
+
+    def describe(self) -> str:
+        mem = "unbounded" if not self.memory_per_worker else f"{self.memory_per_worker / 1e9:.1f} GB"
+        return (f"{self.kind} cluster {self.address}: {self.n_workers} worker(s), "
+                f"{self.threads} thread(s), memory per worker {mem}")
+
+
+def parse_memory(text: str | int, flag: str = "--memory-per-worker") -> int:
+    """``"4GB"``, ``"3.5 GiB"``, ``"800MB"`` or a byte count -> bytes."""
+    if isinstance(text, int):
+        n = text
+    else:
+        m = re.fullmatch(r"\s*([0-9]*\.?[0-9]+)\s*([KMGT]?I?B?)\s*", str(text).upper())
+        if not m:
+            raise ParameterError(f"{flag} {text}: use a size such as 4GB, 3.5GiB or 800MB")
+        n = int(float(m.group(1)) * _UNITS[m.group(2)])
+    if n < 100 * 10**6:
+        raise ParameterError(f"{flag} {text}: at least 100MB per worker")
+    return n
+
+
+def default_memory_per_worker(n_workers: int) -> int:
+    """80 % of this machine's memory shared by the workers, capped at 6 GB each."""
+    import psutil
+
+    return int(min(DEFAULT_MEMORY_CAP, 0.8 * psutil.virtual_memory().total / max(1, n_workers)))
+
+
+def check_scheduler_address(address: str, flag: str = "--scheduler") -> str:
+    if not _ADDRESS.match(address):
+        raise ParameterError(f"{flag} {address}: use an address such as tcp://HOST:8786")
+    return address
+
+
+def _worker_check(data_root):
+    """Run on each worker: hhtsim's version, and whether the data root is there."""
+    import hhtsim
+
+    return {"version": hhtsim.__version__, "pid": os.getpid(),
+            "data_root_ok": data_root is None or os.path.isdir(data_root)}
+
+
+class _IgnoreInterrupt(WorkerPlugin):
+    """Worker plugin: Ctrl-C in a terminal reaches the workers too (same process group); the
+    client alone handles it (keeps the results, closes the cluster), so workers ignore it.
+    Registered with the client, so restarted workers get it as well."""
+
+    name = "hhtsim-ignore-sigint"
+
+    def setup(self, worker):
+        import signal
+        import threading
+
+        if threading.current_thread() is threading.main_thread():
+            signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def _check_workers(client, data_root, address: str) -> None:
+    try:
+        found = client.run(_worker_check, data_root)
+    except Exception as exc:  # noqa: BLE001 - a worker without hhtsim fails in any way
+        raise HHTSimError(f"--scheduler {address}: a worker cannot run hhtsim ({exc}); "
+                          f"install hhtsim {__version__} on every worker") from None
+    for worker, info in sorted(found.items()):
+        if info["version"] != __version__:
+            raise HHTSimError(f"--scheduler {address}: worker {worker} has hhtsim {info['version']}, "
+                              f"this client {__version__}; install the same version on every worker")
+        if not info["data_root_ok"]:
+            raise HHTSimError(f"--scheduler {address}: worker {worker} does not see --data {data_root}; "
+                              f"mount the data root at the same path on every worker")
+
+
+def client_info(client, kind: str = "remote", address: str | None = None) -> ClusterInfo:
+    """A :class:`ClusterInfo` of the cluster behind ``client`` (as it is now)."""
+    workers = client.scheduler_info()["workers"]
+    limits = {w.get("memory_limit") or None for w in workers.values()}
+    return ClusterInfo(kind, address or client.scheduler.address, len(workers),
+                       sum(w["nthreads"] for w in workers.values()),
+                       limits.pop() if len(limits) == 1 else None)
+
+
+def _start_method() -> str:
+    import dask
+
+    method = dask.config.get("distributed.worker.multiprocessing-method", "spawn")
+    return method if method in ("spawn", "forkserver") else "spawn"
+
+
+@contextmanager
+def open_client(*, workers: int | None = None, scheduler: str | None = None,
+                memory_per_worker: int | None = None, data_root: str | None = None,
+                connect_timeout_s: float = 10.0):
+    """A dask ``Client`` for a batch, and a :class:`ClusterInfo`; closed on exit.
+
+    Parameters
+    ----------
+    workers : int, optional
+        Local worker processes (default: the number of CPU cores). Ignored with ``scheduler``.
+    scheduler : str, optional
+        Address of a running scheduler (``tcp://HOST:8786``).
+    memory_per_worker : int, optional
+        Bytes; local default :func:`default_memory_per_worker`.
+    data_root : str, optional
+        Checked on every worker of a remote cluster.
+    connect_timeout_s : float
+        How long to try to reach the scheduler and to wait for its first worker.
+    """
+    import dask
+    from distributed import Client, LocalCluster
+
+    if scheduler is not None:
+        check_scheduler_address(scheduler)
+        try:
+            client = Client(scheduler, timeout=f"{connect_timeout_s}s")
+        except (OSError, TimeoutError) as exc:
+            raise HHTSimError(f"--scheduler {scheduler}: cannot connect within {connect_timeout_s:g} s "
+                              f"({type(exc).__name__}); is `dask scheduler` running there?") from None
+        try:
+            try:
+                client.wait_for_workers(1, timeout=connect_timeout_s)
+            except TimeoutError:
+                raise HHTSimError(f"--scheduler {scheduler}: no worker joined within {connect_timeout_s:g} s; "
+                                  f"start some with `dask worker {scheduler}`") from None
+            _check_workers(client, data_root, scheduler)
+            client.register_plugin(_IgnoreInterrupt())
+            yield client, client_info(client, "remote", scheduler)
+        finally:
+            client.close()
+        return
+
+    n = workers or os.cpu_count() or 1
+    mem = memory_per_worker or default_memory_per_worker(n)
+    with dask.config.set({"distributed.worker.multiprocessing-method": _start_method()}):
+        cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
+                               memory_limit=mem, dashboard_address=None, silence_logs=logging.ERROR,
+                               # no dashboard; its HTTP routes on a free loopback port (not 8787)
+                               scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
+                               env={"NUMBA_NUM_THREADS": "1"})
+    try:
+        client = Client(cluster)
+        try:
+            client.register_plugin(_IgnoreInterrupt())
+            yield client, ClusterInfo("local", cluster.scheduler_address, n, n, mem)
+        finally:
+            client.close()
+    finally:
+        cluster.close()

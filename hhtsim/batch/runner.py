@@ -1,0 +1,296 @@
+"""Run many scenarios on dask.distributed: one small task graph per scenario.
+
+:func:`run_batch` submits, per scenario, one task per stage of a :class:`Pipeline` (the real
+one: :func:`hhtsim.batch.pipeline.default_pipeline`), each depending on the stages it needs,
+so the scheduler runs different scenarios on different workers and keeps one scenario's
+intermediate values (motions, decompositions) on the worker that made them. Only the last
+task's small result (the row) comes back to the client, which appends it to ``results.jsonl``
+at once and writes ``scenarios/<name>/result.json``; ``summary.csv`` and ``report.html`` are
+rebuilt from all rows at the end, also after Ctrl-C.
+
+Scenarios are submitted in a window (twice the worker threads), so the memory held in the
+cluster does not grow with the size of the batch.
+
+Fault tolerance:
+
+- a scenario failing for a reason of its own (bad file, bad key, diverging decomposition, any
+  :class:`~hhtsim.errors.HHTSimError`) becomes an error row with its one-line message; the
+  other scenarios go on;
+- any other exception in a stage is retried ``retries`` times, then becomes an error row;
+- a worker that dies mid-task (killed, out of memory) is replaced by its nanny and the task
+  rerun elsewhere; only a task that kills several workers in a row becomes an error row;
+- Ctrl-C stops the batch; every finished row is kept and ``resume=True`` runs only the
+  scenarios without a pass/fail row for the same file content (errors are run again).
+"""
+
+from __future__ import annotations
+
+import os
+import time
+import uuid
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from .._progress import progress as _progress
+from ..errors import HHTSimError, ParameterError
+from ..io.jsonio import write_json
+from .cluster import ClusterInfo, client_info, open_client
+from .results import (
+    RESULTS_NAME,
+    SUMMARY_NAME,
+    append_row,
+    counts,
+    error_row,
+    exit_status,
+    finished_keys,
+    latest_rows,
+    make_row,
+    read_rows,
+    write_summary_csv,
+)
+from .stages import BatchSettings, Job, Pipeline, StageCrash, run_stage
+
+__all__ = ["REPORT_NAME", "BatchOutcome", "check_results_folder", "run_batch"]
+
+REPORT_NAME = "report.html"
+
+
+@dataclass(frozen=True)
+class BatchOutcome:
+    """What a batch produced.
+
+    Attributes
+    ----------
+    rows : tuple of dict
+        The latest row of every job of this batch that has one, in job order (rows kept from
+        an earlier run with ``resume`` included).
+    n_run : int
+        Scenarios run (finished) this time.
+    n_skipped : int
+        Scenarios skipped because an earlier run finished them (``resume``).
+    interrupted : bool
+        Ctrl-C stopped the batch before every scenario finished.
+    cluster : ClusterInfo or None
+    seconds : float
+        Wall time of this run.
+    out_dir : str
+    n_total : int
+        Jobs in the batch.
+    """
+
+    rows: tuple
+    n_run: int
+    n_skipped: int
+    interrupted: bool
+    cluster: ClusterInfo | None
+    seconds: float
+    out_dir: str
+    n_total: int
+
+    @property
+    def counts(self) -> dict[str, int]:
+        return counts(self.rows)
+
+    @property
+    def exit_status(self) -> int:
+        """0 all pass, 1 some over thresholds, 2 some errored (see :func:`exit_status`)."""
+        return exit_status(self.rows)
+
+    @property
+    def n_missing(self) -> int:
+        """Jobs with no row (an interrupted batch)."""
+        return self.n_total - len(self.rows)
+
+
+def check_results_folder(out_dir: str | os.PathLike, *, resume: bool, flag: str = "-o") -> Path:
+    """Refuse to mix two batches: an earlier ``results.jsonl`` needs ``resume``."""
+    results = Path(out_dir) / RESULTS_NAME
+    if results.exists() and results.stat().st_size and not resume:
+        raise HHTSimError(f"{flag} {out_dir}: holds the results of an earlier batch ({RESULTS_NAME}); "
+                          f"add --resume to finish it, or choose another {flag}")
+    return results
+
+
+def _relative_outputs(row: dict, out_dir: Path) -> dict:
+    """Output paths of a row relative to the batch folder (links in the report)."""
+    outs = {}
+    for k, v in (row.get("outputs") or {}).items():
+        if v is None:
+            continue
+        p = Path(v)
+        outs[k] = os.path.relpath(p if p.is_absolute() else out_dir / p, out_dir)
+    row["outputs"] = outs
+    return row
+
+
+def _crash_row(job: Job, exc: BaseException, stage_of_key: dict, memory: int | None) -> dict:
+    from distributed import KilledWorker
+
+    if isinstance(exc, StageCrash):
+        return error_row(job, exc.stage, exc.kind, exc.message)
+    if isinstance(exc, KilledWorker):
+        stage = stage_of_key.get(getattr(exc, "task", None))
+        mem = f"{memory / 1e9:.1f} GB" if memory else "no bound"
+        n = getattr(exc, "allowed_failures", None)
+        return error_row(job, stage, "KilledWorker",
+                         f"the worker running it died {'' if n is None else n + 1} times in a row "
+                         f"(out of memory? memory per worker: {mem})")
+    return error_row(job, None, type(exc).__name__, str(exc) or type(exc).__name__)
+
+
+def run_batch(
+    jobs: Sequence[Job],
+    settings: BatchSettings,
+    out_dir: str | os.PathLike,
+    *,
+    pipeline: Pipeline | None = None,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    memory_per_worker: int | None = None,
+    retries: int = 2,
+    resume: bool = False,
+    connect_timeout_s: float = 10.0,
+    client=None,
+    progress: bool = True,
+    write_report: bool = True,
+    on_row: Callable[[dict], None] | None = None,
+) -> BatchOutcome:
+    """Run ``jobs`` through ``pipeline`` on a dask cluster; rows go to ``out_dir``.
+
+    Parameters
+    ----------
+    jobs : sequence of Job
+        From :func:`hhtsim.batch.jobs.make_jobs`; names are unique.
+    settings : BatchSettings
+        Passed to every task (data root, cache, render and repair modes).
+    out_dir : path
+        Gets ``results.jsonl``, ``summary.csv``, ``report.html`` and ``scenarios/<name>/``.
+    pipeline : Pipeline, optional
+        Default: :func:`hhtsim.batch.pipeline.default_pipeline`.
+    workers, scheduler, memory_per_worker, connect_timeout_s
+        Where to run (see :func:`hhtsim.batch.cluster.open_client`).
+    client : distributed.Client, optional
+        Run on this client's cluster instead (left open); the others are then ignored.
+    retries : int
+        Extra tries of a stage that raised an unexpected exception.
+    resume : bool
+        Keep the rows of an earlier run in ``out_dir`` and skip the scenarios they finished.
+    on_row : callable, optional
+        Called on the client with each new row once it is written.
+
+    Returns
+    -------
+    BatchOutcome
+        ``interrupted`` is True after Ctrl-C (rows kept, summary and report written).
+    """
+    if pipeline is None:
+        from .pipeline import default_pipeline
+
+        pipeline = default_pipeline()
+    if retries < 0:
+        raise ParameterError(f"retries={retries} must be >= 0")
+    names = [j.name for j in jobs]
+    if len(set(names)) != len(names):
+        raise ParameterError("job names must be unique")
+    out = Path(out_dir)
+    results = check_results_folder(out, resume=resume)
+    before = read_rows(results, repair_tail=True) if resume else []
+    done = finished_keys(before)
+    todo = [j for j in jobs if (j.name, j.sha256) not in done]
+    t0 = time.perf_counter()
+    run_id = uuid.uuid4().hex[:8]
+    new_rows: list[dict] = []
+    interrupted = False
+    info = None
+    bar = _progress("batch", total=len(todo), unit="scenarios", show=progress)
+
+    def record(row: dict) -> None:
+        row = _relative_outputs(row, out)
+        row_dir = out / "scenarios" / row["scenario"]
+        row_dir.mkdir(parents=True, exist_ok=True)
+        row["outputs"]["result"] = os.path.relpath(row_dir / "result.json", out)
+        write_json(row_dir / "result.json", row)
+        append_row(results, row)
+        new_rows.append(row)
+        bar.update(1)
+        c = counts(new_rows)
+        bar.set_postfix_str(f"{c['pass']} pass, {c['fail']} fail, {c['error']} error")
+        if on_row is not None:
+            on_row(row)
+
+    def run(client, info):
+        out.mkdir(parents=True, exist_ok=True)  # made once a cluster is there to fill it
+        if settings.cache_dir:
+            Path(settings.cache_dir).mkdir(parents=True, exist_ok=True)
+        return _run_on(client, info, pipeline, todo, settings, retries, run_id, record)
+
+    try:
+        if todo and client is not None:
+            info = client_info(client, "given")
+            interrupted = run(client, info)
+        elif todo:
+            with open_client(workers=workers, scheduler=scheduler, memory_per_worker=memory_per_worker,
+                             data_root=settings.data_root, connect_timeout_s=connect_timeout_s) as (c, info):
+                interrupted = run(c, info)
+        else:
+            out.mkdir(parents=True, exist_ok=True)
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        bar.close()
+    rows = tuple(latest_rows(before + new_rows, names))
+    if out.is_dir():  # not after a Ctrl-C that came before the cluster was up
+        write_summary_csv(out / SUMMARY_NAME, rows)
+        if write_report:
+            from .report import write_report as _write_report
+
+            _write_report(out / REPORT_NAME, rows, out_dir=out, cluster=info)
+    return BatchOutcome(rows=rows, n_run=len(new_rows), n_skipped=len(jobs) - len(todo),
+                        interrupted=interrupted, cluster=info, seconds=time.perf_counter() - t0,
+                        out_dir=str(out), n_total=len(jobs))
+
+
+def _run_on(client, info: ClusterInfo, pipeline: Pipeline, todo: list[Job], settings: BatchSettings,
+            retries: int, run_id: str, record: Callable[[dict], None]) -> bool:
+    """Submit ``todo`` in a window and record each row as it finishes; True if interrupted."""
+    from distributed import as_completed
+
+    stage_of_key: dict[str, str] = {}
+    job_of: dict = {}
+    window = max(2, 2 * info.threads)
+    pending = list(reversed(todo))
+
+    def submit(job: Job, index: int):
+        futs: dict = {}
+        for st in pipeline.stages:
+            key = f"hhtsim-{st.name}-{run_id}-{index}"
+            stage_of_key[key] = st.name
+            futs[st.name] = client.submit(run_stage, st, job, settings, *(futs[n] for n in st.needs),
+                                          key=key, retries=retries, pure=False)
+        last = futs[pipeline.stages[-1].name]
+        job_of[last] = job
+        return last
+
+    index = 0
+    first = []
+    while pending and len(first) < window:
+        first.append(submit(pending.pop(), index))
+        index += 1
+    ac = as_completed(first)
+    try:
+        for fut in ac:
+            job = job_of.pop(fut)
+            if fut.status == "finished":
+                row = make_row(job, fut.result())
+            else:
+                row = _crash_row(job, fut.exception(), stage_of_key, info.memory_per_worker)
+            fut.release()
+            record(row)
+            if pending:
+                ac.add(submit(pending.pop(), index))
+                index += 1
+    except KeyboardInterrupt:
+        client.cancel(list(job_of))
+        return True
+    return False

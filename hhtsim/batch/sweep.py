@@ -1,0 +1,231 @@
+"""Parameter sweeps: a base scenario and a grid -> one scenario file per grid point.
+
+A grid axis is ``PATH=V1,V2,...`` where PATH addresses a value of the scenario's TOML-shaped
+dict (:meth:`hhtsim.io.scenario.Scenario.to_dict`): table keys joined by dots, array items by
+``[i]``, as in ``operations[0].gain``, ``decomposition.seed`` or ``inputs.salsa.file``. Each
+value is read as a TOML value (``0.5``, ``true``, ``"text"``, ``[1, 2]``); a value that is not
+valid TOML is taken as a string (``perfume/aachan.bvh``). Commas inside brackets or quotes do
+not split. An integer given where the base holds a float becomes a float.
+
+The files are named by their values (``base__gain=0.5__seed=1.toml``: the last key of each
+path, or more of the path where two axes end in the same key), and ``sweep.json`` beside them
+records each file's parameter values, which ``hhtsim batch`` shows as report columns.
+Every grid point is validated (and its input files looked up) before any file is written,
+each file is written by the scenario module's own TOML writer and loaded back after writing.
+Input paths relative to the base file are rewritten relative to the sweep folder.
+"""
+
+from __future__ import annotations
+
+import copy
+import itertools
+import os
+import re
+import tomllib
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..errors import HHTSimError, ParameterError, ScenarioError
+from ..io.atomic import atomic_write_text
+from ..io.jsonio import read_json, write_json
+from .jobs import SWEEP_MANIFEST, safe_name
+
+__all__ = ["GridAxis", "expand_grid", "parse_grid", "set_path", "write_sweep"]
+
+_KEY = r'(?:[A-Za-z0-9_-]+|"[^"]*")'
+_PATH = re.compile(rf"^{_KEY}(?:\[\d+\])*(?:\.{_KEY}(?:\[\d+\])*)*$")
+_TOKEN = re.compile(rf"({_KEY})|\[(\d+)\]")
+
+
+@dataclass(frozen=True)
+class GridAxis:
+    """One ``--grid`` axis: a path into the scenario dict and the values it takes."""
+
+    spec: str  # as typed, for messages
+    path: tuple  # str keys and int indices
+    values: tuple
+    texts: tuple  # each value as typed (used in file names)
+
+    @property
+    def name(self) -> str:
+        """The path as written: ``operations[0].gain``."""
+        out = ""
+        for p in self.path:
+            out += f"[{p}]" if isinstance(p, int) else (("." if out else "") + p)
+        return out
+
+
+def _split_values(text: str) -> list[str]:
+    out, depth, quote, cur = [], 0, None, ""
+    for ch in text:
+        if quote:
+            quote = None if ch == quote else quote
+        elif ch in "\"'":
+            quote = ch
+        elif ch in "[{":
+            depth += 1
+        elif ch in "]}":
+            depth -= 1
+        elif ch == "," and depth == 0:
+            out.append(cur)
+            cur = ""
+            continue
+        cur += ch
+    out.append(cur)
+    return [v.strip() for v in out]
+
+
+def _parse_value(text: str):
+    try:
+        return tomllib.loads(f"v = {text}")["v"]
+    except tomllib.TOMLDecodeError:
+        return text
+
+
+def parse_grid(spec: str, flag: str = "--grid") -> GridAxis:
+    """``'operations[0].gain=0.5,1,1.5'`` -> a :class:`GridAxis`.
+
+    Raises
+    ------
+    ParameterError
+        No ``=``, a malformed path, an empty value or a value given twice.
+    """
+    path_text, eq, values_text = spec.partition("=")
+    path_text = path_text.strip()
+    if not eq or not path_text:
+        raise ParameterError(f"{flag} {spec!r}: use PATH=V1,V2,... (e.g. 'operations[0].gain=0.5,1,1.5')")
+    if not _PATH.match(path_text):
+        raise ParameterError(f"{flag} {spec!r}: {path_text!r} is not a path such as operations[0].gain "
+                             f"or decomposition.seed")
+    path = tuple(k.strip('"') if k else int(i) for k, i in _TOKEN.findall(path_text))
+    texts = _split_values(values_text)
+    if any(not t for t in texts):
+        raise ParameterError(f"{flag} {spec!r}: empty value (values are separated by commas)")
+    if len(set(texts)) != len(texts):
+        raise ParameterError(f"{flag} {spec!r}: a value is given twice")
+    return GridAxis(spec, path, tuple(_parse_value(t) for t in texts), tuple(texts))
+
+
+def _where(path, upto) -> str:
+    return GridAxis("", tuple(path[:upto]), (), ()).name or "the scenario"
+
+
+def set_path(d: Mapping, path: Sequence, value, *, spec: str = "", flag: str = "--grid") -> dict:
+    """A deep copy of ``d`` with the value at ``path`` set (missing tables are created; the
+    input is not changed). An int replacing a float becomes a float."""
+    out = copy.deepcopy(dict(d))
+    node = out
+    for i, key in enumerate(path):
+        last = i == len(path) - 1
+        if isinstance(key, int):
+            if not isinstance(node, list):
+                raise ParameterError(f"{flag} {spec!r}: {_where(path, i)} is not an array, so [{key}] does not apply")
+            if key >= len(node):
+                raise ParameterError(f"{flag} {spec!r}: {_where(path, i)} has {len(node)} item(s); "
+                                     f"[{key}] is out of range")
+        elif not isinstance(node, dict):
+            raise ParameterError(f"{flag} {spec!r}: {_where(path, i)} is not a table, so .{key} does not apply")
+        if last:
+            old = node[key] if isinstance(node, list) or key in node else None
+            if isinstance(old, float) and isinstance(value, int) and not isinstance(value, bool):
+                value = float(value)
+            node[key] = value
+        else:
+            if isinstance(node, dict) and key not in node:
+                node[key] = [] if isinstance(path[i + 1], int) else {}
+            node = node[key]
+    return out
+
+
+def _labels(axes: Sequence[GridAxis]) -> list[str]:
+    """Last key of each path, or the whole path (indices inlined) where two end alike."""
+    def last_key(a):
+        return next((p for p in reversed(a.path) if isinstance(p, str)), a.name)
+
+    short = [last_key(a) for a in axes]
+    return [s if short.count(s) == 1 else a.name.replace("[", "").replace("]", "")
+            for s, a in zip(short, axes)]
+
+
+def expand_grid(base: Mapping, axes: Sequence[GridAxis], *, stem: str) -> list[tuple[str, dict, dict]]:
+    """Every grid point: ``(file stem, params {path: value}, scenario dict)``."""
+    if not axes:
+        raise ParameterError("give at least one --grid PATH=V1,V2,...")
+    names = [a.name for a in axes]
+    dup = {n for n in names if names.count(n) > 1}
+    if dup:
+        raise ParameterError(f"--grid {min(dup)} is given twice; put all its values in one --grid")
+    labels = _labels(axes)
+    points = []
+    for combo in itertools.product(*(range(len(a.values)) for a in axes)):
+        d = dict(base)
+        params, parts = {}, [stem]
+        for a, label, i in zip(axes, labels, combo):
+            d = set_path(d, a.path, a.values[i], spec=a.spec)
+            params[a.name] = a.values[i]
+            parts.append(f"{label}={a.texts[i]}")
+        points.append((safe_name("__".join(parts)), params, d))
+    stems = [p[0] for p in points]
+    if len(set(stems)) != len(stems):
+        clash = next(s for s in stems if stems.count(s) > 1)
+        raise ParameterError(f"two grid points get the same file name {clash}.toml; use values that "
+                             f"differ in letters or digits")
+    return points
+
+
+def write_sweep(base_path: str | os.PathLike, axes: Sequence[GridAxis], out_dir: str | os.PathLike, *,
+                data_root: str | os.PathLike | None = None) -> list[Path]:
+    """Write one scenario file per grid point into ``out_dir`` (and ``sweep.json``).
+
+    Parameters
+    ----------
+    base_path : path
+        The base scenario (validated first).
+    axes : sequence of GridAxis
+        From :func:`parse_grid`.
+    out_dir : path
+        Must exist. Files a previous sweep wrote there (listed in its ``sweep.json``) are
+        replaced; any other file of the same name is an error (nothing is overwritten).
+    data_root : path, optional
+        As ``--data``: where scenario input paths resolve.
+
+    Returns
+    -------
+    list of Path
+        The scenario files, in grid order.
+    """
+    from ..io.scenario import load_scenario, scenario_from_dict, scenario_toml
+
+    base_path, out = Path(base_path), Path(out_dir)
+    base = load_scenario(base_path)
+    points = expand_grid(base.to_dict(rebase_to=out), axes, stem=base_path.stem)
+    manifest_path = out / SWEEP_MANIFEST
+    earlier = read_json(manifest_path) if manifest_path.is_file() else {"scenarios": []}
+    ours = {e.get("file") for e in earlier.get("scenarios", [])}
+    texts = []
+    for name, params, d in points:
+        target = out / f"{name}.toml"
+        if target.exists() and target.name not in ours:
+            raise HHTSimError(f"-o {out_dir}: {target.name} exists and was not written by hhtsim sweep; "
+                              f"choose another -o")
+        if target.resolve() == base_path.resolve():
+            raise HHTSimError(f"-o {out_dir}: {target.name} would overwrite the base scenario")
+        where = ", ".join(f"{k}={v!r}" for k, v in params.items())
+        try:
+            scenario_from_dict(d, base_dir=out, source=target.name).resolve_inputs(data_root)
+            text = scenario_toml(d)
+        except ScenarioError as exc:
+            raise ScenarioError(f"sweep point {where}: {exc}") from None
+        texts.append(f"# hhtsim sweep of {base_path.name}: {where}\n{text}")
+    paths = []
+    for (name, params, _), text in zip(points, texts):
+        paths.append(atomic_write_text(out / f"{name}.toml", text))
+    for p, (_, _, d) in zip(paths, points):  # what was written loads back as the same scenario
+        if load_scenario(p).to_dict() != d:
+            raise HHTSimError(f"{p}: did not read back as written; please report this")
+    entries = [e for e in earlier.get("scenarios", []) if e.get("file") not in {p.name for p in paths}]
+    entries += [{"file": p.name, "base": str(base_path), "params": params}
+                for p, (_, params, _) in zip(paths, points)]
+    write_json(manifest_path, {"format": "hhtsim.sweep", "scenarios": entries})
+    return paths

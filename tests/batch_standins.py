@@ -1,0 +1,80 @@
+"""Small stand-in stages for the batch runner's tests (fast, and able to fail on purpose).
+
+A job's name says what its stages do: ``bad*`` fails in ``load`` with a ScenarioError (a
+scenario's own fault), ``crash*`` raises an unexpected error in ``work`` every time,
+``flaky*`` raises one the first time only, ``kill*`` kills its worker process with SIGKILL
+the first time (``killall*`` every time), anything else sleeps ``STANDIN_SLEEP`` seconds
+(default 0.2). Every run of ``work`` appends ``name pid`` to ``OUT/executions.log``.
+
+Run as a script (``python batch_standins.py OUT N``) it runs N jobs on a local cluster of two
+workers, as ``hhtsim batch`` would; the Ctrl-C test sends it SIGINT.
+"""
+
+from __future__ import annotations
+
+import os
+import signal
+import sys
+import time
+from pathlib import Path
+
+from hhtsim.batch.stages import Job, Pipeline, Stage
+from hhtsim.errors import ScenarioError
+
+
+def _marker(job: Job, what: str) -> Path:
+    return Path(job.out_dir) / f".{what}"
+
+
+def load(job, settings):
+    if job.name.startswith("bad"):
+        raise ScenarioError(f"{job.path}: unknown key 'gian' in [[operations]] 1\n"
+                            f"(valid keys: gain, imfs, group)")
+    return {"size": len(job.name)}
+
+
+def work(job, settings, loaded):
+    with open(Path(job.out_dir).parents[1] / "executions.log", "a") as log:
+        log.write(f"{job.name} {os.getpid()}\n")
+    if job.name.startswith("crash"):
+        raise RuntimeError("disk on fire")
+    if job.name.startswith("flaky") and not _marker(job, "flaked").exists():
+        _marker(job, "flaked").write_text("")
+        raise OSError("transient failure")
+    if job.name.startswith("killall") or (job.name.startswith("kill") and not _marker(job, "killed").exists()):
+        _marker(job, "killed").write_text(str(os.getpid()))
+        os.kill(os.getpid(), signal.SIGKILL)
+    time.sleep(float(os.environ.get("STANDIN_SLEEP", "0.2")))
+    return {"pid": os.getpid(), "size": loaded["size"]}
+
+
+def summarise(job, settings, loaded, worked):
+    size = worked["size"]
+    return {"verdict": "pass" if size % 2 == 0 else "fail", "penalty": size / 10.0,
+            "metrics": {"size": size, "skate_ratio": 1.0 / size}, "pid": worked["pid"]}
+
+
+PIPELINE = Pipeline((Stage("load", load), Stage("work", work, ("load",)),
+                     Stage("summarise", summarise, ("load", "work"))))
+
+
+def jobs(out, names) -> list[Job]:
+    out = Path(out).resolve()
+    return [Job(n, f"/scenarios/{n}.toml", f"sha-{n}", str(out / "scenarios" / n), {"index": i})
+            for i, n in enumerate(names)]
+
+
+def executions(out) -> list[str]:
+    log = Path(out) / "executions.log"
+    return [line.split()[0] for line in log.read_text().splitlines()] if log.exists() else []
+
+
+if __name__ == "__main__":
+    from hhtsim.batch.runner import run_batch
+    from hhtsim.batch.stages import BatchSettings
+
+    out, n = sys.argv[1], int(sys.argv[2])
+    outcome = run_batch(jobs(out, [f"s{i:02d}" for i in range(n)]), BatchSettings(), out,
+                        pipeline=PIPELINE, workers=2, write_report=False)
+    print(f"rows={len(outcome.rows)} interrupted={outcome.interrupted}", flush=True)
+    sys.exit(130 if outcome.interrupted else outcome.exit_status)

@@ -1,0 +1,158 @@
+"""The batch runner on a real LocalCluster of 2 worker processes, with stand-in stages
+(tests/batch_standins.py) that fail, crash, or kill their worker on purpose."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import cloudpickle
+import dask
+import pytest
+
+import batch_standins as sb
+from hhtsim.batch.cluster import open_client
+from hhtsim.batch.results import RESULTS_NAME, read_rows
+from hhtsim.batch.runner import run_batch
+from hhtsim.batch.stages import BatchSettings
+from hhtsim.errors import HHTSimError
+from hhtsim.io.jsonio import read_json
+
+cloudpickle.register_pickle_by_value(sb)  # workers need not import the tests folder
+
+SETTINGS = BatchSettings(render="none")
+
+
+@pytest.fixture(scope="module")
+def client():
+    with open_client(workers=2, memory_per_worker=2 * 10**9) as (c, info):
+        assert info.n_workers == 2 and info.kind == "local"
+        yield c
+
+
+def _run(client, out, names, **kw):
+    return run_batch(sb.jobs(out, names), SETTINGS, out, pipeline=sb.PIPELINE, client=client,
+                     progress=False, **kw)
+
+
+def test_failing_scenarios_become_error_rows_and_the_others_finish(client, tmp_path):
+    names = ["aa", "bad1", "bbb", "crash1", "flaky1", "cccc", "dd"]
+    outcome = _run(client, tmp_path, names, retries=1)
+    rows = {r["scenario"]: r for r in outcome.rows}
+    assert list(rows) == names  # job order, every one present
+    assert {n: r["status"] for n, r in rows.items()} == {
+        "aa": "pass", "bad1": "error", "bbb": "fail", "crash1": "error", "flaky1": "pass",
+        "cccc": "pass", "dd": "pass"}
+    bad = rows["bad1"]["error"]
+    assert bad["stage"] == "load" and bad["kind"] == "ScenarioError"
+    assert "\n" not in bad["message"] and "unknown key 'gian'" in bad["message"]
+    assert rows["crash1"]["error"] == {"stage": "work", "kind": "RuntimeError", "message": "disk on fire"}
+    runs = sb.executions(tmp_path)
+    assert runs.count("crash1") == 2  # an unexpected error is retried (retries=1), then reported
+    assert runs.count("flaky1") == 2 and "bad1" not in runs  # a scenario's own error: not retried
+    assert outcome.exit_status == 2 and outcome.counts == {"pass": 4, "fail": 1, "error": 2}
+    assert len({r["worker"] for r in outcome.rows if r["worker"]}) == 2  # both workers worked
+    lines = read_rows(tmp_path / RESULTS_NAME)
+    assert sorted(r["scenario"] for r in lines) == sorted(names)
+    assert read_json(tmp_path / "scenarios" / "bad1" / "result.json")["status"] == "error"
+    assert rows["aa"]["outputs"]["result"] == "scenarios/aa/result.json"
+    assert set(rows["aa"]["timings_s"]) == {"load", "work", "summarise"}
+    summary = (tmp_path / "summary.csv").read_text().splitlines()
+    assert summary[0].split(",")[:5] == ["scenario", "status", "verdict", "penalty", "param:index"]
+    assert len(summary) == 1 + len(names)
+
+
+def test_exit_status_fail_without_errors(client, tmp_path):
+    outcome = _run(client, tmp_path, ["aa", "bbb"])
+    assert outcome.exit_status == 1
+    assert _run(client, tmp_path / "2", ["aa", "cc"]).exit_status == 0
+
+
+def test_worker_killed_mid_task_is_retried_and_the_batch_completes(client, tmp_path):
+    names = ["kill1", "aa", "bb", "cc"]
+    outcome = _run(client, tmp_path, names, retries=0)  # a dead worker is no retry: it is rescheduled
+    assert [r["status"] for r in outcome.rows] == ["fail", "pass", "pass", "pass"]  # by name length
+    killed_pid = int((tmp_path / "scenarios" / "kill1" / ".killed").read_text())
+    row = outcome.rows[0]
+    assert row["pid"] != killed_pid  # finished by another (or the restarted) worker process
+    assert sb.executions(tmp_path).count("kill1") == 2
+
+
+def test_a_task_that_keeps_killing_workers_becomes_an_error_row(tmp_path):
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+        outcome = run_batch(sb.jobs(tmp_path, ["killall1", "aa"]), SETTINGS, tmp_path, pipeline=sb.PIPELINE,
+                            workers=2, memory_per_worker=10**9, progress=False)
+    kill, ok = outcome.rows
+    assert kill["status"] == "error" and kill["error"]["kind"] == "KilledWorker"
+    assert kill["error"]["stage"] == "work" and "memory per worker: 1.0 GB" in kill["error"]["message"]
+    assert ok["status"] == "pass" and outcome.exit_status == 2
+
+
+def test_interrupt_keeps_finished_rows_and_resume_runs_only_the_rest(client, tmp_path):
+    names = [f"s{i}" for i in range(6)]
+    seen = []
+
+    def stop_after_two(row):
+        seen.append(row["scenario"])
+        if len(seen) == 2:
+            raise KeyboardInterrupt
+
+    first = _run(client, tmp_path, names, on_row=stop_after_two)
+    assert first.interrupted and len(first.rows) == 2 and first.n_missing == 4
+    assert [r["scenario"] for r in read_rows(tmp_path / RESULTS_NAME)] == seen
+    assert (tmp_path / "summary.csv").read_text().count("\n") == 3
+    with pytest.raises(HHTSimError, match="--resume"):
+        _run(client, tmp_path, names)
+    done_before = set(sb.executions(tmp_path))
+    second = _run(client, tmp_path, names, resume=True)
+    assert not second.interrupted and second.n_skipped == 2
+    assert [r["scenario"] for r in second.rows] == names
+    ran_again = sb.executions(tmp_path)
+    assert all(ran_again.count(n) == 1 for n in seen)  # finished ones were not run again
+    assert set(ran_again) == set(names) and done_before >= set(seen)
+
+
+def test_resume_reruns_errors_and_changed_files(client, tmp_path):
+    _run(client, tmp_path, ["bad1", "aa", "bb"])
+    jobs = sb.jobs(tmp_path, ["bad1", "aa", "bb"])
+    jobs[2] = type(jobs[2])(jobs[2].name, jobs[2].path, "changed", jobs[2].out_dir)
+    outcome = run_batch(jobs, SETTINGS, tmp_path, pipeline=sb.PIPELINE, client=client, progress=False,
+                        resume=True)
+    assert outcome.n_skipped == 1 and outcome.n_run == 2  # bad1 again (errors re-run), bb (changed)
+    assert [r["sha256"] for r in outcome.rows] == ["sha-bad1", "sha-aa", "changed"]
+    assert len(read_rows(tmp_path / RESULTS_NAME)) == 5  # nothing rewritten, only appended
+
+
+def test_ctrl_c_in_a_terminal_keeps_partial_results(client, tmp_path):
+    """SIGINT to the whole process group, as a terminal's Ctrl-C does: the workers ignore it,
+    the client keeps every finished row, writes the summary and exits 130; resume finishes."""
+    env = dict(os.environ, STANDIN_SLEEP="0.6", HHTSIM_PROGRESS="0")
+    proc = subprocess.Popen([sys.executable, str(Path(sb.__file__)), str(tmp_path), "8"], env=env,
+                            start_new_session=True, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    results = tmp_path / RESULTS_NAME
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and proc.poll() is None:
+        if results.exists() and results.read_text().count("\n") >= 2:
+            break
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGINT)
+    out, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err
+    assert "Traceback" not in err and "KeyboardInterrupt" not in err, err
+    kept = read_rows(results)
+    assert 2 <= len(kept) < 8 and f"rows={len(kept)} interrupted=True" in out
+    assert (tmp_path / "summary.csv").read_text().count("\n") == 1 + len(kept)
+    names = [f"s{i:02d}" for i in range(8)]
+    outcome = _run(client, tmp_path, names, resume=True)
+    assert outcome.n_skipped == len(kept) and [r["scenario"] for r in outcome.rows] == names
+    assert {r["scenario"] for r in read_rows(results)} == set(names)
+
+
+def test_results_folder_of_another_batch_needs_resume(tmp_path):
+    (tmp_path / RESULTS_NAME).write_text('{"scenario": "x"}\n')
+    with pytest.raises(HHTSimError, match=r"holds the results of an earlier batch.*--resume"):
+        run_batch(sb.jobs(tmp_path, ["aa"]), SETTINGS, tmp_path, pipeline=sb.PIPELINE, progress=False)
