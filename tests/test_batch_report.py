@@ -51,7 +51,7 @@ def batch_dir(tmp_path):
 
 
 def test_report_is_one_self_contained_file(batch_dir):
-    path, rows = batch_dir
+    path, _ = batch_dir
     text = path.read_text()
     assert "<script>alert(1)</script>" not in text and "&lt;script&gt;alert(1)" in text
     assert "broken &lt;b&gt;" in text

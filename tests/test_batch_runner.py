@@ -10,11 +10,11 @@ import sys
 import time
 from pathlib import Path
 
+import batch_standins as sb
 import cloudpickle
 import dask
 import pytest
 
-import batch_standins as sb
 from hhtsim.batch.cluster import open_client
 from hhtsim.batch.results import RESULTS_NAME, read_rows
 from hhtsim.batch.runner import run_batch
