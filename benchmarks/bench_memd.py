@@ -10,6 +10,11 @@ Cases
     frame 0 dropped) by NA-MEMD with default parameters;
 (c) a grid T in {1024, 4096, 16384} x C in {8, 32, 128} (directions max(64, 2C)): median time
     per sifting iteration and the time per T*C*K element (flat = linear cost).
+(layers) numba's threading layers (``NUMBA_THREADING_LAYER`` = omp, workqueue, tbb; a layer
+    that does not load is reported as unavailable): the median time of one sifting iteration on
+    the input of case (a) and on a full-body dance shape (2819 x 76 channels x 152 directions),
+    and a full MEMD run of case (a); each layer in its own process. For tbb outside the venv,
+    point ``LD_LIBRARY_PATH`` at a folder holding ``libtbb.so.12``.
 
 Each case runs in its own subprocess so that its peak memory (max RSS) is its own.
 Usage: ``python benchmarks/bench_memd.py [a|b|c ...]`` (default: all).
@@ -159,7 +164,48 @@ def case_c() -> dict:
     return {"case": "c", "rows": rows, "peak_mb": _peak_mb()}
 
 
-CASES = {"a": case_a, "b": case_b, "c": case_c}
+LAYERS = ("omp", "workqueue", "tbb")
+
+
+def case_layer() -> dict:
+    """One threading layer (chosen by the parent through NUMBA_THREADING_LAYER)."""
+    import numba
+
+    import hhtsim
+    from hhtsim.hht.directions import hammersley_directions
+    from hhtsim.hht.memd import mean_envelope
+
+    out = {"case": "layer", "requested": os.environ.get("NUMBA_THREADING_LAYER")}
+    for name, (T, C, K) in {"a": (7200, 64, 128), "dance": (2819, 76, 152)}.items():
+        x = _tones(T, C, 120.0, seed=C)
+        m = x - x.mean(axis=0)
+        V = hammersley_directions(K, C)
+        out[f"s_per_iteration_{name}"] = _median_time(lambda: mean_envelope(m, V), 7, warmup=3)
+    x = _tones(7200, 64, 120.0)
+    t0 = time.perf_counter()
+    d = hhtsim.memd(x, n_dirs=128, fps=120.0)
+    out["wall_a_s"] = time.perf_counter() - t0
+    out["n_iterations_a"] = d.stats["n_iterations"]
+    out["layer"] = numba.threading_layer()
+    out["peak_mb"] = _peak_mb()
+    return out
+
+
+def case_layers() -> dict:
+    rows = []
+    for layer in LAYERS:
+        env = {**os.environ, "NUMBA_THREADING_LAYER": layer}
+        p = subprocess.run([sys.executable, __file__, "--child", "layer"], capture_output=True,
+                           text=True, env=env)
+        if p.returncode != 0:
+            rows.append({"requested": layer, "unavailable": p.stderr.strip().splitlines()[-1]})
+        else:
+            rows.append(json.loads(p.stdout.strip().splitlines()[-1]))
+    return {"case": "layers", "rows": rows}
+
+
+CASES = {"a": case_a, "b": case_b, "c": case_c, "layers": case_layers}
+CHILD_ONLY = {"layer": case_layer}
 
 
 # --------------------------------------------------------------------------- printing
@@ -189,6 +235,16 @@ def _print(res: dict) -> None:
               f"{res['n_imfs']} IMFs, {res['s_per_iteration_run']:.4f} s per iteration")
         print(f"    completeness max|x - sum - trend| / max|x| = {res['completeness']:.1e}; "
               f"peak memory {res['peak_mb']:.0f} MB")
+    elif c == "layers":
+        print("(layers) numba threading layers: median s per sifting iteration "
+              "(a: 7200 x 64 x 128 dirs; dance: 2819 x 76 x 152) and a full MEMD run of (a)")
+        for r in res["rows"]:
+            if "unavailable" in r:
+                print(f"    {r['requested']:>9}: unavailable ({r['unavailable'][:90]})")
+                continue
+            print(f"    {r['requested']:>9}: a {r['s_per_iteration_a']:.4f} s, dance "
+                  f"{r['s_per_iteration_dance']:.4f} s, full run (a) {r['wall_a_s']:.2f} s "
+                  f"({r['n_iterations_a']} iterations); layer loaded: {r['layer']}")
     else:
         print("(c) grid: median time of one sifting iteration (directions max(64, 2C))")
         print(f"    {'T':>6} {'C':>4} {'K':>4} {'s/iter':>9} {'ns per T*C*K':>13}")
@@ -201,7 +257,7 @@ def _print(res: dict) -> None:
 def main(argv=None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     if argv and argv[0] == "--child":
-        print(json.dumps(CASES[argv[1]]()))
+        print(json.dumps({**CASES, **CHILD_ONLY}[argv[1]]()))
         return 0
     which = argv or list(CASES)
     import numba

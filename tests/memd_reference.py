@@ -251,12 +251,12 @@ def memd(x, n_dirs=64, stop="rilling", thresholds=(0.075, 0.75, 0.075), n_sifts=
             if stop == "rilling" and rilling_stop(env_mean, amp, thresholds):
                 break
             if stop == "s-number":
-                if np.all(np.abs(nem - nzm) <= 1):
+                if np.all(np.abs(nzm - nem) > 1):  # memd.m: reset only when all fail
+                    counter = 0
+                else:
                     counter += 1
                     if counter >= S:
                         break
-                else:
-                    counter = 0
             if stop == "sd":
                 sd = np.sum(env_mean ** 2) / np.sum(m ** 2)
                 m = m - env_mean

@@ -96,7 +96,7 @@ def test_headless_gl_environment_is_consistent():
     assert os.environ["MUJOCO_GL"] == os.environ["PYOPENGL_PLATFORM"] == gl_backend()
 
 
-@pytest.mark.parametrize("method, extra", [("na-memd", ["--dirs", "16", "--seed", "3"]), ("emd", [])])
+@pytest.mark.parametrize("method, extra", [("na-memd", ["--dirs", "40", "--seed", "3"]), ("emd", [])])
 def test_decompose_writes_a_loadable_decomposition(demo_bvh, tmp_path, method, extra, capsys):
     out = tmp_path / f"{method}.npz"
     argv = ["decompose", str(demo_bvh), "--joints", "lower", "--method", method, *extra, "-o", str(out)]

@@ -460,3 +460,104 @@ def test_constant_input_has_no_imfs():
     d = memd(x)
     assert d.imfs.shape == (0, 100, 3)
     np.testing.assert_array_equal(d.trend, x)
+
+
+# ------------------------------------------------------------------------- issue 11
+
+def test_s_number_stop_converges_with_the_default_directions():
+    """memd.m counts an iteration when ANY direction meets |extrema - zeros| <= 1; requiring
+    all 64 directions at once never stopped (358 s, 121 IMFs at max_iterations)."""
+    rng = np.random.default_rng(7)
+    x = np.cumsum(rng.standard_normal((400, 2)), axis=0)
+    d = memd(x, stop="s-number", max_iterations=200, on_max_iterations="raise")
+    assert d.stats["n_dirs"] == 64 and d.stats["converged"]
+    assert 3 <= d.n_imfs <= 10 and max(d.stats["iterations_per_imf"]) < 60
+    assert np.abs(d.reconstruct() - x).max() <= 1e-13 * np.abs(x).max()
+
+
+def _three_channels(small: float) -> np.ndarray:
+    fs, T = 50.0, 1000
+    t = np.arange(T) / fs
+    rng = np.random.default_rng(0)
+    x = np.stack([np.sin(2 * np.pi * 4 * t) + np.sin(2 * np.pi * 0.5 * t + 1),
+                  np.sin(2 * np.pi * 1 * t + 0.3) + 0.5 * np.sin(2 * np.pi * 4 * t + 2),
+                  np.sin(2 * np.pi * 1 * t + 1.1)], axis=1) + 0.05 * rng.standard_normal((T, 3))
+    x[:, 2] *= small
+    return x
+
+
+def test_standardize_makes_channel_scale_irrelevant():
+    """A channel 100x smaller decomposes as it does at equal scale (and the sum stays exact)."""
+    equal, small = _three_channels(1.0), _three_channels(0.01)
+    a = na_memd(equal, fps=50.0, seed=0, standardize=True)
+    b = na_memd(small, fps=50.0, seed=0, standardize=True)
+    assert a.n_imfs == b.n_imfs and b.config["standardize"] is True
+    np.testing.assert_allclose(b.imfs[:, :, 2] / 0.01, a.imfs[:, :, 2], atol=1e-9)
+    np.testing.assert_allclose(b.imfs[:, :, :2], a.imfs[:, :, :2], atol=1e-9)
+    assert np.abs(b.reconstruct() - small).max() <= 1e-15 * 4 * np.abs(small).max()
+    assert b.stats["channel_scale"][2] == pytest.approx(0.01 * np.std(equal[:, 2]))
+    # without it the small channel's 1 Hz tone leaks out of its IMF into the neighbours
+    c = na_memd(small, fps=50.0, seed=0)
+    def off_band(d):  # share of the channel's IMF energy outside its main IMF
+        e = np.sum(d.imfs[:, :, 2] ** 2, axis=1)
+        return 1.0 - e.max() / e.sum()
+
+    assert off_band(b) < 0.01 and off_band(c) > 2 * off_band(b)
+    m = memd(small, standardize=True, n_dirs=16)
+    assert np.abs(m.reconstruct() - small).max() <= 1e-15 * 4 * np.abs(small).max()
+
+
+def test_input_checks_of_issue_11():
+    x = _three_channels(1.0)[:200]
+    with pytest.raises(ParameterError, match="signals are complex"):
+        memd(x + 1j * x, n_dirs=8)
+    with pytest.raises(ParameterError, match="noise_ratio=0 adds no noise"):
+        na_memd(x, noise_ratio=0)
+    with pytest.raises(ParameterError, match=r"n_dirs=2 is fewer than the 3 channels: .*use n_dirs >= 3"):
+        memd(x, n_dirs=2)
+    with pytest.raises(ParameterError, match=r"n_dirs=4 is fewer than the 5 channels \(3 signal \+ 2 noise\).*= 64"):
+        na_memd(x, n_dirs=4)
+    with pytest.warns(UserWarning, match=r"more channels \(10\) than samples \(5\).*\(\.T\)"):
+        memd(np.random.default_rng(0).standard_normal((10, 5)).T, n_dirs=10)
+
+
+def test_memory_order_does_not_change_the_bits():
+    x = np.cumsum(np.random.default_rng(0).standard_normal((2000, 6)), axis=0)
+    for run in (lambda z: memd(z, max_imfs=3), lambda z: na_memd(z, seed=1, max_imfs=3)):
+        a, b = run(x), run(np.asfortranarray(x))
+        np.testing.assert_array_equal(a.imfs, b.imfs)
+        np.testing.assert_array_equal(a.trend, b.trend)
+
+
+def _small_decomposition(seed: int) -> int:
+    x = np.random.default_rng(seed).standard_normal((300, 3))
+    return memd(x, n_dirs=8, max_imfs=2).n_imfs
+
+
+def test_fork_after_a_decomposition_gets_a_result():
+    """GNU OpenMP kills a forked child after a parallel region (and the pool hangs)."""
+    import multiprocessing as mp
+
+    _small_decomposition(0)  # the parallel kernels have run in this process
+    with mp.get_context("fork").Pool(1) as pool:
+        assert pool.apply_async(_small_decomposition, (1,)).get(timeout=120) == 2
+
+
+def test_threads_take_turns_in_the_kernels(tmp_path):
+    """workqueue aborts the process when two threads enter parallel kernels at once; hhtsim
+    serialises them. Run in a child process, since the failure is an abort."""
+    import subprocess
+
+    script = tmp_path / "threads.py"
+    script.write_text(
+        "import threading, numpy as np, hhtsim\n"
+        "x = np.random.default_rng(0).standard_normal((2000, 8))\n"
+        "ref = hhtsim.memd(x, max_imfs=2)\n"
+        "out = [None, None]\n"
+        "def run(i): out[i] = hhtsim.memd(x, max_imfs=2)\n"
+        "ts = [threading.Thread(target=run, args=(i,)) for i in range(2)]\n"
+        "[t.start() for t in ts]; [t.join() for t in ts]\n"
+        "print(all(np.array_equal(o.imfs, ref.imfs) for o in out))\n")
+    p = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=300)
+    assert p.returncode == 0, p.stderr[-800:]
+    assert p.stdout.strip() == "True"

@@ -9,7 +9,6 @@ frequency range, singular and over-decomposed IMFs, the Fibonacci relation and t
 
 from __future__ import annotations
 
-import json
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -18,14 +17,14 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import ParameterError
-from ..hht.decomposition import Decomposition, _json_default
+from ..hht.decomposition import Decomposition
 from ..hht.joint import decompose_together
 from ..hht.modes import detect_over_decomposition, fibonacci_relation, singular_imfs
 from ..hht.spectra import hilbert_spectrum, instantaneous
 from ..hht.stft import stft_spectrogram
 from ..hht.summary import imf_summary
 from ..hht.wafa import wafa
-from ..io.atomic import atomic_write_text
+from ..io.jsonio import write_json
 from ..motion.motion import Motion
 from ..motion.represent import to_signals
 
@@ -438,6 +437,6 @@ def write_analysis(report: AnalysisReport, out_dir: str | os.PathLike, *,
     payload = report.to_json()
     payload["figures"] = {k: p.name for k, p in written.items()}
     path = out / "analysis.json"
-    atomic_write_text(path, json.dumps(payload, indent=2, default=_json_default, allow_nan=True))
+    write_json(path, payload)
     written["analysis.json"] = path
     return written

@@ -28,6 +28,8 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from . import _threads  # noqa: F401  (chooses the threading layer before any kernel runs)
+
 __all__ = ["project", "count_extrema", "extrema", "knots", "solve_batch", "accumulate",
            "boundary_knots", "NBSYM"]
 

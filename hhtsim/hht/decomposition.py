@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import MappingProxyType
@@ -32,16 +33,22 @@ def as_signal_array(signals, fps: float | None = None, channel_names=None):
 
     Returns
     -------
-    x : np.ndarray [shape=(T, C)], float64, a fresh copy
+    x : np.ndarray [shape=(T, C)], float64, a fresh C-ordered copy
+
+    Raises
+    ------
+    ParameterError
+        Complex or non-numeric values, fewer than 4 samples, non-finite values, fps <= 0.
+        More channels than samples warns (the array is probably transposed).
     fps : float
     channel_names : tuple of str [length C]
     """
     if hasattr(signals, "values") and hasattr(signals, "channel_names"):
-        x = np.asarray(signals.values, dtype=np.float64)
+        x = _real_array(signals.values)
         fps = float(signals.fps) if fps is None else float(fps)
         channel_names = tuple(signals.channel_names) if channel_names is None else channel_names
     else:
-        x = np.asarray(signals, dtype=np.float64)
+        x = _real_array(signals)
         fps = 1.0 if fps is None else float(fps)
     if x.ndim == 1:
         x = x[:, None]
@@ -51,6 +58,11 @@ def as_signal_array(signals, fps: float | None = None, channel_names=None):
         raise ParameterError(f"signals need at least 4 samples in time; got {x.shape[0]}")
     if x.shape[1] < 1:
         raise ParameterError("signals need at least one channel")
+    if x.shape[1] > x.shape[0]:
+        warnings.warn(
+            f"signals have more channels ({x.shape[1]}) than samples ({x.shape[0]}): time must "
+            f"be the first axis; if this is (C, T), pass its transpose (.T)",
+            UserWarning, stacklevel=3)
     if not np.all(np.isfinite(x)):
         t, c = np.argwhere(~np.isfinite(x))[0]
         raise ParameterError(f"signals must be finite; sample {t} of channel {c} is {x[t, c]}")
@@ -63,7 +75,25 @@ def as_signal_array(signals, fps: float | None = None, channel_names=None):
         raise ParameterError(
             f"{len(channel_names)} channel_names for {x.shape[1]} channels"
         )
-    return np.array(x, copy=True), fps, channel_names
+    # C order whatever the caller's layout: the sums in the kernels run in memory order, so a
+    # Fortran-ordered input would change the last bits of the result
+    return np.array(x, dtype=np.float64, order="C", copy=True), fps, channel_names
+
+
+def _real_array(values) -> np.ndarray:
+    """``values`` as a float64 array; complex input is an error (a cast would drop the
+    imaginary part with only a ComplexWarning)."""
+    a = np.asarray(values)
+    if a.dtype.kind == "c":
+        raise ParameterError(
+            "signals are complex; decompose the real and imaginary parts as separate channels "
+            "(np.column_stack([x.real, x.imag])) or pass np.abs(x)")
+    if a.dtype.kind not in "biuf":
+        try:
+            return np.asarray(a, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise ParameterError(f"signals must be numbers; got dtype {a.dtype}") from None
+    return a.astype(np.float64, copy=False)
 
 
 @dataclass(frozen=True, eq=False)
@@ -163,6 +193,7 @@ class Decomposition:
     def save(self, path: str | os.PathLike) -> Path:
         """Write to ``.npz`` atomically, with config, stats and provenance as JSON."""
         from ..io.atomic import atomic_path
+        from ..io.jsonio import dumps
 
         p = Path(path)
         if p.suffix != ".npz":
@@ -180,7 +211,7 @@ class Decomposition:
         with atomic_path(p, suffix=".npz") as tmp:
             np.savez_compressed(
                 tmp, imfs=self.imfs, trend=self.trend,
-                header=np.array(json.dumps(header, default=_json_default)),
+                header=np.array(dumps(header, indent=None)),
             )
         return p
 
@@ -220,13 +251,3 @@ def _save_provenance() -> dict:
         "saved_by": f"hhtsim {__version__}",
         "saved_at": datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds"),
     }
-
-
-def _json_default(o):
-    if isinstance(o, np.generic):
-        return o.item()
-    if isinstance(o, np.ndarray):
-        return o.tolist()
-    if isinstance(o, (tuple, set)):
-        return list(o)
-    return str(o)

@@ -38,8 +38,10 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from .. import _progress
 from ..errors import ConvergenceError, ConvergenceWarning, ParameterError
 from . import _sift_kernels as _k
+from . import _threads
 from ._config import ConfigMixin, check_float, check_int
 from .decomposition import Decomposition, as_signal_array
 from .directions import default_n_dirs, hammersley_directions
@@ -83,8 +85,10 @@ class MEMDConfig(ConfigMixin):
         Sifting stopping rule. "rilling": Rilling, Flandrin & Goncalves (2003) with
         sigma(t) = ||M(t)|| / A(t): stop when ``mean(sigma > theta1) <= alpha`` and
         ``all(sigma <= theta2)``. "fixed": exactly ``n_sifts`` sifts per IMF. "s-number":
-        stop once, in every direction, the extrema and zero-crossing counts have differed by
-        at most one for ``n_sifts`` consecutive iterations (Huang et al. 2003). "sd": the
+        stop after ``n_sifts`` consecutive iterations in which, in at least one direction, the
+        extrema and zero-crossing counts differ by at most one (Huang et al. 2003's S number,
+        counted as ``memd.m`` does: the count restarts only when the condition fails in every
+        direction; demanding it in all K directions at once practically never holds). "sd": the
         Cauchy-type criterion of the MEMD paper, ``SD = sum ||M||^2 / sum ||m||^2 <
         sd_threshold`` (sums over time and channels, as in Quinn's ``emd``; the literal
         point-wise ratio of Huang 1998 is undefined where m = 0).
@@ -104,6 +108,12 @@ class MEMDConfig(ConfigMixin):
         What happens when ``max_iterations`` is hit: a :class:`ConvergenceWarning`, a
         :class:`hhtsim.errors.ConvergenceError`, or nothing. The IMF indices are always listed
         in ``stats["max_iterations_hit"]``.
+    standardize : bool
+        Divide each channel by its standard deviation before sifting and multiply the IMFs
+        back after (the trend is ``x - sum(imfs)``, so the reconstruction stays exact). MEMD
+        does not normalise channels: without this, a channel 100x smaller than the rest has
+        almost no say in the envelopes and its oscillation leaks into neighbouring IMFs.
+        Default False (signals in one unit); see ``STANDARDIZE_NOTE`` for motion signals.
     """
 
     n_dirs: int | None = None
@@ -114,6 +124,7 @@ class MEMDConfig(ConfigMixin):
     max_imfs: int | None = None
     max_iterations: int = 1000
     on_max_iterations: str = "warn"
+    standardize: bool = False
 
     _tuple_fields = ("thresholds",)
 
@@ -137,6 +148,9 @@ class MEMDConfig(ConfigMixin):
                                                              lo=0.0))
         check_int("max_imfs", self.max_imfs, 0, allow_none=True)
         check_int("max_iterations", self.max_iterations, 1)
+        if not isinstance(self.standardize, (bool, np.bool_)):
+            raise ParameterError(f"standardize={self.standardize!r} must be True or False")
+        object.__setattr__(self, "standardize", bool(self.standardize))
         if self.on_max_iterations not in _ON_MAX:
             raise ParameterError(
                 f"on_max_iterations={self.on_max_iterations!r} must be one of {list(_ON_MAX)}"
@@ -164,9 +178,10 @@ class NAMEMDConfig(MEMDConfig):
         up to C).
     noise_ratio : float
         Noise std as a fraction of the signal's std (default 0.1; the paper recommends
-        8-10 %). The signal std is the RMS of the per-channel standard deviations,
-        ``sqrt(mean_c var(x[:, c]))``, so constant channels do not make it zero (only an
-        entirely constant signal has no noise, and then no IMFs).
+        8-10 %), > 0 (without noise NA-MEMD is MEMD: use :func:`memd`). The signal std is the
+        RMS of the per-channel standard deviations, ``sqrt(mean_c var(x[:, c]))`` (of the
+        standardised channels with ``standardize=True``), so constant channels do not make it
+        zero (only an entirely constant signal has no noise, and then no IMFs).
     seed : int or None
         Seed of ``np.random.default_rng``. None draws fresh entropy; the value used is stored in
         ``Decomposition.config["seed"]`` so the run can be repeated bit for bit.
@@ -179,8 +194,11 @@ class NAMEMDConfig(MEMDConfig):
     def __post_init__(self):
         super().__post_init__()
         check_int("noise_channels", self.noise_channels, 1)
+        if self.noise_ratio == 0:
+            raise ParameterError("noise_ratio=0 adds no noise, which makes NA-MEMD plain MEMD; "
+                                 "use noise_ratio > 0 (the paper: 0.08-0.1) or memd()")
         object.__setattr__(self, "noise_ratio", check_float("noise_ratio", self.noise_ratio,
-                                                            lo=0.0, lo_open=False))
+                                                            lo=0.0))
         check_int("seed", self.seed, 0, allow_none=True)
 
 
@@ -226,6 +244,11 @@ def _buffer(workspace: dict | None, name: str, rows: int, C: int) -> np.ndarray:
 
 def _envelope(m: np.ndarray, Vt: np.ndarray, need_amp: bool,
               batch_bytes: int = BATCH_BYTES, workspace: dict | None = None) -> Envelope:
+    with _threads.serialised():  # workqueue: one thread in the kernels at a time
+        return _envelope_kernels(m, Vt, need_amp, batch_bytes, workspace)
+
+
+def _envelope_kernels(m, Vt, need_amp, batch_bytes, workspace) -> Envelope:
     T, C = m.shape
     PT = _k.project(m, Vt)
     next_, nz, tkx, skx, nkx, tkn, skn, nkn = _k.knots(PT, _k.NBSYM)
@@ -278,7 +301,8 @@ def mean_envelope(mode, directions, *, amplitude: bool = True) -> Envelope:
 
 
 def _count_extrema(r: np.ndarray, Vt: np.ndarray) -> np.ndarray:
-    return _k.count_extrema(_k.project(r, Vt))
+    with _threads.serialised():
+        return _k.count_extrema(_k.project(r, Vt))
 
 
 # ----------------------------------------------------------------------------- driver
@@ -294,12 +318,6 @@ def _rilling_stop(env: Envelope, thresholds) -> bool:
     return bool(np.mean(sigma > t1) <= alpha and np.all(sigma <= t2))
 
 
-def _progress_bar(progress: bool, desc: str):
-    if not progress:
-        return None
-    from tqdm.auto import tqdm
-
-    return tqdm(desc=desc, unit="sift", leave=True)  # one finished line per IMF stays
 
 
 def _decompose(x: np.ndarray, V: np.ndarray, cfg: MEMDConfig, *, progress: bool = False,
@@ -327,7 +345,8 @@ def _decompose(x: np.ndarray, V: np.ndarray, cfg: MEMDConfig, *, progress: bool 
         m = r.copy()
         it = 0
         counter = 0
-        bar = _progress_bar(progress, f"{label} IMF {len(imfs) + 1}")
+        # one finished line per IMF (a bar on a terminal, a line in logs)
+        bar = _progress.progress(f"{label} IMF {len(imfs) + 1}", unit="sift", show=progress)
         converged = True
         try:
             while True:
@@ -338,15 +357,15 @@ def _decompose(x: np.ndarray, V: np.ndarray, cfg: MEMDConfig, *, progress: bool 
                     break
                 env = _envelope(m, Vt, need_amp, workspace=workspace)
                 it += 1
-                if bar is not None:
-                    bar.update(1)
+                bar.update(1)
                 if env.n_used == 0:
                     break
                 if cfg.stop == "rilling":
                     if _rilling_stop(env, cfg.thresholds):
                         break
                 elif cfg.stop == "s-number":
-                    if np.all(np.abs(env.n_extrema - env.n_zero) <= 1):
+                    # memd.m: restart the count only when every direction fails
+                    if np.any(np.abs(env.n_extrema - env.n_zero) <= 1):
                         counter += 1
                         if counter >= S:
                             break
@@ -361,8 +380,7 @@ def _decompose(x: np.ndarray, V: np.ndarray, cfg: MEMDConfig, *, progress: bool 
                 else:
                     m = m - env.mean
         finally:
-            if bar is not None:
-                bar.close()
+            bar.close()
         if not converged:
             k = len(imfs)
             hit.append(k)
@@ -434,6 +452,7 @@ def memd(
     max_imfs: int | None = None,
     max_iterations: int = 1000,
     on_max_iterations: str = "warn",
+    standardize: bool = False,
     config: MEMDConfig | Mapping[str, Any] | None = None,
     fps: float | None = None,
     channel_names=None,
@@ -446,8 +465,9 @@ def memd(
     signals : np.ndarray [shape=(T, C) or (T,)] or Signals
         Time first. Anything with ``values`` (T, C), ``fps`` and ``channel_names`` is read
         through :func:`~hhtsim.hht.decomposition.as_signal_array`.
-    n_dirs, stop, thresholds, n_sifts, sd_threshold, max_imfs, max_iterations, on_max_iterations
-        See :class:`MEMDConfig` (same names and defaults).
+    n_dirs, stop, thresholds, n_sifts, sd_threshold, max_imfs, max_iterations, on_max_iterations, standardize
+        See :class:`MEMDConfig` (same names and defaults). ``n_dirs`` must be at least the
+        number of channels.
     config : MEMDConfig or Mapping, optional
         All of the above in one object (e.g. ``Decomposition.config`` of an earlier run);
         unknown keys are an error. Do not combine with the keyword parameters.
@@ -455,7 +475,8 @@ def memd(
         Sampling rate in Hz (taken from a Signals object; default 1.0 for arrays).
     channel_names : sequence of str, optional
     progress : bool
-        Show a tqdm bar per IMF (sifting iterations). Default False.
+        Report progress per IMF (sifting iterations; a bar on a terminal, one line per IMF
+        otherwise, see :mod:`hhtsim._progress`). Default False.
 
     Returns
     -------
@@ -493,16 +514,48 @@ def memd(
     cfg = _resolve_config(MEMDConfig, config, dict(
         n_dirs=n_dirs, stop=stop, thresholds=thresholds, n_sifts=n_sifts,
         sd_threshold=sd_threshold, max_imfs=max_imfs, max_iterations=max_iterations,
-        on_max_iterations=on_max_iterations))
+        on_max_iterations=on_max_iterations, standardize=standardize))
     x, fps_, names = as_signal_array(signals, fps=fps, channel_names=channel_names)
     C = x.shape[1]
-    K = cfg.n_dirs if cfg.n_dirs is not None else default_n_dirs(C)
+    K = _n_dirs(cfg, C, C)
     if C == 1:
         K = 1  # +1 and -1 are the only directions and give the same envelopes
     V = hammersley_directions(K, C)
-    imfs, trend, stats = _decompose(x, V, cfg, progress=progress, label="MEMD")
+    scale = channel_scale(x) if cfg.standardize else None
+    z = x if scale is None else x / scale
+    imfs, trend, stats = _decompose(z, V, cfg, progress=progress, label="MEMD")
+    if scale is not None:
+        imfs, trend = _unstandardize(imfs, x, scale)
+        stats["channel_scale"] = scale.tolist()
     return Decomposition(imfs=imfs, trend=trend, fps=fps_, channel_names=names, method="memd",
                          config=cfg.to_dict(), stats=stats, provenance=_provenance(x))
+
+
+def _n_dirs(cfg: MEMDConfig, n_total: int, n_signal: int) -> int:
+    """The direction count: the configured one (checked) or the default for n_total channels."""
+    default = default_n_dirs(n_total)
+    if cfg.n_dirs is None:
+        return default
+    if n_total > 1 and cfg.n_dirs < n_total:
+        what = (f"{n_total} channels" if n_total == n_signal else
+                f"{n_total} channels ({n_signal} signal + {n_total - n_signal} noise)")
+        raise ParameterError(
+            f"n_dirs={cfg.n_dirs} is fewer than the {what}: the projections would not span "
+            f"every channel; use n_dirs >= {n_total} (default None = max(64, 2 x {n_total}) "
+            f"= {default})")
+    return cfg.n_dirs
+
+
+def channel_scale(x: np.ndarray) -> np.ndarray:
+    """Per-channel standard deviation [shape=(C,)], 1.0 for constant channels."""
+    sd = np.std(np.asarray(x, dtype=np.float64), axis=0)
+    return np.where(sd > 0, sd, 1.0)
+
+
+def _unstandardize(imfs: np.ndarray, x: np.ndarray, scale: np.ndarray):
+    """IMFs back in the channels' units; the trend is the rest, so the sum stays exact."""
+    imfs = imfs * scale
+    return imfs, x - imfs.sum(axis=0)
 
 
 def noise_std(x: np.ndarray, noise_ratio: float) -> float:
@@ -529,6 +582,7 @@ def na_memd(
     max_imfs: int | None = None,
     max_iterations: int = 1000,
     on_max_iterations: str = "warn",
+    standardize: bool = False,
     config: NAMEMDConfig | Mapping[str, Any] | None = None,
     fps: float | None = None,
     channel_names=None,
@@ -548,8 +602,9 @@ def na_memd(
     noise_channels, noise_ratio, seed
         See :class:`NAMEMDConfig`. The same seed and input give identical output, bit for bit
         (independent of the number of threads).
-    n_dirs, stop, thresholds, n_sifts, sd_threshold, max_imfs, max_iterations, on_max_iterations
-        As in :func:`memd`.
+    n_dirs, stop, thresholds, n_sifts, sd_threshold, max_imfs, max_iterations, on_max_iterations, standardize
+        As in :func:`memd`; ``n_dirs`` must be at least C + q (signal and noise channels).
+        With ``standardize`` the noise is added to the standardised channels.
     config : NAMEMDConfig or Mapping, optional
     fps, channel_names, progress
         As in :func:`memd`.
@@ -564,20 +619,27 @@ def na_memd(
     cfg = _resolve_config(NAMEMDConfig, config, dict(
         noise_channels=noise_channels, noise_ratio=noise_ratio, seed=seed, n_dirs=n_dirs,
         stop=stop, thresholds=thresholds, n_sifts=n_sifts, sd_threshold=sd_threshold,
-        max_imfs=max_imfs, max_iterations=max_iterations, on_max_iterations=on_max_iterations))
+        max_imfs=max_imfs, max_iterations=max_iterations, on_max_iterations=on_max_iterations,
+        standardize=standardize))
     x, fps_, names = as_signal_array(signals, fps=fps, channel_names=channel_names)
     T, C = x.shape
+    q = cfg.noise_channels
+    K = _n_dirs(cfg, C + q, C)
     if cfg.seed is None:
         cfg = cfg.replace(seed=int(np.random.SeedSequence().entropy % (2**63)))
-    q = cfg.noise_channels
-    sd = noise_std(x, cfg.noise_ratio)
+    scale = channel_scale(x) if cfg.standardize else None
+    z = x if scale is None else x / scale
+    sd = noise_std(z, cfg.noise_ratio)
     rng = np.random.default_rng(cfg.seed)
     noise = rng.standard_normal((T, q)) * sd
-    xa = np.concatenate([x, noise], axis=1)
-    K = cfg.n_dirs if cfg.n_dirs is not None else default_n_dirs(C + q)
+    xa = np.concatenate([z, noise], axis=1)
     V = hammersley_directions(K, C + q)
     imfs, trend, stats = _decompose(xa, V, cfg, progress=progress, label="NA-MEMD")
+    imfs, trend = imfs[:, :, :C], trend[:, :C]
+    if scale is not None:
+        imfs, trend = _unstandardize(imfs, x, scale)
+        stats["channel_scale"] = scale.tolist()
     stats["noise_std"] = sd
-    return Decomposition(imfs=imfs[:, :, :C], trend=trend[:, :C], fps=fps_, channel_names=names,
+    return Decomposition(imfs=imfs, trend=trend, fps=fps_, channel_names=names,
                          method="na-memd", config=cfg.to_dict(), stats=stats,
                          provenance=_provenance(x))
