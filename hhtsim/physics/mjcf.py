@@ -1,0 +1,847 @@
+"""A MuJoCo humanoid (MJCF) built from a BVH skeleton.
+
+One body per BVH joint, hinges declared in the joint's channel order (MuJoCo composes the hinges
+of a body in declaration order, which is BVH's intrinsic Euler convention, so replay is exact),
+three slides for a non-root joint with position channels, a free joint for every moving root
+(a direct child of the world; a placeholder root such as Bandai's ``joint_Root`` becomes a
+mocap body and the moving root below it a free body of its own). Capsules run along the bones
+with radii by body part, scaled to the figure's height; each foot is a heel-to-ball capsule and
+a toe capsule (or one heel-to-tip capsule without a toe joint) whose soles sit where the
+reference clip's planted feet are; the head is a sphere and each hand a capsule. Masses come
+from the geom volumes at body density. Self-collision is on, minus parent-child pairs (MuJoCo),
+bodies two links apart and pairs that already touch in the rest pose (``<exclude>``).
+
+World frame = hhtsim's: metres, Z up (a Y-up file is turned +90 degrees about X at the roots).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import re
+import xml.etree.ElementTree as ET
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+from types import MappingProxyType
+
+import numpy as np
+
+from ..errors import ParameterError
+from ..motion.kinematics import Y_UP_TO_Z_UP, global_transforms
+from ..motion.motion import Motion
+from ..motion.skeleton import POSITION_CHANNELS, ROTATION_CHANNELS, Skeleton
+from .anatomy import SIDES, anatomy, chain_length, rest_positions
+
+__all__ = [
+    "DENSITY_KG_M3",
+    "METADATA_NAME",
+    "RADIUS_FRACTIONS",
+    "Humanoid",
+    "build_model",
+    "load_model",
+    "save_model",
+]
+
+#: Capsule radius of each body part as a fraction of the figure's height (a 1.70 m figure:
+#: torso 9.4 cm, thigh 6.1 cm, shin 4.8 cm, upper arm 4.1 cm, forearm 3.2 cm).
+RADIUS_FRACTIONS = MappingProxyType({
+    "torso": 0.055, "pelvis": 0.048, "shoulder": 0.028, "neck": 0.026,
+    "upper_arm": 0.024, "forearm": 0.019, "arm": 0.018, "hand": 0.018,
+    "thigh": 0.036, "shin": 0.028, "leg": 0.024, "foot": 0.014,
+})
+#: Body density (kg/m^3) for the masses; the human body is 985-1070 kg/m^3.
+DENSITY_KG_M3 = 1000.0
+#: Name of the MJCF ``<custom><text>`` element holding what :func:`load_model` needs.
+METADATA_NAME = "hhtsim.humanoid"
+HEAD_FRACTION = 0.115  # head (skull base to crown) per height, when the rig has no head-top site
+TOE_EXTENSION = 0.35  # toe length per ankle-ball length, when the toe has no End Site
+HEEL_BACK = 0.25      # heel behind the ankle per ankle-ball horizontal length
+REST_TOUCH = 0.003    # geoms nearer than this fraction of the height count as touching at rest
+
+_AXIS_VEC = {"X": (1.0, 0.0, 0.0), "Y": (0.0, 1.0, 0.0), "Z": (0.0, 0.0, 1.0)}
+_NAME_OK = re.compile(r"[^A-Za-z0-9_.:\-]")
+
+
+@dataclass(frozen=True, eq=False)
+class Humanoid:
+    """A generated MuJoCo humanoid and what hhtsim needs to drive and read it.
+
+    Attributes
+    ----------
+    xml : str
+        The MJCF text (with the metadata element :data:`METADATA_NAME`).
+    skeleton : Skeleton
+        The BVH skeleton the model replays exactly.
+    joint_bodies : tuple of str [length J]
+        MuJoCo body name of each BVH joint, in ``skeleton.joint_names`` order.
+    foot_geoms : Mapping side -> tuple of str
+        Geom names of the left and right foot (heel capsule first).
+    geom_parts : Mapping geom name -> part
+        ``"torso"``, ``"head"``, ``"left_arm"``, ``"left_hand"``, ``"left_leg"``,
+        ``"left_foot"``, (and right), ``"floor"``.
+    height_m : float
+        The figure's height (crown to sole), metres: what the thresholds scale with.
+    mass_kg : float
+        Total mass of the bodies (geom volumes at ``density_kg_m3``).
+    build : Mapping
+        How it was built (options, reference clip, rest pose used), for provenance.
+    """
+
+    xml: str
+    skeleton: Skeleton
+    joint_bodies: tuple[str, ...]
+    foot_geoms: Mapping[str, tuple[str, ...]]
+    geom_parts: Mapping[str, str]
+    height_m: float
+    mass_kg: float
+    build: Mapping = field(default_factory=dict)
+
+    def __post_init__(self):
+        object.__setattr__(self, "foot_geoms", MappingProxyType(
+            {k: tuple(v) for k, v in self.foot_geoms.items()}))
+        object.__setattr__(self, "geom_parts", MappingProxyType(dict(self.geom_parts)))
+        object.__setattr__(self, "build", MappingProxyType(dict(self.build)))
+
+    @cached_property
+    def sha256(self) -> str:
+        return hashlib.sha256(self.xml.encode()).hexdigest()
+
+    def model(self):
+        """The compiled ``mujoco.MjModel`` (compiled once per process for this XML)."""
+        return _compiled(self.xml)
+
+    def check_motion(self, motion: Motion) -> None:
+        """Raise a ParameterError unless ``motion`` is on the skeleton this model was built for."""
+        a, b = self.skeleton, motion.skeleton
+        if not a.same_layout(b):
+            missing = [n for n in b.joint_names if n not in a.joint_names][:3]
+            extra = f" (joints {missing} are not in the model)" if missing else ""
+            raise ParameterError(
+                f"the model was built for another skeleton: {a.n_joints} joints / "
+                f"{a.n_channels} channels vs the motion's {b.n_joints} / {b.n_channels}{extra}; "
+                "build one for this file with `hhtsim model build FILE.bvh -o MODEL.xml`"
+            )
+        scale_a = a.offsets * a.length_unit_m
+        scale_b = b.offsets * b.length_unit_m
+        bad = np.flatnonzero(np.abs(scale_a - scale_b).max(axis=1) > 1e-6)
+        if bad.size or a.up_axis != b.up_axis or not np.array_equal(
+                a.position_replaces_offset, b.position_replaces_offset):
+            what = (f"joint {b.joint_names[bad[0]]!r} has another OFFSET"
+                    if bad.size else "the up axis or position-channel convention differs")
+            raise ParameterError(
+                f"the model was built for another skeleton: {what}; build one for this file "
+                "with `hhtsim model build FILE.bvh -o MODEL.xml`"
+            )
+
+    def body_ids(self) -> np.ndarray:
+        """(J,) MuJoCo body id of each BVH joint."""
+        import mujoco
+
+        m = self.model()
+        return np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, n) for n in self.joint_bodies])
+
+    def geom_ids(self, names) -> np.ndarray:
+        import mujoco
+
+        m = self.model()
+        return np.array([mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, n) for n in names], dtype=int)
+
+
+_MODELS: dict[str, object] = {}
+
+
+def _compiled(xml: str):
+    key = hashlib.sha256(xml.encode()).hexdigest()
+    model = _MODELS.get(key)
+    if model is None:
+        import mujoco
+
+        try:
+            model = mujoco.MjModel.from_xml_string(xml)
+        except ValueError as exc:
+            raise ParameterError(f"MuJoCo cannot compile the model: {exc}") from None
+        _MODELS[key] = model
+    return model
+
+
+# --------------------------------------------------------------------------------------------
+# names and numbers
+
+
+def _fmt(v) -> str:
+    return " ".join(repr(float(x)) if x != 0 else "0" for x in np.ravel(v))
+
+
+def _body_names(sk: Skeleton) -> tuple[str, ...]:
+    out: list[str] = []
+    seen: set[str] = set()
+    for name in sk.joint_names:
+        base = _NAME_OK.sub("_", name) or "joint"
+        cand, k = base, 1
+        while cand in seen:
+            k += 1
+            cand = f"{base}_{k}"
+        seen.add(cand)
+        out.append(cand)
+    return tuple(out)
+
+
+def _quat_wxyz(R: np.ndarray) -> np.ndarray:
+    from scipy.spatial.transform import Rotation
+
+    x, y, z, w = np.moveaxis(Rotation.from_matrix(R.reshape(-1, 3, 3)).as_quat(), -1, 0)
+    return np.stack([w, x, y, z], axis=-1).reshape(R.shape[:-2] + (4,))
+
+
+def world_rotation(sk: Skeleton) -> np.ndarray:
+    """(3, 3) rotation from the file's axes to hhtsim's world (Z up)."""
+    return Y_UP_TO_Z_UP if sk.up_axis == "Y" else np.eye(3)
+
+
+# --------------------------------------------------------------------------------------------
+# joint layout
+
+
+@dataclass(frozen=True)
+class JointPlan:
+    """How each BVH joint is driven in MuJoCo (what :mod:`replay` fills in)."""
+
+    free: tuple[int, ...]        # joints whose body has a free joint (world children)
+    mocap: tuple[int, ...]       # placeholder roots: mocap bodies
+    world: tuple[int, ...]       # world children (free, mocap, or fixed roots)
+    slides: tuple[int, ...]      # non-free joints with position channels
+    hinges: tuple[int, ...]      # non-free, non-mocap joints with rotation channels
+
+
+def joint_plan(sk: Skeleton) -> JointPlan:
+    """Which joints get free, mocap, slide and hinge joints (see the module docstring)."""
+    placeholders = set(sk.placeholder_roots)
+    moving = set(sk.moving_roots)
+    world = tuple(j for j in range(sk.n_joints) if sk.parents[j] < 0 or j in moving)
+    free = tuple(j for j in world if j not in placeholders and sk.has_position[j])
+    mocap = tuple(j for j in world if j in placeholders)
+    slides = tuple(j for j in range(sk.n_joints) if sk.has_position[j] and j not in world)
+    hinges = tuple(j for j in range(sk.n_joints)
+                   if sk.has_rotation[j] and j not in free and j not in mocap)
+    return JointPlan(free=free, mocap=mocap, world=world, slides=slides, hinges=hinges)
+
+
+def joint_names_for(sk: Skeleton, bodies: tuple[str, ...], j: int) -> tuple[list[str], list[str]]:
+    """MuJoCo joint names of BVH joint ``j``: (slides in X, Y, Z order, hinges in channel order)."""
+    slides = [f"{bodies[j]}:{c}" for c in POSITION_CHANNELS] if sk.has_position[j] else []
+    hinges = [f"{bodies[j]}:{c}" for c in sk.channels[j] if c in ROTATION_CHANNELS]
+    return slides, hinges
+
+
+# --------------------------------------------------------------------------------------------
+# geometry
+
+
+@dataclass
+class _Geom:
+    body: int
+    name: str
+    part: str
+    kind: str          # "capsule" | "sphere"
+    p0: np.ndarray     # body-frame metres
+    p1: np.ndarray | None
+    radius: float
+
+
+def _seg_point_dist(p, a, b) -> float:
+    ab = b - a
+    t = np.clip(np.dot(p - a, ab) / max(np.dot(ab, ab), 1e-30), 0.0, 1.0)
+    return float(np.linalg.norm(p - (a + t * ab)))
+
+
+def _unit(v, fallback=None):
+    n = np.linalg.norm(v)
+    if n < 1e-12:
+        return fallback
+    return v / n
+
+
+def _trunk_scale(sk: Skeleton, an) -> float:
+    """A height proxy from the rig alone (m): pelvis-to-skull plus pelvis-to-ankle lengths / 0.84."""
+    legs = [chain_length(sk, an.pelvis, leg.ankle) for leg in an.legs.values()] or [0.0]
+    up = chain_length(sk, an.pelvis, an.head) if an.head is not None else 0.0
+    base = (up + float(np.mean(legs))) * sk.length_unit_m
+    return base / (1.0 - HEAD_FRACTION - 0.04) if base > 0 else 1.7
+
+
+def _bone_kind(sk: Skeleton, an, parent: int, child: int | None) -> str | None:
+    """Body part of the bone from ``parent`` to ``child`` (None: an End Site), or None when
+    the bone gets no capsule (helper branches off the trunk)."""
+    main = set(an.main_path)
+    part = an.parts[parent][1]
+    child_part = an.parts[child][1] if child is not None else part
+    if parent in main:
+        if child is None or child in main:
+            vec = sk.offsets[child] if child is not None else sk.end_site_offsets[
+                np.flatnonzero(sk.end_site_parents == parent)].mean(axis=0)
+            long = np.linalg.norm(vec) * sk.length_unit_m > 0.08 * _trunk_scale(sk, an)
+            # a long spine-to-neck bone (DAZ "chest > neck") is upper chest, not neck
+            return "neck" if part == "head" or (child_part == "head" and not long) else "torso"
+        return {"leg": "pelvis", "arm": "shoulder"}.get(child_part)
+    if part not in ("arm", "leg"):
+        return None
+    seg = an.limb_segment(sk, parent)
+    return {"upper_arm": "upper_arm", "forearm": "forearm", "thigh": "thigh", "shin": "shin",
+            "above_shoulder": "shoulder", "above_hip": "pelvis"}.get(seg, part)
+
+
+def _part_label(an, j: int, kind: str) -> str:
+    side, part = an.parts[j]
+    if kind in ("pelvis", "torso"):
+        return "torso"
+    if kind == "foot":
+        return f"{side}_foot"
+    if kind == "hand":
+        return f"{side}_hand"
+    if part in ("arm", "leg") and side in SIDES:
+        return f"{side}_{part}"
+    if part == "head" or kind == "neck":
+        return "head"
+    return "torso"
+
+
+def _foot_frames(reference: Motion | None, sk: Skeleton, an, height_m: float):
+    """Per leg: down direction in the ankle and toe frames and the planted sole heights (m).
+
+    From the reference clip's planted frames (low and slow) when given, else from the zero
+    pose (when upright) or the shin direction.
+    """
+    unit = sk.length_unit_m
+    A = world_rotation(sk)
+    upright = _zero_pose_upright(sk, an)
+    out = {}
+    if reference is not None:
+        R_file, p_file = global_transforms(reference)
+        R = np.einsum("ab,tjbc->tjac", A, R_file)
+        p = np.einsum("ab,tjb->tja", A, p_file) * unit
+        es_world = {}
+        for e, par in enumerate(sk.end_site_parents):
+            es_world[e] = p[:, par] + np.einsum("tab,b->ta", R[:, par], sk.end_site_offsets[e] * unit)
+    for side, leg in an.legs.items():
+        a, t = leg.ankle, leg.toe
+        tip_joint = t if t is not None else a
+        es = np.flatnonzero(sk.end_site_parents == tip_joint)
+        tip_local = sk.end_site_offsets[es].mean(axis=0) * unit if es.size else None
+        if tip_local is not None and np.linalg.norm(tip_local) < 0.006 * height_m:
+            tip_local = None
+        ball = sk.offsets[t] * unit if t is not None else None
+        info = {"tip_local": tip_local, "ball": ball}
+        planted = None
+        if reference is not None and reference.n_frames >= 10:
+            pts = [p[:, a]] + ([p[:, t]] if t is not None else [])
+            if tip_local is not None:
+                pts.append(p[:, tip_joint] + np.einsum("tab,b->ta", R[:, tip_joint], tip_local))
+            pts = np.stack(pts, axis=1)  # (T, P, 3)
+            low = pts[..., 2].min(axis=1)
+            lowest_pt = pts[np.arange(len(pts)), pts[..., 2].argmin(axis=1)]
+            speed = np.zeros(len(pts))
+            speed[1:] = np.linalg.norm(np.diff(lowest_pt[:, :2], axis=0), axis=1) * reference.fps
+            level = np.percentile(low, 5) + 0.02 * height_m
+            planted = (low <= level) & (speed <= 0.15 * height_m)
+            if planted.sum() < 5:
+                planted = None
+        up_file = np.array(_AXIS_VEC[sk.up_axis])
+        d_rig = -up_file
+        fwd = _unit(ball) if ball is not None else (_unit(tip_local) if tip_local is not None else None)
+        if not upright:  # perpendicular to the foot, on the shin's side
+            d_rig = _unit(sk.offsets[a].astype(float), -up_file)
+            if fwd is not None:
+                d_rig = _unit(d_rig - np.dot(d_rig, fwd) * fwd, -up_file)
+        if planted is not None:
+            ankle_z = pts[:, 0, 2]
+            heel = float(np.percentile(ankle_z[planted], 10))
+            toe_pts = pts[planted][:, 1:] if pts.shape[1] > 1 else pts[planted]
+            sole = float(max(np.median(toe_pts[..., 2].min(axis=1)), 0.0))
+            if upright:  # a standing zero pose is the rig's flat foot
+                d_a = d_t = d_rig
+            else:  # world down in the foot's frame while it stands flat (heel down too)
+                down = np.array([0.0, 0.0, -1.0])
+                flat = planted & (ankle_z <= heel + 0.006 * height_m)
+                d_a = _unit(np.einsum("tba,b->a", R[flat, a], down))
+                d_t = _unit(np.einsum("tba,b->a", R[planted, t], down)) if t is not None else d_a
+            info.update(down_ankle=d_a, down_toe=d_t, sole_m=sole, heel_m=heel, fitted=True,
+                        planted_frames=int(planted.sum()))
+        else:
+            r = RADIUS_FRACTIONS["foot"] * height_m
+            drops = [np.dot(x, d_rig) for x in (ball, None if tip_local is None or t is not None else tip_local)
+                     if x is not None]
+            if t is not None and tip_local is not None:
+                drops.append(np.dot(ball + tip_local, d_rig))
+            info.update(down_ankle=d_rig, down_toe=d_rig, sole_m=r,
+                        heel_m=(max(drops) if drops else 0.0) + r, fitted=False, planted_frames=0)
+        out[side] = info
+    fitted = [f for f in out.values() if f["fitted"]]
+    if len(fitted) > 1:  # one body: both soles alike (a rarely planted foot would read high)
+        sole = float(np.mean([f["sole_m"] for f in fitted]))
+        heel = float(np.mean([f["heel_m"] for f in fitted]))
+        for f in fitted:
+            f["sole_m"], f["heel_m"] = sole, heel
+    return out
+
+
+def _zero_pose_upright(sk: Skeleton, an) -> bool:
+    """True when the zero pose stands: the head above the pelvis and the ankles below it."""
+    if an.head is None or not an.legs:
+        return False
+    up = np.array(_AXIS_VEC[sk.up_axis])
+    rest, _ = rest_positions(sk)
+    span = max(chain_length(sk, an.pelvis, an.head), 1e-9)
+    head_up = np.dot(rest[an.head] - rest[an.pelvis], up) > 0.6 * span
+    legs_down = all(
+        np.dot(rest[leg.ankle] - rest[an.pelvis], up) < -0.6 * chain_length(sk, an.pelvis, leg.ankle)
+        for leg in an.legs.values())
+    return bool(head_up and legs_down)
+
+
+def _has_crown(sk: Skeleton, an, height_m: float) -> bool:
+    """True when a joint or End Site of the head reaches >= 6 % of the height past the skull joint."""
+    rest, rest_es = rest_positions(sk)
+    h = an.head
+    desc = list(sk.descendants(h))
+    pts = [rest[d] for d in desc if d != h] + [rest_es[e] for e in np.flatnonzero(np.isin(sk.end_site_parents, desc))]
+    return any(np.linalg.norm(p - rest[h]) * sk.length_unit_m >= 0.06 * height_m for p in pts)
+
+
+def _head_length(sk: Skeleton, an, height_m: float) -> tuple[np.ndarray, float]:
+    """Direction (head frame) and length (m) from the skull joint to the crown."""
+    unit = sk.length_unit_m
+    h = an.head
+    es = np.flatnonzero(sk.end_site_parents == h)
+    tip = sk.end_site_offsets[es].mean(axis=0) * unit if es.size else np.zeros(3)
+    along = _unit(sk.offsets[h].astype(float), np.array(_AXIS_VEC[sk.up_axis]))
+    if np.linalg.norm(tip) >= 0.06 * height_m:
+        return _unit(tip), max(float(np.linalg.norm(tip)), HEAD_FRACTION * height_m)
+    return along, HEAD_FRACTION * height_m
+
+
+def _estimate_height(sk: Skeleton, an, reference: Motion | None) -> float:
+    """First height estimate (m): crown to ankle of the straightened figure, or the clip's."""
+    unit = sk.length_unit_m
+    if reference is not None and reference.n_frames:
+        from ..motion.units import skeleton_height
+
+        return float(skeleton_height(reference) * unit)
+    return _trunk_scale(sk, an)
+
+
+def _geometry(sk: Skeleton, an, bodies, H: float, feet: dict) -> list[_Geom]:
+    unit = sk.length_unit_m
+    rest, rest_es = rest_positions(sk)
+    min_len = 0.012 * H
+    geoms: list[_Geom] = []
+    foot_joints = {leg.ankle: side for side, leg in an.legs.items()}
+    toe_joints = {leg.toe: side for side, leg in an.legs.items() if leg.toe is not None}
+    hand_joints = {j: side for side, j in an.hands.items()}
+
+    # bones: from each joint (its body) to each child / End Site
+    candidates = []  # (parent, child_or_None, p0_file, p1_file, local_vec_m)
+    for j in range(sk.n_joints):
+        if j in an.no_geometry or j in foot_joints or j in toe_joints or j in hand_joints or j == an.head:
+            continue
+        for c in sk.children[j]:
+            vec = sk.offsets[c] * unit
+            if np.linalg.norm(vec) >= min_len and _bone_kind(sk, an, j, c) is not None:
+                candidates.append((j, c, rest[j], rest[c], vec))
+        for e in np.flatnonzero(sk.end_site_parents == j):
+            vec = sk.end_site_offsets[e] * unit
+            if np.linalg.norm(vec) >= min_len and _bone_kind(sk, an, j, None) is not None:
+                candidates.append((j, None, rest[j], rest_es[e], vec))
+    # drop a bone lying inside a longer one (twist and share bones of iClone-style rigs)
+    keep = []
+    tol = 0.01 * H / unit
+    for i, (j, c, a0, a1, vec) in enumerate(candidates):
+        la = np.linalg.norm(a1 - a0)
+        inside = False
+        for k, (j2, c2, b0, b1, vec2) in enumerate(candidates):
+            lb = np.linalg.norm(b1 - b0)
+            if k == i or lb < la - 1e-12 or (abs(lb - la) <= 1e-12 and k > i):
+                continue
+            if _seg_point_dist(a0, b0, b1) <= tol and _seg_point_dist(a1, b0, b1) <= tol:
+                inside = True
+                break
+        if not inside:
+            keep.append((j, c, vec))
+    for j, c, vec in keep:
+        kind = _bone_kind(sk, an, j, c)
+        if kind is None:
+            continue
+        r = RADIUS_FRACTIONS[kind] * H
+        length = float(np.linalg.norm(vec))
+        inset = 0.0 if kind in ("torso", "pelvis") else min(0.5 * r, 0.3 * length)
+        u = vec / length
+        p0, p1 = u * inset, vec - u * inset
+        target = sk.joint_names[c] if c is not None else "end"
+        geoms.append(_Geom(j, f"{bodies[j]}>{_NAME_OK.sub('_', target)}", _part_label(an, j, kind),
+                           "capsule", p0, p1, r))
+
+    # head: a sphere from the skull joint to the crown
+    if an.head is not None:
+        u, length = _head_length(sk, an, H)
+        r = 0.5 * length
+        geoms.append(_Geom(an.head, f"{bodies[an.head]}:head", "head", "sphere", u * r, None, r))
+    # hands: one capsule from the wrist over the fingers
+    for j, side in hand_joints.items():
+        desc = [d for d in sk.descendants(j) if d != j]
+        pts = [rest[d] - rest[j] for d in desc]
+        pts += [rest_es[e] - rest[j] for e in np.flatnonzero(np.isin(sk.end_site_parents, [j] + desc))]
+        pts = [p * unit for p in pts if np.linalg.norm(p) * unit >= min_len]
+        fore = _unit(sk.offsets[j].astype(float), np.array([1.0, 0, 0]))
+        if pts:
+            u = _unit(np.mean(pts, axis=0), fore)
+            length = max(float(np.dot(p, u)) for p in pts) * 0.85
+        else:
+            u, length = fore, 0.1 * H
+        r = RADIUS_FRACTIONS["hand"] * H
+        length = max(length, 2.5 * r)
+        geoms.append(_Geom(j, f"{bodies[j]}:hand", f"{side}_hand", "capsule",
+                           u * 0.5 * r, u * (length - r), r))
+    # feet
+    r = RADIUS_FRACTIONS["foot"] * H
+    for side, leg in an.legs.items():
+        f = feet[side]
+        d_a, d_t = f["down_ankle"], f["down_toe"]
+        sole, heel_h = f["sole_m"], f["heel_m"]
+        ball, tip = f["ball"], f["tip_local"]
+        if ball is None and tip is None:
+            geoms.append(_Geom(leg.ankle, f"{bodies[leg.ankle]}:heel", f"{side}_foot", "sphere",
+                               d_a * (heel_h - r), None, r))
+            continue
+        front = ball if ball is not None else tip
+        horiz = front - np.dot(front, d_a) * d_a
+        back = -HEEL_BACK * horiz
+        heel_c = d_a * (heel_h - r) + back
+        if leg.toe is None:
+            geoms.append(_Geom(leg.ankle, f"{bodies[leg.ankle]}:foot", f"{side}_foot", "capsule",
+                               heel_c, tip + d_a * (sole - r), r))
+            continue
+        geoms.append(_Geom(leg.ankle, f"{bodies[leg.ankle]}:heel", f"{side}_foot", "capsule",
+                           heel_c, ball + d_a * (sole - r), r))
+        tip_t = tip if tip is not None else TOE_EXTENSION * ball
+        geoms.append(_Geom(leg.toe, f"{bodies[leg.toe]}:toe", f"{side}_foot", "capsule",
+                           d_t * (sole - r), tip_t + d_t * (sole - r), 0.9 * r))
+    return geoms
+
+
+# --------------------------------------------------------------------------------------------
+# XML
+
+
+def _xml(sk: Skeleton, bodies, plan: JointPlan, geoms: list[_Geom], excludes, meta: dict,
+         name: str, density: float) -> str:
+    unit = sk.length_unit_m
+    A = world_rotation(sk)
+    qA = _quat_wxyz(A)
+    root = ET.Element("mujoco", model=name)
+    ET.SubElement(root, "compiler", angle="radian", boundmass="1e-5", boundinertia="1e-9",
+                  autolimits="true")
+    ET.SubElement(root, "option", timestep="0.005", gravity="0 0 -9.81")
+    ET.SubElement(root, "size", memory="8M")
+    custom = ET.SubElement(root, "custom")
+    ET.SubElement(custom, "text", name=METADATA_NAME, data=json.dumps(meta, separators=(",", ":")))
+    default = ET.SubElement(root, "default")
+    ET.SubElement(default, "geom", density=repr(float(density)), contype="1", conaffinity="1",
+                  condim="3", friction="0.8 0.005 0.0001", rgba="0.75 0.72 0.68 1")
+    ET.SubElement(default, "joint", damping="0", armature="0", limited="false")
+    asset = ET.SubElement(root, "asset")
+    ET.SubElement(asset, "texture", name="grid", type="2d", builtin="checker", width="256",
+                  height="256", rgb1="0.32 0.34 0.38", rgb2="0.42 0.44 0.48")
+    ET.SubElement(asset, "material", name="grid", texture="grid", texrepeat="8 8", reflectance="0")
+    world = ET.SubElement(root, "worldbody")
+    ET.SubElement(world, "light", name="sun", pos="0 0 6", dir="0 0 -1", directional="true")
+    ET.SubElement(world, "geom", name="floor", type="plane", size="0 0 0.05", material="grid",
+                  rgba="1 1 1 1")
+    by_body: dict[int, list[_Geom]] = {}
+    for g in geoms:
+        by_body.setdefault(g.body, []).append(g)
+    elems: dict[int, ET.Element] = {}
+    world_set = set(plan.world)
+    for j in range(sk.n_joints):
+        par = int(sk.parents[j])
+        if j in world_set:
+            parent_el = world
+            pos = A @ (sk.offsets[j] * unit)  # free bodies: only qpos0; qpos places them
+            attrs = {"name": bodies[j], "pos": _fmt(pos), "quat": _fmt(qA)}
+            if j in plan.mocap:
+                attrs["mocap"] = "true"
+        else:
+            parent_el = elems[par]
+            attrs = {"name": bodies[j], "pos": _fmt(sk.offsets[j] * unit)}
+        el = ET.SubElement(parent_el, "body", **attrs)
+        elems[j] = el
+        if j in plan.free:
+            ET.SubElement(el, "freejoint", name=f"{bodies[j]}:free")
+        elif j not in plan.mocap:
+            slides, hinges = joint_names_for(sk, bodies, j)
+            if j in plan.slides:
+                for nm, c in zip(slides, POSITION_CHANNELS):
+                    ET.SubElement(el, "joint", name=nm, type="slide", axis=_fmt(_AXIS_VEC[c[0]]))
+            if j in plan.hinges:
+                rot = [c for c in sk.channels[j] if c in ROTATION_CHANNELS]
+                for nm, c in zip(hinges, rot):
+                    ET.SubElement(el, "joint", name=nm, type="hinge", axis=_fmt(_AXIS_VEC[c[0]]))
+        for g in by_body.get(j, []):
+            attrs = {"name": g.name, "type": g.kind, "size": repr(float(g.radius))}
+            if g.kind == "capsule":
+                attrs["fromto"] = _fmt(np.concatenate([g.p0, g.p1]))
+            else:
+                attrs["pos"] = _fmt(g.p0)
+            if g.part.endswith("_foot"):
+                attrs["rgba"] = "0.55 0.6 0.7 1"
+            ET.SubElement(el, "geom", **attrs)
+        for e in np.flatnonzero(sk.end_site_parents == j):
+            ET.SubElement(el, "site", name=f"{bodies[j]}:{_NAME_OK.sub('_', sk.end_site_names[e])}",
+                          pos=_fmt(sk.end_site_offsets[e] * unit), size="0.005")
+    if excludes:
+        contact = ET.SubElement(root, "contact")
+        for a, b in excludes:
+            ET.SubElement(contact, "exclude", body1=a, body2=b)
+    ET.indent(root, space="  ")
+    return ET.tostring(root, encoding="unicode") + "\n"
+
+
+def _skeleton_meta(sk: Skeleton) -> dict:
+    return {
+        "joint_names": list(sk.joint_names),
+        "parents": [int(p) for p in sk.parents],
+        "offsets": [[float(x) for x in row] for row in sk.offsets],
+        "channels": [list(c) for c in sk.channels],
+        "end_site_parents": [int(p) for p in sk.end_site_parents],
+        "end_site_offsets": [[float(x) for x in row] for row in sk.end_site_offsets],
+        "position_replaces_offset": [bool(b) for b in sk.position_replaces_offset],
+        "length_unit_m": float(sk.length_unit_m),
+        "up_axis": sk.up_axis,
+    }
+
+
+def _skeleton_from_meta(d: Mapping) -> Skeleton:
+    return Skeleton(
+        joint_names=tuple(d["joint_names"]), parents=np.array(d["parents"], dtype=np.int64),
+        offsets=np.array(d["offsets"], dtype=float).reshape(-1, 3),
+        channels=tuple(tuple(c) for c in d["channels"]),
+        end_site_parents=np.array(d["end_site_parents"], dtype=np.int64),
+        end_site_offsets=np.array(d["end_site_offsets"], dtype=float).reshape(-1, 3),
+        position_replaces_offset=np.array(d["position_replaces_offset"], dtype=bool),
+        length_unit_m=float(d["length_unit_m"]), up_axis=d["up_axis"],
+    )
+
+
+# --------------------------------------------------------------------------------------------
+# rest-pose contacts
+
+
+def _collapsed_tree_distance(sk: Skeleton, has_geom: np.ndarray) -> np.ndarray:
+    """(J, J) number of geom-carrying links between bodies (geomless helpers do not count)."""
+    J = sk.n_joints
+    parent = [int(p) for p in sk.parents]
+
+    def chain(j):
+        out = []
+        while j >= 0:
+            out.append(j)
+            j = parent[j]
+        return out
+
+    chains = [chain(j) for j in range(J)]
+    D = np.full((J, J), 99, dtype=int)
+    for a in range(J):
+        ca = chains[a]
+        pos_a = {x: i for i, x in enumerate(ca)}
+        for b in range(a, J):
+            cb = chains[b]
+            common = next((x for x in cb if x in pos_a), None)
+            if common is None:
+                continue
+            path = ca[: pos_a[common] + 1] + cb[: cb.index(common)]
+            inner = [x for x in path if x not in (a, b)]
+            D[a, b] = D[b, a] = 1 + sum(bool(has_geom[x]) for x in inner)
+    np.fill_diagonal(D, 0)
+    return D
+
+
+def _rest_contacts(xml: str, sk: Skeleton, bodies, plan: JointPlan, reference: Motion | None,
+                   upright: bool, H: float):
+    """Body pairs whose geoms touch in the rest pose, and which pose that was."""
+    import mujoco
+
+    from .replay import qpos_from_motion
+
+    model = mujoco.MjModel.from_xml_string(xml)
+    model.geom_margin[:] = REST_TOUCH * H
+    data = mujoco.MjData(model)
+    floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "floor")
+
+    def pairs_at(qpos, mpos, mquat):
+        data.qpos[:] = qpos
+        if model.nmocap:
+            data.mocap_pos[:] = mpos
+            data.mocap_quat[:] = mquat
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_collision(model, data)
+        out = {}
+        for i in range(data.ncon):
+            g1, g2 = data.contact.geom[i]
+            if floor in (g1, g2):
+                continue
+            b1, b2 = sorted((int(model.geom_bodyid[g1]), int(model.geom_bodyid[g2])))
+            out[(b1, b2)] = min(out.get((b1, b2), 0.0), float(data.contact.dist[i]))
+        return out
+
+    zero = Motion(sk, np.zeros((1, sk.n_channels)), 30.0)
+    if not upright and reference is not None and reference.n_frames:
+        # the reference frame with the least interpenetration stands in for a rest pose
+        idx = np.unique(np.linspace(0, reference.n_frames - 1, min(reference.n_frames, 64)).astype(int))
+        sample = reference.with_values(reference.values[idx])
+        q, mp, mq = qpos_from_motion(sample, model, bodies, plan)
+        best = None
+        for k in range(len(idx)):
+            pr = pairs_at(q[k], mp[k], mq[k])
+            score = (sum(-min(v, 0.0) for v in pr.values()), len(pr))
+            if best is None or score < best[0]:
+                best = (score, k, pr)
+        rest_pose = {"pose": "reference frame", "frame": int(idx[best[1]])}
+        pairs = best[2]
+    else:
+        q, mp, mq = qpos_from_motion(zero, model, bodies, plan)
+        pairs = pairs_at(q[0], mp[0], mq[0])
+        rest_pose = {"pose": "zero pose (BVH OFFSETs)"}
+    body_of = {mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, n): j for j, n in enumerate(bodies)}
+    return [(body_of[a], body_of[b]) for a, b in pairs if a in body_of and b in body_of], rest_pose
+
+
+# --------------------------------------------------------------------------------------------
+# public
+
+
+def build_model(
+    skeleton: Skeleton,
+    *,
+    reference: Motion | None = None,
+    density_kg_m3: float = DENSITY_KG_M3,
+    name: str = "hhtsim_humanoid",
+) -> Humanoid:
+    """Build the MuJoCo humanoid of a BVH skeleton.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+        Any BVH rig: 3- or 6-channel joints, any rotation orders, Y or Z up, any unit.
+    reference : Motion, optional
+        An unedited clip on this skeleton. The body is fitted to it, never the reverse: the
+        figure's height (median crown-to-sole extent), the feet's down direction and the sole
+        heights (where its planted feet are), and, when the zero pose is not a standing pose
+        (Bandai's bones point along X), the rest pose for the touching-pair excludes. Without
+        it the zero pose and the rig's proportions are used.
+    density_kg_m3 : float
+        Body density for the masses.
+    name : str
+        The MJCF model name.
+
+    Returns
+    -------
+    Humanoid
+    """
+    if not isinstance(skeleton, Skeleton):
+        raise ParameterError(f"build_model needs a Skeleton, got {type(skeleton).__name__}")
+    if reference is not None:
+        if not isinstance(reference, Motion):
+            raise ParameterError(f"reference must be a Motion, got {type(reference).__name__}")
+        if not reference.skeleton.same_layout(skeleton):
+            raise ParameterError("reference must be a motion on the same skeleton")
+        reference = reference.replace(skeleton=skeleton)
+    if not (np.isfinite(density_kg_m3) and density_kg_m3 > 0):
+        raise ParameterError(f"density_kg_m3={density_kg_m3} must be > 0")
+    sk = skeleton
+    an = anatomy(sk)
+    bodies = _body_names(sk)
+    plan = joint_plan(sk)
+    upright = _zero_pose_upright(sk, an)
+    H0 = _estimate_height(sk, an, reference)
+    feet = _foot_frames(reference, sk, an, H0)
+    H = H0
+    if an.head is not None and reference is not None and not _has_crown(sk, an, H0):
+        # the clip's extent lacks the crown when the rig marks nothing above the skull joint
+        H = H0 + 0.85 * _head_length(sk, an, H0)[1]
+    geoms = _geometry(sk, an, bodies, H, feet)
+    foot_geoms = {side: tuple(g.name for g in geoms if g.part == f"{side}_foot") for side in an.legs}
+    geom_parts = {"floor": "floor", **{g.name: g.part for g in geoms}}
+
+    meta = {
+        "format": "hhtsim.humanoid", "version": 1, "skeleton": _skeleton_meta(sk),
+        "joint_bodies": list(bodies), "foot_geoms": foot_geoms, "geom_parts": geom_parts,
+        "height_m": H,
+    }
+    draft = _xml(sk, bodies, plan, geoms, [], {**meta, "mass_kg": 0.0}, name, density_kg_m3)
+    touching, rest_pose = _rest_contacts(draft, sk, bodies, plan, reference, upright, H)
+    has_geom = np.zeros(sk.n_joints, dtype=bool)
+    for g in geoms:
+        has_geom[g.body] = True
+    D = _collapsed_tree_distance(sk, has_geom)
+    parent_child = {(min(j, int(p)), max(j, int(p))) for j, p in enumerate(sk.parents) if p >= 0}
+    pairs = {(a, b) for a in range(sk.n_joints) for b in range(a + 1, sk.n_joints)
+             if has_geom[a] and has_geom[b] and D[a, b] <= 2}
+    pairs |= {tuple(sorted(p)) for p in touching}
+    pairs -= parent_child  # MuJoCo filters those itself
+    excludes = [(bodies[a], bodies[b]) for a, b in sorted(pairs)]
+    build = {
+        "reference": None if reference is None else str(reference.meta.get("source", "motion")),
+        "reference_frames": None if reference is None else int(reference.n_frames),
+        "rest_pose": rest_pose, "zero_pose_upright": upright,
+        "feet_fitted": {s: bool(f["fitted"]) for s, f in feet.items()},
+        "sole_m": {s: float(f["sole_m"]) for s, f in feet.items()},
+        "density_kg_m3": float(density_kg_m3), "n_excludes": len(excludes),
+        "n_rest_touching": len(touching),
+    }
+    meta["build"] = build
+    xml = _xml(sk, bodies, plan, geoms, excludes, {**meta, "mass_kg": 0.0}, name, density_kg_m3)
+    mass = float(_compiled(xml).body_mass.sum())
+    meta["mass_kg"] = mass
+    xml = _xml(sk, bodies, plan, geoms, excludes, meta, name, density_kg_m3)
+    return Humanoid(xml=xml, skeleton=sk, joint_bodies=bodies, foot_geoms=foot_geoms,
+                    geom_parts=geom_parts, height_m=float(H), mass_kg=mass, build=build)
+
+
+def humanoid_from_xml(xml: str, source: str = "<xml>") -> Humanoid:
+    """The Humanoid of an MJCF text that :func:`build_model` wrote."""
+    model = _compiled(xml)
+    try:
+        import mujoco
+
+        tid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_TEXT, METADATA_NAME)
+        if tid < 0:
+            raise KeyError
+        adr, size = int(model.text_adr[tid]), int(model.text_size[tid])
+        meta = json.loads(bytes(model.text_data[adr: adr + size]).rstrip(b"\x00").decode())
+        sk = _skeleton_from_meta(meta["skeleton"])
+        return Humanoid(xml=xml, skeleton=sk, joint_bodies=tuple(meta["joint_bodies"]),
+                        foot_geoms=meta["foot_geoms"], geom_parts=meta["geom_parts"],
+                        height_m=float(meta["height_m"]), mass_kg=float(meta["mass_kg"]),
+                        build=meta.get("build", {}))
+    except (KeyError, ValueError, TypeError) as exc:
+        raise ParameterError(
+            f"{source}: not an hhtsim humanoid (no valid <custom><text name={METADATA_NAME!r}>: "
+            f"{type(exc).__name__}); make one with `hhtsim model build FILE.bvh -o MODEL.xml`"
+        ) from None
+
+
+def load_model(path) -> Humanoid:
+    """Read a model written by :func:`save_model` / ``hhtsim model build`` (e.g. ``models/*.xml``)."""
+    p = Path(path)
+    try:
+        text = p.read_text()
+    except OSError as exc:
+        raise ParameterError(f"{p}: cannot read the model ({exc.strerror or exc})") from None
+    return humanoid_from_xml(text, str(p))
+
+
+def save_model(humanoid: Humanoid, path) -> Path:
+    """Write the humanoid's MJCF atomically."""
+    from ..io.atomic import atomic_write_text
+
+    return atomic_write_text(path, humanoid.xml)
