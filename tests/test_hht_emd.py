@@ -88,3 +88,16 @@ def test_max_imfs_and_fixed_sifts():
     d = emd(x, max_imfs=2, n_sifts=8)
     assert d.n_imfs == 2
     assert np.abs(x - d.reconstruct()).max() <= 1e-10 * np.abs(x).max()
+
+
+def test_ensemble_progress_counts_trials(capsys):
+    """EEMD/CEEMDAN used to run minutes with no output: one report per channel over trials."""
+    x = _signal(T=300)[:, [0, 2]]
+    emd(x, "eemd", trials=3, seed=0, channel_names=["a", "b"], progress=True)
+    err = capsys.readouterr().err
+    assert "EEMD channel 1/2 (a): 3/3 EMD" in err and "EEMD channel 2/2 (b): 3/3 EMD" in err
+    emd(x, "ceemdan", trials=3, seed=0, progress=True)
+    err = capsys.readouterr().err
+    assert err.count("CEEMDAN channel") == 2
+    emd(x, "eemd", trials=3, seed=0)
+    assert capsys.readouterr().err == ""

@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+
+import hhtsim
 from scipy.signal import chirp
 
 from hhtsim.errors import ParameterError
@@ -316,3 +318,28 @@ def test_stft_errors():
         stft_spectrogram(x, 20.0, detrend="quadratic")
     with pytest.raises(ParameterError, match="window='nope'"):
         stft_spectrogram(x, 20.0, window="nope")
+
+
+@pytest.mark.parametrize("method", ["hilbert", "nht", "dq"])
+def test_zero_imf_has_zero_amplitude_and_moves_no_wafa(method):
+    """nht/dq gave an all-zero IMF amplitude 1 (energy at 0 Hz), moving the pooled WAFA."""
+    fps = 100.0
+    t = np.arange(1037) / fps
+    tone = np.cos(2 * np.pi * 8 * t + 0.4)
+    imfs = np.zeros((2, t.size, 2))
+    imfs[0, :, 0] = tone
+    imfs[1, :, 1] = tone          # channel 0 has a zero IMF 1, channel 1 a zero IMF 0
+    inst = instantaneous(imfs, fps, method=method)
+    assert np.all(inst.amplitude[1, :, 0] == 0) and np.all(inst.amplitude[0, :, 1] == 0)
+    w = hhtsim.wafa(inst)
+    assert w.pooled_hz == pytest.approx([8.0, 8.0], abs=0.05)
+
+
+def test_direct_quadrature_is_local_without_mirror_edges():
+    fps = 100.0
+    t = np.arange(1037) / fps
+    f = instantaneous(np.cos(2 * np.pi * 5 * t + 0.4)[None], fps, method="dq").freq_hz[0, :, 0]
+    assert abs(f[0] - 5.0) < 0.02 and abs(f[-1] - 5.0) < 0.02
+    mirrored = instantaneous(np.cos(2 * np.pi * 5 * t + 0.4)[None], fps, method="dq",
+                             edge="mirror").freq_hz[0, :, 0]
+    assert abs(mirrored[0] - 5.0) > 0.5  # what the default used to give

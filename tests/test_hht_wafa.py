@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 from PyEMD import EMD
 
+import hhtsim
 from hhtsim.errors import ParameterError
 from hhtsim.hht.decomposition import Decomposition
 from hhtsim.hht.spectra import Instantaneous, instantaneous
@@ -151,3 +152,19 @@ def test_wafa_errors():
         wafa(x, 10.0, segments=[1.0])
     with pytest.raises(ParameterError, match="units='frames'"):
         wafa(x, 10.0, segments=[0, 1], units="frames")
+
+
+def test_result_reprs_are_one_short_line():
+    """repr(wafa(...)) printed pages of arrays; now a summary line for every result object."""
+    t = np.arange(2000) / 100.0
+    imfs = np.stack([np.sin(2 * np.pi * 8 * t), np.sin(2 * np.pi * 2 * t)])[:, :, None]
+    inst = hhtsim.instantaneous(imfs, fps=100.0)
+    w = hhtsim.wafa(inst, segments=np.arange(0.0, 20.5, 0.5))
+    objs = [inst, w, hhtsim.hilbert_spectrum(inst), hhtsim.marginal_spectrum(inst),
+            hhtsim.fibonacci_relation(w.pooled_hz), hhtsim.singular_imfs(w.pooled_hz),
+            hhtsim.stft_spectrogram(imfs.sum(0), 100.0)]
+    for o in objs:
+        text = repr(o)
+        assert "\n" not in text and len(text) < 200 and text.startswith(type(o).__name__ + "(")
+    assert repr(w).startswith("WAFA(pooled_hz=[8, 2], imfs=2")
+    assert "segments=40" in repr(w)

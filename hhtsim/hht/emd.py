@@ -24,6 +24,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
+from .. import _progress
 from ..errors import ParameterError
 from ._config import ConfigMixin, check_float, check_int
 from .decomposition import Decomposition, as_signal_array
@@ -79,6 +80,20 @@ class EMDConfig(ConfigMixin):
         check_int("seed", self.seed, 0, allow_none=True)
 
 
+class _Trials:
+    """Reports every ensemble member (one EMD of signal + noise) of an EEMD/CEEMDAN object."""
+
+    def __init__(self, obj, bar):
+        self._f = obj.emd
+        self._bar = bar
+        obj.emd = self
+
+    def __call__(self, *args, **kwargs):
+        out = self._f(*args, **kwargs)
+        self._bar.update(1)
+        return out
+
+
 class _Counter:
     """Counts PyEMD's envelope computations (one per sifting iteration) on an EMD object."""
 
@@ -118,9 +133,12 @@ def _make(cfg: EMDConfig, seed: int, counter: list):
     return obj
 
 
-def _one_channel(z: np.ndarray, cfg: EMDConfig, seed: int, counter: list) -> np.ndarray:
-    """IMFs (k, T) of a standardised channel, trend excluded."""
+def _one_channel(z: np.ndarray, cfg: EMDConfig, seed: int, counter: list,
+                 bar=None) -> np.ndarray:
+    """IMFs (k, T) of a standardised channel, trend excluded; ``bar`` counts ensemble EMDs."""
     obj = _make(cfg, seed, counter)
+    if bar is not None and cfg.method != "emd":
+        _Trials(obj, bar)
     max_imf = -1 if cfg.max_imfs is None else cfg.max_imfs
     if cfg.method == "emd":
         obj.emd(z, max_imf=max_imf)
@@ -169,7 +187,9 @@ def emd(
     fps : float, optional
     channel_names : sequence of str, optional
     progress : bool
-        A tqdm bar over channels. Default False.
+        Report progress (:mod:`hhtsim._progress`): EMD one line over the channels; EEMD and
+        CEEMDAN one per channel over the ensemble members (EEMD runs ``trials`` EMDs per
+        channel, CEEMDAN ``trials`` per IMF plus ``trials`` for the noise). Default False.
 
     Returns
     -------
@@ -200,19 +220,23 @@ def emd(
     seeds = [int(s.generate_state(1)[0]) for s in np.random.SeedSequence(cfg.seed).spawn(C)]
     per = []
     counters: list = []
-    it = range(C)
-    if progress:
-        from tqdm.auto import tqdm
-
-        it = tqdm(it, desc=cfg.method.upper(), unit="channel", leave=False)
-    for c in it:
-        col = x[:, c]
-        mu = col.mean()
-        sd = col.std()
-        if not sd > 0 or sd < 1e-300:
-            per.append(np.zeros((0, T)))
-            continue
-        per.append(_one_channel((col - mu) / sd, cfg, seeds[c], counters) * sd)
+    name = cfg.method.upper()
+    ensemble = cfg.method != "emd"
+    overall = _progress.progress(name, total=C, unit="channel", show=progress and not ensemble)
+    with overall:
+        for c in range(C):
+            col = x[:, c]
+            mu = col.mean()
+            sd = col.std()
+            if not sd > 0 or sd < 1e-300:
+                per.append(np.zeros((0, T)))
+                overall.update(1)
+                continue
+            total = cfg.trials if cfg.method == "eemd" else None
+            with _progress.progress(f"{name} channel {c + 1}/{C} ({names[c]})", total=total,
+                                    unit="EMD", show=progress and ensemble) as bar:
+                per.append(_one_channel((col - mu) / sd, cfg, seeds[c], counters, bar) * sd)
+            overall.update(1)
     K = max((p.shape[0] for p in per), default=0)
     imfs = np.zeros((K, T, C))
     for c, p in enumerate(per):

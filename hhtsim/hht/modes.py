@@ -22,6 +22,7 @@ from ..errors import ParameterError
 from .decomposition import Decomposition
 from .spectra import _as_imfs
 from .wafa import WAFA, wafa
+from ._repr import brief, short_repr
 
 __all__ = [
     "OverDecompositionReport",
@@ -73,6 +74,10 @@ class OverDecompositionReport:
             object.__setattr__(self, name, _ro(getattr(self, name)))
         object.__setattr__(self, "flagged", _ro(self.flagged, dtype=bool))
 
+    def __repr__(self) -> str:
+        return short_repr(self, pairs=[[a + 1, b + 1] for a, b in self.pairs],
+                          criterion=repr(self.criterion), imfs=self.wafa_hz.size)
+
 
 @dataclass(frozen=True, eq=False)
 class SingularIMFReport:
@@ -109,6 +114,10 @@ class SingularIMFReport:
         object.__setattr__(self, "singular", _ro(self.singular, dtype=bool))
         object.__setattr__(self, "increasing", _ro(self.increasing, dtype=bool))
 
+    def __repr__(self) -> str:
+        return short_repr(self, singular_imfs=[i + 1 for i in self.indices],
+                          wafa_hz=brief(self.wafa_hz), factor=f"{self.factor:g}")
+
 
 @dataclass(frozen=True, eq=False)
 class FibonacciReport:
@@ -144,6 +153,10 @@ class FibonacciReport:
         object.__setattr__(self, "residuals", _ro(self.residuals))
         object.__setattr__(self, "order", _ro(self.order, dtype=int))
         object.__setattr__(self, "holds", _ro(self.holds, dtype=bool))
+
+    def __repr__(self) -> str:
+        return short_repr(self, score=f"{self.score:.2f}", holding=f"{int(self.holds.sum())}/"
+                          f"{self.holds.size}", tolerance=f"{self.tolerance:g}")
 
 
 # --------------------------------------------------------------------------------------------

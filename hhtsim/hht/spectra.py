@@ -18,7 +18,8 @@ In every method the instantaneous frequency is ``d theta / dt / (2 pi)`` (centra
 the unwrapped phase, in Hz).
 
 End effects. The FFT-based Hilbert transform treats the signal as periodic, so a clip that does
-not end where it started leaks a jump into both ends. With ``edge="mirror"`` (the default) each
+not end where it started leaks a jump into both ends. With ``edge="mirror"`` (the default of
+"hilbert" and "nht"; "dq" is local and uses no extension by default) each
 IMF is extended at each end by its mirror image about the extremum nearest that end, the
 boundary idea of EMD sifting (Rilling et al. 2003): an oscillation is locally symmetric about an
 extremum, so the extension continues it with matching value and slope. The centre is the clip's
@@ -49,6 +50,7 @@ from .._arrays import readonly as _readonly
 from .._validate import check_positive
 from ..errors import ParameterError
 from .decomposition import Decomposition
+from ._repr import short_repr
 
 __all__ = [
     "Instantaneous",
@@ -139,6 +141,10 @@ class Instantaneous:
         """Sample times ``t / fps`` in seconds [shape=(n_frames,)]."""
         return np.arange(self.n_samples) / self.fps
 
+    def __repr__(self) -> str:
+        return short_repr(self, method=repr(self.method), imfs=self.n_imfs,
+                          samples=self.n_samples, channels=self.n_channels, fps=f"{self.fps:g}")
+
 
 @dataclass(frozen=True, eq=False)
 class HilbertSpectrum:
@@ -190,6 +196,12 @@ class HilbertSpectrum:
         """The marginal spectrum (energy summed over time); see :func:`marginal_spectrum`."""
         return marginal_spectrum(self)
 
+    def __repr__(self) -> str:
+        f = self.freq_edges_hz
+        return short_repr(self, times=self.times_s.size, freqs=f"{self.freqs_hz.size} "
+                          f"({f[0]:.3g}-{f[-1]:.3g} Hz, {self.scale})", mode=repr(self.mode),
+                          imfs=len(self.imf_indices), channels=len(self.channel_names))
+
 
 @dataclass(frozen=True, eq=False)
 class MarginalSpectrum:
@@ -223,6 +235,13 @@ class MarginalSpectrum:
     def total(self) -> np.ndarray:
         """Energy summed over channels [shape=(n_freqs,)]."""
         return self.energy.sum(axis=1)
+
+    def __repr__(self) -> str:
+        f = self.freq_edges_hz
+        peak = self.freqs_hz[int(np.argmax(self.total))] if self.total.size else float("nan")
+        return short_repr(self, freqs=f"{self.freqs_hz.size} ({f[0]:.3g}-{f[-1]:.3g} Hz)",
+                          peak_hz=f"{peak:.3g}", channels=len(self.channel_names),
+                          duration_s=f"{self.duration_s:.3g}")
 
 
 # --------------------------------------------------------------------------------------------
@@ -393,7 +412,8 @@ def _normalise_am(x: np.ndarray, max_iter: int = 10):
     for n in range(F.shape[1]):
         col = F[:, n]
         scale = np.max(np.abs(col))
-        if scale == 0:
+        if scale == 0:  # a zero IMF (constant channel, EMD padding) has amplitude zero
+            env[:, n] = 0.0
             continue
         for it in range(max_iter):
             absx = np.abs(col)
@@ -421,7 +441,7 @@ def _transform_block(x: np.ndarray, method: str):
 
 
 def instantaneous(imfs, fps: float | None = None, *, method: str = "hilbert",
-                  edge: str = "mirror", pad: int | None = None) -> Instantaneous:
+                  edge: str | None = None, pad: int | None = None) -> Instantaneous:
     """Instantaneous amplitude, frequency and phase of each IMF.
 
     Parameters
@@ -433,8 +453,12 @@ def instantaneous(imfs, fps: float | None = None, *, method: str = "hilbert",
         Sampling rate in Hz; required for arrays, taken from a Decomposition.
     method : {"hilbert", "nht", "dq"}
         Analytic signal, normalised Hilbert transform, or direct quadrature (module docstring).
-    edge : {"mirror", "none"}
-        End-effect treatment: mirror extension about the end extrema, or none.
+    edge : {"mirror", "none"}, optional
+        End-effect treatment: mirror extension about the end extrema, or none. Default
+        "mirror" for "hilbert" and "nht" (the FFT-based transform sees the whole clip), "none"
+        for "dq": direct quadrature is local, and a mirror only adds the error of the
+        extension at the ends (a 5 Hz tone at 100 fps: 1.13 Hz off at the first and last
+        sample with the mirror, 0.002 Hz without).
     pad : int, optional
         Length of the mirror extension at each end, samples (default: the clip length).
 
@@ -442,7 +466,8 @@ def instantaneous(imfs, fps: float | None = None, *, method: str = "hilbert",
     -------
     Instantaneous
         ``amplitude``, ``freq_hz`` (NaN where negative or above ``fps / 2``) and ``phase``
-        (radians), each ``[shape=(n_imf, n_frames, n_channels)]``.
+        (radians), each ``[shape=(n_imf, n_frames, n_channels)]``. An all-zero IMF has
+        amplitude zero with every method, so it adds no energy anywhere.
 
     Examples
     --------
@@ -456,6 +481,8 @@ def instantaneous(imfs, fps: float | None = None, *, method: str = "hilbert",
     x, fps, names = _as_imfs(imfs, fps)
     if method not in _METHODS:
         raise ParameterError(f"method={method!r} is not one of {_METHODS}")
+    if edge is None:
+        edge = "none" if method == "dq" else "mirror"
     if edge not in _EDGES:
         raise ParameterError(f"edge={edge!r} is not one of {_EDGES}")
     K, T, C = x.shape

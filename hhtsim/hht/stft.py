@@ -15,6 +15,7 @@ from scipy import signal
 from ..errors import ParameterError
 from .decomposition import Decomposition
 from .spectra import _check_fps
+from ._repr import short_repr
 
 __all__ = ["STFTSpectrogram", "stft_spectrogram"]
 
@@ -56,6 +57,11 @@ class STFTSpectrogram:
             a = np.array(getattr(self, name), dtype=np.float64, copy=True)
             a.setflags(write=False)
             object.__setattr__(self, name, a)
+
+    def __repr__(self) -> str:
+        return short_repr(self, times=self.times_s.size, freqs=self.freqs_hz.size,
+                          window_s=f"{self.window_s:.3g}", channels=len(self.channel_names),
+                          fps=f"{self.fps:g}")
 
 
 def stft_spectrogram(x, fps: float | None = None, *, window_s: float = 1.0,

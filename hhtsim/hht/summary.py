@@ -6,6 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ._repr import brief, short_repr
+
 __all__ = ["IMFSummary", "imf_summary", "zero_crossing_freq_hz"]
 
 
@@ -49,6 +51,12 @@ class IMFSummary:
     mean_freq_hz: np.ndarray
     energy_share: np.ndarray
     trend_energy_ratio: float
+
+    def __repr__(self) -> str:
+        return short_repr(self, imfs=self.energy_share.size,
+                          mean_freq_hz=brief(self.mean_freq_hz),
+                          energy_share=brief(self.energy_share),
+                          trend_energy_ratio=f"{self.trend_energy_ratio:.3g}")
 
 
 def imf_summary(imfs: np.ndarray, trend: np.ndarray, fps: float) -> IMFSummary:

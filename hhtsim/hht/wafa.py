@@ -48,6 +48,7 @@ import numpy as np
 from .._arrays import readonly as _ro
 from ..errors import ParameterError
 from .spectra import _as_instantaneous
+from ._repr import brief, short_repr
 
 __all__ = ["WAFA", "wafa", "segment_bounds"]
 
@@ -107,6 +108,11 @@ class WAFA:
     @property
     def n_segments(self) -> int:
         return self.segment_freq_hz.shape[0]
+
+    def __repr__(self) -> str:
+        return short_repr(self, pooled_hz=brief(self.pooled_hz), imfs=self.n_imfs,
+                          channels=len(self.channel_names), segments=self.n_segments,
+                          weighting=repr(self.weighting))
 
 
 def segment_bounds(segments, fps: float, n_samples: int, units: str = "s") -> np.ndarray:
