@@ -1,13 +1,23 @@
 """The paper's dance analysis on ../shared/data, with the measurements that explain where our
 numbers differ from Dong, Cai & Asai (2017). Prints figures; asserts nothing.
 
-    .venv/bin/python benchmarks/bench_paper_analysis.py
+    .venv/bin/python benchmarks/bench_paper_analysis.py [paper] [standardize]
 
 Perfume aachan + kashiyuka (frame 0 dropped): the three hip Euler angles of both dancers in
 one NA-MEMD at 10 % noise; CMU salsa 60_01 on its own. Then: the same Perfume analysis on the
 paper's clip length (60.5 s), salsa resampled to the paper's 40 fps, the WAFA weighting
 variants, and white noise of the same shape, whose Fibonacci score shows what a dyadic filter
 bank gives by construction.
+
+``standardize``: the measurement behind the ``standardize`` default of motion signals. Each
+shared dance (frame 0 dropped, at most 30 s) as ``to_signals`` gives it, in two layouts that mix
+units: the hip Euler angles (degrees) with the hip position (metres), and the lower body's
+rotation vectors (radians) with the hip position; NA-MEMD (10 % noise, seed 0) with and without
+``standardize``. Mode alignment: for every channel, the energy-weighted mean over IMFs of
+``|log2(f_kc / median_c f_kc)|``, the distance in octaves of the channel's WAFA in IMF k from
+the IMF's median WAFA over the channels that carry energy there (>= 1 % of the channel's IMF
+energy); averaged over channels, each channel counted once whatever its unit. 0 means every
+channel's IMF k sits in the same band.
 """
 
 from __future__ import annotations
@@ -36,7 +46,79 @@ def _fmt(a) -> str:
     return "[" + ", ".join(f"{v:.3g}" for v in a) + "]"
 
 
-def main() -> int:
+def misalignment_octaves(dec) -> tuple[float, float]:
+    """Mode alignment of a decomposition (module notes): mean over channels, and over the
+    position channels only (NaN without any)."""
+    w = hhtsim.wafa(dec)
+    f, e = w.freq_hz, w.weight
+    share = e / np.where(e.sum(0) > 0, e.sum(0), 1.0)
+    used = (share >= 0.01) & np.isfinite(f) & (f > 0)
+    ref = np.array([np.median(f[k, used[k]]) if used[k].any() else np.nan for k in range(len(f))])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        dev = np.abs(np.log2(f / ref[:, None]))
+    per_channel = np.nansum(np.where(used, share * dev, 0.0), axis=0) / np.maximum(
+        np.sum(np.where(used, share, 0.0), axis=0), 1e-300)
+    pos = np.array([n.endswith("_m") for n in dec.channel_names])
+    return float(per_channel.mean()), float(per_channel[pos].mean()) if pos.any() else float("nan")
+
+
+DANCES = ("perfume/aachan.bvh", "perfume/A_test.bvh", "cmu/60_01_scaled.bvh",
+          "cmu/61_01_scaled.bvh", "bandai/dataset-1_dance-short_normal_001.bvh")
+LAYOUTS = {
+    "hip euler deg + hip position m": {"representation": "euler", "joints": "root"},
+    "lower-body rotvec rad + hip position m": {"representation": "rotvec", "joints": "lower"},
+    "full-body rotvec rad + hip position m": {"representation": "rotvec", "joints": None},
+    "full-body euler deg + hip position m": {"representation": "euler", "joints": None},
+}
+
+
+def standardize_measurement() -> None:
+    print("standardize: mode misalignment in octaves (0 = aligned), all channels / position "
+          "channels only; NA-MEMD 10 % noise, seed 0")
+    print(f"  {'dance':<42} {'layout':<40} {'C':>3} {'off':>13} {'on':>13}  IMFs off/on")
+    totals = {False: [], True: []}
+    by_layout = {name: {False: [], True: []} for name in LAYOUTS}
+    for rel in DANCES:
+        if not (DATA / rel).exists():
+            print(f"  {rel}: absent, skipped")
+            continue
+        m = _load(rel)
+        m = hhtsim.trim(m, 0, min(30.0, m.n_frames / m.fps))
+        for name, kw in LAYOUTS.items():
+            sig = hhtsim.to_signals(m, include_positions=True, **kw)
+            res = {}
+            for st in (False, True):
+                d = hhtsim.na_memd(sig, noise_ratio=0.1, seed=0, standardize=st)
+                res[st] = (*misalignment_octaves(d), d.n_imfs)
+                totals[st].append(res[st][0])
+                by_layout[name][st].append(res[st][0])
+            print(f"  {rel:<42} {name:<40} {len(sig.channel_names):>3} "
+                  f"{res[False][0]:>6.3f}/{res[False][1]:<6.3f} {res[True][0]:>6.3f}/{res[True][1]:<6.3f}"
+                  f"  {res[False][2]}/{res[True][2]}", flush=True)
+    for name, r in by_layout.items():
+        if r[False]:
+            better = sum(a > b for a, b in zip(r[False], r[True]))
+            print(f"  {name:<40} mean off {np.mean(r[False]):.3f}, on {np.mean(r[True]):.3f} "
+                  f"octaves; standardize better in {better}/{len(r[False])} dances")
+    if totals[False]:
+        print(f"  mean over dances and layouts: off {np.mean(totals[False]):.3f}, on "
+              f"{np.mean(totals[True]):.3f} octaves")
+
+
+def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    which = argv or ["paper"]
+    if not (DATA / "perfume" / "aachan.bvh").exists():
+        print(f"skipped: {DATA} has no perfume/aachan.bvh (set HHTSIM_SHARED_DATA)")
+        return 0
+    if "standardize" in which:
+        standardize_measurement()
+    if "paper" in which:
+        return paper()
+    return 0
+
+
+def paper() -> int:
     if not (DATA / "perfume" / "aachan.bvh").exists():
         print(f"skipped: {DATA} has no perfume/aachan.bvh (set HHTSIM_SHARED_DATA)")
         return 0

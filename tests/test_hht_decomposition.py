@@ -69,7 +69,7 @@ def test_save_load_memd_config_and_zero_imfs(tmp_path):
     d = memd(np.full((60, 2), 1.5), n_dirs=8)
     e = Decomposition.load(d.save(tmp_path / "c.npz"))
     assert e.imfs.shape == (0, 60, 2)
-    assert MEMDConfig.from_dict(e.config) == MEMDConfig(n_dirs=8)
+    assert MEMDConfig.from_dict(e.config) == MEMDConfig(n_dirs=8, standardize=False)
 
 
 def test_save_load_errors(dec, tmp_path):

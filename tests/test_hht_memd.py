@@ -561,3 +561,21 @@ def test_threads_take_turns_in_the_kernels(tmp_path):
     p = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=300)
     assert p.returncode == 0, p.stderr[-800:]
     assert p.stdout.strip() == "True"
+
+
+def test_standardize_default_follows_the_channel_units():
+    """None (default): standardise when channel names mix units (degrees with metres, as
+    to_signals names them); the config records the value used, so a re-run repeats it."""
+    m = hhtsim.demo_motion(seconds=3.0)
+    mixed = hhtsim.to_signals(m, "euler", joints="root", include_positions=True)
+    one = hhtsim.to_signals(m, "euler", joints="root", include_positions=False)
+    a = na_memd(mixed, seed=0, max_imfs=2)
+    b = na_memd(one, seed=0, max_imfs=2)
+    assert a.config["standardize"] is True and b.config["standardize"] is False
+    assert "channel_scale" in a.stats and "channel_scale" not in b.stats
+    assert memd(np.asarray(mixed.values), n_dirs=16, max_imfs=1).config["standardize"] is False
+    again = na_memd(mixed.values, config=a.config)
+    np.testing.assert_array_equal(again.imfs, a.imfs)
+    from hhtsim.hht.memd import channel_units
+
+    assert channel_units(["Hips/Xposition_m", "Hips/Zrotation_deg", "x"]) == ("m", "deg", None)

@@ -108,12 +108,18 @@ class MEMDConfig(ConfigMixin):
         What happens when ``max_iterations`` is hit: a :class:`ConvergenceWarning`, a
         :class:`hhtsim.errors.ConvergenceError`, or nothing. The IMF indices are always listed
         in ``stats["max_iterations_hit"]``.
-    standardize : bool
+    standardize : bool or None
         Divide each channel by its standard deviation before sifting and multiply the IMFs
         back after (the trend is ``x - sum(imfs)``, so the reconstruction stays exact). MEMD
         does not normalise channels: without this, a channel 100x smaller than the rest has
         almost no say in the envelopes and its oscillation leaks into neighbouring IMFs.
-        Default False (signals in one unit); see ``STANDARDIZE_NOTE`` for motion signals.
+        None (default): True when the channel names carry more than one unit suffix
+        (``_deg``, ``_rad``, ``_m``, ... as ``to_signals`` names them, e.g. hip Euler angles in
+        degrees with the hip position in metres), else False; the decomposition's config
+        records the value used. Measured on the shared dances
+        (``benchmarks/bench_paper_analysis.py standardize``): degrees + metres misalign the
+        modes by 0.125 octaves without and 0.078 with it (better in 5 of 5 dances); rotation
+        vectors (radians) + metres, of similar scale, are unchanged (0.092 / 0.094).
     """
 
     n_dirs: int | None = None
@@ -124,7 +130,7 @@ class MEMDConfig(ConfigMixin):
     max_imfs: int | None = None
     max_iterations: int = 1000
     on_max_iterations: str = "warn"
-    standardize: bool = False
+    standardize: bool | None = None
 
     _tuple_fields = ("thresholds",)
 
@@ -148,9 +154,11 @@ class MEMDConfig(ConfigMixin):
                                                              lo=0.0))
         check_int("max_imfs", self.max_imfs, 0, allow_none=True)
         check_int("max_iterations", self.max_iterations, 1)
-        if not isinstance(self.standardize, (bool, np.bool_)):
-            raise ParameterError(f"standardize={self.standardize!r} must be True or False")
-        object.__setattr__(self, "standardize", bool(self.standardize))
+        if self.standardize is not None:
+            if not isinstance(self.standardize, (bool, np.bool_)):
+                raise ParameterError(
+                    f"standardize={self.standardize!r} must be True, False or None (auto)")
+            object.__setattr__(self, "standardize", bool(self.standardize))
         if self.on_max_iterations not in _ON_MAX:
             raise ParameterError(
                 f"on_max_iterations={self.on_max_iterations!r} must be one of {list(_ON_MAX)}"
@@ -452,7 +460,7 @@ def memd(
     max_imfs: int | None = None,
     max_iterations: int = 1000,
     on_max_iterations: str = "warn",
-    standardize: bool = False,
+    standardize: bool | None = None,
     config: MEMDConfig | Mapping[str, Any] | None = None,
     fps: float | None = None,
     channel_names=None,
@@ -516,6 +524,7 @@ def memd(
         sd_threshold=sd_threshold, max_imfs=max_imfs, max_iterations=max_iterations,
         on_max_iterations=on_max_iterations, standardize=standardize))
     x, fps_, names = as_signal_array(signals, fps=fps, channel_names=channel_names)
+    cfg = _resolve_standardize(cfg, names)
     C = x.shape[1]
     K = _n_dirs(cfg, C, C)
     if C == 1:
@@ -544,6 +553,27 @@ def _n_dirs(cfg: MEMDConfig, n_total: int, n_signal: int) -> int:
             f"every channel; use n_dirs >= {n_total} (default None = max(64, 2 x {n_total}) "
             f"= {default})")
     return cfg.n_dirs
+
+
+#: Unit suffixes of channel names (``"Hips/Xrotation_deg"``, ``"Hips/Xposition_m"``).
+UNIT_SUFFIXES = ("deg", "rad", "m", "cm", "mm", "in", "ft", "mps", "radps", "degps")
+
+
+def channel_units(channel_names) -> tuple[str | None, ...]:
+    """The unit suffix of each channel name (after the last ``_``), None where there is none."""
+    out = []
+    for n in channel_names:
+        tail = str(n).rsplit("_", 1)[-1] if "_" in str(n) else ""
+        out.append(tail if tail in UNIT_SUFFIXES else None)
+    return tuple(out)
+
+
+def _resolve_standardize(cfg, names):
+    """``standardize=None`` -> True when the channels carry more than one unit."""
+    if cfg.standardize is not None:
+        return cfg
+    units = {u for u in channel_units(names) if u is not None}
+    return cfg.replace(standardize=len(units) > 1)
 
 
 def channel_scale(x: np.ndarray) -> np.ndarray:
@@ -582,7 +612,7 @@ def na_memd(
     max_imfs: int | None = None,
     max_iterations: int = 1000,
     on_max_iterations: str = "warn",
-    standardize: bool = False,
+    standardize: bool | None = None,
     config: NAMEMDConfig | Mapping[str, Any] | None = None,
     fps: float | None = None,
     channel_names=None,
@@ -622,6 +652,7 @@ def na_memd(
         max_imfs=max_imfs, max_iterations=max_iterations, on_max_iterations=on_max_iterations,
         standardize=standardize))
     x, fps_, names = as_signal_array(signals, fps=fps, channel_names=channel_names)
+    cfg = _resolve_standardize(cfg, names)
     T, C = x.shape
     q = cfg.noise_channels
     K = _n_dirs(cfg, C + q, C)
