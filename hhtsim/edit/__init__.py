@@ -1,1 +1,31 @@
-"""hhtsim.edit (see DESIGN.md)."""
+"""Motion editing and blending from IMFs: retargeting, alignment, decomposition algebra, scenarios.
+
+* :mod:`hhtsim.edit.retarget` - rest-pose-corrected transfer of world rotations between rigs.
+* :mod:`hhtsim.edit.align` - time maps (resample, stretch, beat warp), loops, root placement.
+* :mod:`hhtsim.edit.ops` - gain, drop, add, subtract, replace, exchange, trend, paste, cut, merge.
+* :mod:`hhtsim.edit.blend` - :func:`run_blend` of a scenario, :func:`write_blend`.
+* :mod:`hhtsim.edit.fidelity` - what a blend holds of what its scenario asked for.
+"""
+
+from .blend import BlendResult, prepare_blend, run_blend, write_blend
+from .retarget import (
+    RestPose,
+    bone_agreement,
+    joint_map,
+    rest_pose,
+    retarget,
+    skeleton_roles,
+)
+
+__all__ = [
+    "BlendResult",
+    "RestPose",
+    "bone_agreement",
+    "joint_map",
+    "prepare_blend",
+    "rest_pose",
+    "retarget",
+    "run_blend",
+    "skeleton_roles",
+    "write_blend",
+]

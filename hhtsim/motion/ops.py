@@ -9,7 +9,7 @@ from .kinematics import local_rotations
 from .motion import Motion
 from .rotations import euler_to_quat, quat_to_euler, slerp_quats
 
-__all__ = ["rest_frame_score", "detect_rest_frame", "drop_rest_frame", "trim", "resample"]
+__all__ = ["rest_frame_score", "detect_rest_frame", "drop_rest_frame", "trim", "resample", "sample_at"]
 
 REST_SCORE_THRESHOLD = 1.5
 
@@ -88,11 +88,35 @@ def resample(motion: Motion, fps: float) -> Motion:
         raise ParameterError(f"fps={fps} must be > 0")
     if motion.n_frames < 2:
         raise ParameterError("resample needs a motion with at least 2 frames")
+    n_new = int(np.floor(motion.times_s[-1] * fps + 1e-9)) + 1
+    out = sample_at(motion, np.arange(n_new) / fps, fps)
+    return out.with_values(out.values, resampled_from_fps=motion.fps)
+
+
+def sample_at(motion: Motion, times_s: np.ndarray, fps: float) -> Motion:
+    """The motion's poses at arbitrary times (a time warp): slerp for rotations, linear for
+    positions; times outside the clip are clamped to its ends.
+
+    Parameters
+    ----------
+    motion : Motion
+        At least 2 frames.
+    times_s : np.ndarray [shape=(T2,)]
+        Source time of each new frame, seconds from the first frame (any order).
+    fps : float
+        Frame rate of the result.
+    """
+    fps = float(fps)
+    if not (np.isfinite(fps) and fps > 0):
+        raise ParameterError(f"fps={fps} must be > 0")
+    if motion.n_frames < 2:
+        raise ParameterError("sample_at needs a motion with at least 2 frames")
+    t_new = np.asarray(times_s, dtype=np.float64)
+    if t_new.ndim != 1 or not np.all(np.isfinite(t_new)):
+        raise ParameterError("times_s must be a 1-D array of finite times in seconds")
     sk = motion.skeleton
     t_old = motion.times_s
-    n_new = int(np.floor(t_old[-1] * fps + 1e-9)) + 1
-    t_new = np.arange(n_new) / fps
-    out = np.empty((n_new, sk.n_channels))
+    out = np.empty((t_new.size, sk.n_channels))
     for c in range(sk.n_channels):
         out[:, c] = np.interp(t_new, t_old, motion.values[:, c])
     rot = np.flatnonzero(sk.has_rotation)
@@ -104,4 +128,4 @@ def resample(motion: Motion, fps: float) -> Motion:
         q_new = slerp_quats(q, t_old, t_new)
         for k, j in enumerate(rot):
             out[:, sk.rotation_columns[j]] = quat_to_euler(q_new[:, k], sk.rotation_orders[j])
-    return Motion(sk, out, fps, {**motion.meta, "resampled_from_fps": motion.fps})
+    return Motion(sk, out, fps, dict(motion.meta))

@@ -156,6 +156,26 @@ def _bounded_lift(rel: np.ndarray) -> np.ndarray:
     return out
 
 
+def _reference_quats(q: np.ndarray, rot_joints, reference, sk: Skeleton) -> np.ndarray:
+    """(J_rot, 4) reference rotation of each joint (see ``to_signals(reference=...)``)."""
+    if reference is None:
+        return quat_mean(q, axis=0)
+    if isinstance(reference, str) and reference == "zero":
+        return np.tile([0.0, 0.0, 0.0, 1.0], (len(rot_joints), 1))
+    lay = reference.layout if isinstance(reference, Signals) else reference
+    if not isinstance(lay, SignalLayout):
+        raise ParameterError(
+            f"reference must be None, 'zero' or Signals from to_signals; got {type(reference).__name__}"
+        )
+    if lay.representation != "rotvec" or not lay.skeleton.same_layout(sk):
+        raise ParameterError("reference signals must be rotvec signals of a motion on the same skeleton layout")
+    where = {j: k for k, j in enumerate(lay.rotation_joints)}
+    missing = [sk.joint_names[j] for j in rot_joints if j not in where]
+    if missing:
+        raise ParameterError(f"reference signals have no rotation of joints {missing[:5]}; select them there too")
+    return np.array([lay.reference_quats[where[j]] for j in rot_joints])
+
+
 def _up_vector(sk: Skeleton) -> np.ndarray:
     return np.array([0.0, 1.0, 0.0]) if sk.up_axis == "Y" else np.array([0.0, 0.0, 1.0])
 
@@ -170,6 +190,8 @@ def _heading_swing(q: np.ndarray, ref: np.ndarray, up: np.ndarray) -> np.ndarray
     h = quat_continuous(h, axis=0)
     along = h[:, :3] @ up
     heading = np.unwrap(2.0 * np.arctan2(along, h[:, 3]))
+    # the same turns start in [-pi, pi): signals of several dances on one reference then agree
+    heading = heading - 2.0 * np.pi * np.round(heading[0] / (2.0 * np.pi))
     twist = quat_exp(heading[:, None] * up[None])
     swing = quat_multiply(quat_conjugate(twist), h)
     swing = swing * np.where(swing[:, 3:] < 0, -1.0, 1.0)  # tilts stay below 180 degrees
@@ -193,6 +215,7 @@ def to_signals(
     joints=None,
     include_positions: bool = True,
     include_constant: bool = False,
+    reference=None,
 ) -> Signals:
     """Turn a motion into smooth signals.
 
@@ -209,6 +232,12 @@ def to_signals(
     include_constant : bool
         Also include joints whose rotation never changes (eyes and fingers of many rigs);
         by default they stay in the layout and are restored unchanged.
+    reference : None, "zero", Signals or SignalLayout
+        What ``"rotvec"`` rotations are relative to: None, each joint's mean rotation in this
+        motion; ``"zero"``, the skeleton's zero pose; the Signals (or layout) of another motion
+        on the same skeleton, its references, so several motions' signals share one
+        reference and can be added or exchanged. Every rotation joint chosen here must be
+        one of that layout's.
 
     Returns
     -------
@@ -250,7 +279,7 @@ def to_signals(
     if representation == "rotvec":
         q = _rotation_quats(motion, rot_joints)
         if rot_joints:
-            ref = quat_mean(q, axis=0)
+            ref = _reference_quats(q, rot_joints, reference, sk)
         roots = set(sk.moving_roots)
         up = _up_vector(sk)
         rv = quat_log(_bounded_lift(quat_multiply(quat_conjugate(ref)[None], q)))

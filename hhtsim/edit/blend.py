@@ -1,0 +1,844 @@
+"""Run a blend scenario: read, align, retarget, decompose (cached), edit, rebuild, measure.
+
+:func:`run_blend` is the whole recipe of a :class:`~hhtsim.io.scenario.Scenario`:
+
+1. **Check** (:func:`prepare_blend`, before any heavy work): input files exist, BVH files
+   parse, time ranges fit the clips, frame rates agree when alignment is off, every skeleton
+   maps onto the output skeleton, the joint groups and IMF numbers of the operations make
+   sense, the decomposition options belong to the method.
+2. **Align**: each dance is cut to its part, beat-tracked if asked, time-mapped onto the base
+   dance's clock (resample, uniform stretch or piecewise-linear beat warp, in one
+   interpolation), looped if short, retargeted onto the base skeleton
+   (:func:`hhtsim.edit.retarget.retarget`) and placed on the floor where the base dance starts
+   (:func:`hhtsim.edit.align.place_root`).
+3. **Signals**: every dance in the same signal layout with *one* rotation reference, the base
+   dance's mean rotations (``to_signals(reference=...)``), so a joint of one dance means the
+   same as in another and IMFs and trends can be exchanged. The root's heading and position are
+   signals too (metres, heading unwrapped), so a trend swap carries the other dance's travel
+   and facing. Channels that do not move in any dance are not decomposed.
+4. **Decompose** all dances in one NA-MEMD (``mode = "joint"``: IMF k is the same band in every
+   dance; :func:`hhtsim.hht.decompose_together`) or one by one, through the content-addressed
+   :class:`hhtsim.hht.cache.DecompositionCache`.
+5. **Operations** in order on a copy of the base dance's decomposition
+   (:mod:`hhtsim.edit.ops`), then **reconstruct** -> ``from_signals`` -> a Motion on the base
+   skeleton with that file's channel layout and units.
+6. **Fidelity** (:mod:`hhtsim.edit.fidelity`): how much of each operation's target band comes
+   from the intended source, posture distances for trend operations, the deviation of joints
+   no operation touched, and the BVH round trip.
+"""
+
+from __future__ import annotations
+
+import datetime
+import fnmatch
+import hashlib
+import os
+import platform
+import time
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field, fields, replace
+from pathlib import Path
+from types import MappingProxyType
+
+import numpy as np
+
+from .._progress import note, progress
+from .._version import __version__
+from ..errors import HHTSimError, ParameterError, ScenarioError
+from ..hht.decomposition import Decomposition
+from ..io.scenario import ImfSpec, Scenario, load_scenario
+from ..motion.groups import select_joints
+from ..motion.motion import Motion
+from ..motion.represent import Signals, from_signals, to_signals
+from . import ops as _ops
+from .align import beat_time_map, loop, place_root, stretch_time_map
+from .retarget import (
+    RestPose,
+    bone_agreement,
+    joint_map,
+    missing_core_roles,
+    rest_pose,
+    retarget,
+    skeleton_roles,
+)
+
+__all__ = [
+    "BlendResult",
+    "PreparedBlend",
+    "PreparedDance",
+    "decompose_prepared",
+    "decomposition_cache_key",
+    "prepare_blend",
+    "run_blend",
+    "write_blend",
+]
+
+_EPS_S = 1e-9
+#: A signal channel whose values vary less than this (rad, m or deg) is still.
+_STILL = 1e-9
+
+
+# -------------------------------------------------------------------------- dataclasses
+
+@dataclass(frozen=True, eq=False)
+class PreparedDance:
+    """One dance after checking and aligning.
+
+    Attributes
+    ----------
+    name : str
+    path : Path
+    file_sha256 : str
+        Of the BVH file's bytes.
+    raw : Motion
+        As read (with any rest frame).
+    rest : RestPose
+    clip : Motion
+        The part of the dance used, on its own skeleton and fps.
+    beats : Beats or None
+    aligned : Motion
+        On the output skeleton, at the output fps, the common frames, placed on the floor.
+    info : Mapping
+        What was done (clip span, time map, retarget map and agreement, placement).
+    """
+
+    name: str
+    path: Path
+    file_sha256: str
+    raw: Motion
+    rest: RestPose
+    clip: Motion
+    beats: object
+    aligned: Motion
+    info: Mapping
+
+
+@dataclass(frozen=True, eq=False)
+class PreparedBlend:
+    """Everything :func:`run_blend` has before decomposing.
+
+    Attributes
+    ----------
+    scenario : Scenario
+    base : str
+    fps : float
+    dances : Mapping[str, PreparedDance]
+    signals : Mapping[str, Signals]
+        Every dance in one layout and reference (the base's).
+    mask : np.ndarray [shape=(C,), dtype=bool]
+        Signal channels that are decomposed (they move in some dance or differ between them).
+    op_channels : tuple of np.ndarray
+        Per operation, its channel mask over the decomposed channels.
+    timings_s : Mapping
+    """
+
+    scenario: Scenario
+    base: str
+    fps: float
+    dances: Mapping[str, PreparedDance]
+    signals: Mapping[str, Signals]
+    mask: np.ndarray
+    op_channels: tuple
+    timings_s: Mapping
+
+    @property
+    def channel_names(self) -> tuple[str, ...]:
+        names = self.signals[self.base].channel_names
+        return tuple(n for n, m in zip(names, self.mask) if m)
+
+    @property
+    def n_frames(self) -> int:
+        return self.signals[self.base].n_frames
+
+
+@dataclass(frozen=True, eq=False)
+class BlendResult:
+    """The outcome of :func:`run_blend`.
+
+    Attributes
+    ----------
+    motion : Motion
+        The blend, on the base dance's skeleton (that file's joints, channel layout and units:
+        ``motion.skeleton.length_unit_m`` metres per unit), at the output fps.
+    sources : Mapping[str, Motion]
+        Each dance aligned onto the output skeleton and frames (ghosts, comparisons).
+    base : str
+        The dance whose skeleton, clock and place the blend takes.
+    decompositions : Mapping[str, Decomposition]
+        Each dance's decomposition (decomposed channels only).
+    result : Decomposition
+        The edited decomposition the blend was rebuilt from.
+    fidelity : Mapping
+        The figures of :func:`hhtsim.edit.fidelity.measure_fidelity`.
+    report : Mapping
+        The content of ``blend.json``.
+    timings_s : Mapping
+    """
+
+    motion: Motion
+    sources: Mapping[str, Motion]
+    base: str
+    decompositions: Mapping[str, Decomposition]
+    result: Decomposition
+    fidelity: Mapping
+    report: Mapping
+    timings_s: Mapping = field(default_factory=dict)
+
+
+# ---------------------------------------------------------------------------- helpers
+
+def _sha256_file(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def _err(scenario: Scenario, table: str, message: str) -> ScenarioError:
+    return ScenarioError(f"{scenario.source}: [{table}] {message}")
+
+
+def _clip_span(scenario: Scenario, spec, motion: Motion) -> tuple[float, float]:
+    """(start_s, end_s) of the part of a dance to use, checked against its length."""
+    dur = motion.duration_s
+    t = f"inputs.{spec.name}"
+    if spec.span is not None:
+        start, end = spec.span[0] * dur, spec.span[1] * dur
+    else:
+        start = spec.start_s or 0.0
+        if spec.end_s is not None:
+            end = spec.end_s
+        elif spec.duration_s is not None:
+            end = start + spec.duration_s
+        else:
+            end = dur
+    if start >= dur - 1.0 / motion.fps:
+        raise _err(scenario, t, f"start {start:g} s is at or beyond the end of the {dur:.3f} s clip ({spec.file})")
+    if end > dur + _EPS_S:
+        raise _err(scenario, t, f"end {end:g} s is beyond the end of the {dur:.3f} s clip ({spec.file}); "
+                   "use span = [a, b] to take a part of any length")
+    if spec.max_duration_s is not None:
+        end = min(end, start + spec.max_duration_s)
+    if (end - start) * motion.fps < 8:
+        raise _err(scenario, t, f"the part {start:g}-{end:g} s holds fewer than 8 frames")
+    return float(start), float(end)
+
+
+def _cut(motion: Motion, start_s: float, end_s: float) -> Motion:
+    t = motion.times_s
+    keep = (t >= start_s - _EPS_S) & (t < end_s - _EPS_S)
+    return motion.with_values(motion.values[keep], clip_s=(start_s, end_s))
+
+
+def _drop_rest(motion: Motion, mode: str) -> Motion:
+    from ..motion.ops import drop_rest_frame
+
+    if mode == "keep" or motion.n_frames < 4:
+        return motion.with_values(motion.values, rest_frame_dropped=False)
+    return drop_rest_frame(motion, force=(mode == "drop"))
+
+
+def _pelvis(sk) -> str:
+    roles = skeleton_roles(sk)
+    return roles.get("pelvis") or sk.joint_names[sk.moving_roots[-1]]
+
+
+def _channel_joint(name: str) -> str:
+    return name.split("/", 1)[0]
+
+
+def _op_mask(scenario: Scenario, op, names: tuple[str, ...], skeleton) -> np.ndarray:
+    """The decomposed channels an operation touches (its ``joints`` and ``channels`` keys)."""
+    t = f"operations[{op.index}]"
+    mask = np.ones(len(names), dtype=bool)
+    if op.get("joints") is not None:
+        try:
+            chosen = set(select_joints(skeleton, op.get("joints")))
+        except ParameterError as exc:
+            raise _err(scenario, t, f"joints: {exc}") from None
+        mask &= np.array([_channel_joint(n) in chosen for n in names])
+    if op.get("channels") is not None:
+        pats = op.get("channels")
+        pats = [pats] if isinstance(pats, str) else list(pats)
+        mask &= np.array([any(fnmatch.fnmatchcase(n, p) or fnmatch.fnmatchcase(n.split("/", 1)[-1], p)
+                              for p in pats) for n in names])
+    if not mask.any():
+        raise _err(scenario, t, "selects no decomposed channel (its joints do not move in any dance, "
+                   "or the channel patterns match none); decomposed channels: "
+                   + ", ".join(names[:8]) + (" ..." if len(names) > 8 else ""))
+    return mask
+
+
+def _check_method_options(scenario: Scenario) -> dict:
+    from ..hht import EMDConfig, MEMDConfig, NAMEMDConfig
+
+    d = scenario.decomposition
+    opts = d.method_options()
+    cls = {"na-memd": NAMEMDConfig, "memd": MEMDConfig}.get(d.method, EMDConfig)
+    valid = [k for k in cls.field_names() if k != "method"]
+    unknown = sorted(set(opts) - set(valid))
+    if unknown:
+        raise _err(scenario, "decomposition", f"{', '.join(unknown)} do(es) not apply to method = "
+                   f"{d.method!r}; its options: {', '.join(valid)}")
+    try:
+        cls.from_dict({**opts, **({"method": d.method} if cls is EMDConfig else {})})
+    except ParameterError as exc:
+        raise _err(scenario, "decomposition", str(exc)) from None
+    return opts
+
+
+def _max_imfs_bound(n_frames: int, opts: Mapping) -> int:
+    """More IMFs than this cannot come out of ``n_frames`` samples: each IMF holds at least
+    one oscillation fewer than ... in practice NA-MEMD gives about log2(T) + 2; the bound is
+    generous (2 log2 T) so a plausible request is never refused before decomposing."""
+    bound = int(2 * np.log2(max(n_frames, 2)))
+    if opts.get("max_imfs") is not None:
+        bound = min(bound, int(opts["max_imfs"]))
+    return bound
+
+
+def _check_imf_numbers(scenario: Scenario, bound: int, n_frames: int, fps: float) -> None:
+    for op in scenario.operations:
+        specs = [op.get(k) for k in ("imfs", "from_imfs") if isinstance(op.get(k), ImfSpec)]
+        groups = op.get("groups") or ()
+        top = max([s.max_abs_index() for s in specs] + [max(g) for g in groups] + [0])
+        if top > bound:
+            raise _err(scenario, f"operations[{op.index}]",
+                       f"IMF {top} is out of range: a {n_frames / fps:.2f} s clip at {fps:g} fps "
+                       f"gives at most {bound} IMFs (numbers 1..{bound}, or -1..-{bound} from the slowest)")
+        for s in specs:
+            if s.kind == "band" and s.min_hz is not None and s.min_hz >= fps / 2:
+                raise _err(scenario, f"operations[{op.index}]",
+                           f"min_hz = {s.min_hz} is at or above the Nyquist frequency {fps / 2:g} Hz")
+
+
+def _beats_for(scenario: Scenario, name: str, clip: Motion, start_s: float, data_root):
+    from ..beats import beats_from_audio, beats_from_motion, fixed_beats
+
+    spec = scenario.inputs[name]
+    opts = dict(spec.beats)
+    source = opts.pop("source", "motion")
+    t = f"inputs.{name}.beats"
+    try:
+        if source == "fixed":
+            return fixed_beats(opts["bpm"], clip.duration_s, beats_per_bar=opts.get("beats_per_bar", 4))
+        if source == "audio":
+            path = scenario.resolve_file(opts.pop("audio"), data_root, what=f"[{t}] audio")
+            b = beats_from_audio(path, **opts)
+            keep = (b.beat_times_s >= start_s) & (b.beat_times_s < start_s + clip.duration_s)
+            return replace(b, beat_times_s=b.beat_times_s[keep] - start_s, strong=b.strong[keep],
+                           duration_s=clip.duration_s)
+        if "joints" in opts:
+            opts["joints"] = list(select_joints(clip.skeleton, opts["joints"]))
+        return beats_from_motion(clip, **opts)
+    except ParameterError as exc:
+        raise _err(scenario, t, str(exc)) from None
+
+
+def _sample(clip: Motion, times_s: np.ndarray, fps: float) -> Motion:
+    """The clip at ``times_s``: its own frames when they fall on them (exact), else slerped."""
+    from ..motion.ops import sample_at
+
+    k = times_s * clip.fps
+    if np.isclose(clip.fps, fps, rtol=1e-9) and np.allclose(k, np.round(k), atol=1e-6):
+        return clip.with_values(clip.values[np.round(k).astype(np.int64)])
+    return sample_at(clip, times_s, fps)
+
+
+def _euler_to_reference(values: np.ndarray, base: np.ndarray, names) -> np.ndarray:
+    """Shift Euler columns by whole turns so each dance's mean is nearest the base's."""
+    out = np.array(values, copy=True)
+    for c, n in enumerate(names):
+        if n.endswith("rotation_deg"):
+            out[:, c] -= 360.0 * np.round((out[:, c].mean() - base[:, c].mean()) / 360.0)
+    return out
+
+
+# ------------------------------------------------------------------------------ prepare
+
+def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None,
+                  progress_on: bool = True) -> PreparedBlend:
+    """Steps 1-3 of :func:`run_blend`: check everything, align, and build the signals.
+
+    Raises
+    ------
+    ScenarioError, BVHError
+        Naming the scenario file and table (or the BVH file and line) for anything that would
+        make the blend fail, before any decomposition.
+    """
+    sc = scenario if isinstance(scenario, Scenario) else load_scenario(scenario)
+    t_start = time.perf_counter()
+    timings: dict[str, float] = {}
+    paths = sc.resolve_inputs(data_root)
+    from ..io.bvh import read_bvh
+
+    base = sc.base
+    names = list(sc.inputs)
+    raw: dict[str, Motion] = {}
+    with progress("blend: read", total=len(names), unit="file", show=progress_on) as bar:
+        for n in names:
+            raw[n] = read_bvh(paths[n], length_unit_m=sc.inputs[n].length_unit_m)
+            bar.update(1)
+    rests = {n: rest_pose(raw[n], sc.inputs[n].rest_pose) for n in names}
+    clips, spans = {}, {}
+    for n in names:
+        m = _drop_rest(raw[n], sc.inputs[n].rest_frame)
+        spans[n] = _clip_span(sc, sc.inputs[n], m)
+        clips[n] = _cut(m, *spans[n])
+    fps = float(sc.output.fps or clips[base].fps)
+    al = sc.align
+    if not al.enabled:
+        off = {n: c.fps for n, c in clips.items() if not np.isclose(c.fps, fps, rtol=1e-6)}
+        if off:
+            listed = ", ".join(f"{n} {f:g} fps" for n, f in off.items())
+            raise _err(sc, "align", f"enabled = false but the output is at {fps:g} fps and {listed}; "
+                       "enable alignment (it resamples) or use files of one frame rate")
+    if al.beats and al.length == "stretch":
+        raise _err(sc, "align", "beats = true already warps time; use length = \"crop\" or \"loop\" with it")
+    # joint maps onto the output skeleton
+    target = clips[base].skeleton
+    maps: dict[str, dict] = {}
+    for n in names:
+        sk = clips[n].skeleton
+        if n == base or sk == target:
+            continue
+        spec = sc.inputs[n]
+        try:
+            jm = joint_map(sk, target, spec.joint_map, auto=spec.auto_map)
+        except ParameterError as exc:
+            raise _err(sc, f"inputs.{n}", f"joint_map: {exc}") from None
+        if spec.auto_map:
+            missing = missing_core_roles(sk, target, jm)
+            if missing:
+                raise _err(sc, f"inputs.{n}",
+                           f"cannot map the skeleton of {spec.file} ({sk.n_joints} joints) onto {base}'s "
+                           f"({target.n_joints} joints): no joint found for {', '.join(missing)}; give "
+                           f"joint_map = {{ <{n} joint> = \"<{base} joint>\", ... }} in [inputs.{n}]")
+        maps[n] = jm
+    try:
+        dec_joints = select_joints(target, None if sc.decomposition.joints == "all" else sc.decomposition.joints)
+    except ParameterError as exc:
+        raise _err(sc, "decomposition", f"joints: {exc}") from None
+    for op in sc.operations:  # joint groups of the operations exist on the output skeleton
+        if op.get("joints") is not None:
+            try:
+                select_joints(target, op.get("joints"))
+            except ParameterError as exc:
+                raise _err(sc, f"operations[{op.index}]", f"joints: {exc}") from None
+    opts = _check_method_options(sc)
+    est_frames = int(min(c.duration_s for c in clips.values()) * fps) if al.length == "crop" else \
+        int(clips[base].duration_s * fps)
+    _check_imf_numbers(sc, _max_imfs_bound(max(est_frames, 2), opts), est_frames, fps)
+    for op in sc.operations:
+        for key in ("start_s", "end_s"):
+            v = op.get(key)
+            if v is not None and v > clips[base].duration_s + _EPS_S:
+                raise _err(sc, f"operations[{op.index}]",
+                           f"{key} = {v:g} s is beyond the {clips[base].duration_s:.2f} s base clip; use span = [a, b]")
+    timings["check_s"] = time.perf_counter() - t_start
+
+    # beats and time maps
+    t0 = time.perf_counter()
+    beats = {}
+    if al.beats:
+        with progress("blend: beats", total=len(names), unit="dance", show=progress_on) as bar:
+            for n in names:
+                beats[n] = _beats_for(sc, n, clips[n], spans[n][0], data_root)
+                bar.set_postfix_str(f"{n} {beats[n].tempo_bpm:.1f} BPM")
+                bar.update(1)
+    timings["beats_s"] = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    last = {n: (c.n_frames - 1) / c.fps for n, c in clips.items()}
+    n_out = int(np.floor(last[base] * fps + 1e-9)) + 1
+    tau = np.arange(n_out) / fps
+    maps_t, infos = {}, {n: {} for n in names}
+    for n in names:
+        if n == base or not al.enabled:
+            maps_t[n] = tau.copy()
+            infos[n]["time_map"] = {"kind": "identity"}
+        elif al.beats:
+            try:
+                maps_t[n], w = beat_time_map(tau, beats[n].beat_times_s, beats[base].beat_times_s,
+                                             max_stretch=al.max_stretch)
+            except ParameterError as exc:
+                raise _err(sc, "align", f"{n} onto {base} ({beats[n].tempo_bpm:.1f} vs "
+                           f"{beats[base].tempo_bpm:.1f} BPM): {exc}") from None
+            infos[n]["time_map"] = {"kind": "beats", **w}
+        elif al.length == "stretch":
+            maps_t[n] = stretch_time_map(n_out, fps, last[n], last[base])
+            infos[n]["time_map"] = {"kind": "stretch", "factor": last[n] / last[base]}
+        else:
+            maps_t[n] = tau.copy()
+            infos[n]["time_map"] = {"kind": "identity"}
+    # common frames: every dance needs t >= 0; the end is the shortest dance's (crop) or the
+    # base's with shorter dances looped
+    first = max(int(np.argmax(t >= -_EPS_S)) if np.any(t >= -_EPS_S) else n_out for t in maps_t.values())
+    if al.length == "loop" and al.enabled:
+        end = n_out
+    else:
+        end = min(int(np.sum(t <= last[n] + _EPS_S)) for n, t in maps_t.items())
+    if end - first < 8:
+        raise _err(sc, "align", f"the dances overlap in fewer than 8 frames at {fps:g} fps after alignment")
+
+    sampled = {}
+    for n in names:
+        t = maps_t[n][first:end]
+        clip = clips[n]
+        if t.max() > last[n] + _EPS_S:  # loop mode: repeat the clip far enough first
+            need = int(np.ceil(t.max() * clip.fps)) + 2
+            clip = loop(clip, need, joint=_pelvis(clip.skeleton), crossfade_s=al.crossfade_s)
+            infos[n]["looped_s"] = clip.duration_s
+        sampled[n] = _sample(clip, t, fps)
+    timings["time_s"] = time.perf_counter() - t0
+
+    # retarget and place
+    t0 = time.perf_counter()
+    aligned = {base: sampled[base]}
+    with progress("blend: retarget", total=len(names) - 1, unit="dance", show=progress_on and len(names) > 1) as bar:
+        for n in names:
+            if n == base:
+                continue
+            m = sampled[n]
+            if n in maps:
+                spec = sc.inputs[n]
+                m = retarget(m, target, maps[n], source_rest=rests[n], target_rest=rests[base], scale=spec.scale)
+                agree = bone_agreement(sampled[n], m, maps[n])
+                infos[n]["retarget"] = {**m.meta["retarget"], "bone_agreement": agree}
+                bar.set_postfix_str(f"{n}: median cos {agree['median_cos']:.4f}")
+            if al.enabled and al.root != "keep":
+                m, infos[n]["placement"] = place_root(m, aligned[base], _pelvis(target), al.root)
+            aligned[n] = m
+            bar.update(1)
+    timings["retarget_s"] = time.perf_counter() - t0
+
+    # signals in one layout and one reference
+    t0 = time.perf_counter()
+    d = sc.decomposition
+    kw = {"joints": list(dec_joints), "include_positions": d.include_positions, "include_constant": True}
+    sig = {base: to_signals(aligned[base], d.representation, **kw)}
+    for n in names:
+        if n != base:
+            ref = sig[base] if d.representation == "rotvec" else None
+            s = to_signals(aligned[n], d.representation, reference=ref, **kw)
+            if d.representation == "euler":
+                s = s.with_values(_euler_to_reference(s.values, sig[base].values, s.channel_names))
+            sig[n] = s
+    stack = np.stack([s.values for s in sig.values()])  # (D, T, C)
+    # moves in some dance, or differs between dances (beyond rounding of the retargeting)
+    mask = np.any(np.ptp(stack, axis=1) > _STILL, axis=0) | np.any(np.ptp(stack, axis=0) > _STILL, axis=0)
+    if not mask.any():
+        raise _err(sc, "decomposition", "no channel moves in any dance; nothing to decompose")
+    dec_names = tuple(n for n, m in zip(sig[base].channel_names, mask) if m)
+    op_masks = tuple(_op_mask(sc, op, dec_names, target) if op.op != "merge" else None for op in sc.operations)
+    timings["signals_s"] = time.perf_counter() - t0
+    dances = {}
+    for n in names:
+        infos[n].update({
+            "clip_s": list(spans[n]), "rest_frame_dropped": bool(clips[n].meta.get("rest_frame_dropped", False)),
+            "rest_pose": rests[n].label,
+        })
+        if n in beats:
+            b = beats[n]
+            infos[n]["beats"] = {"source": b.source, "tempo_bpm": b.tempo_bpm, "n_beats": b.n_beats,
+                                 "settings": dict(b.settings)}
+        dances[n] = PreparedDance(n, paths[n], _sha256_file(paths[n]), raw[n], rests[n], clips[n],
+                                  beats.get(n), aligned[n], MappingProxyType(infos[n]))
+    return PreparedBlend(sc, base, fps, MappingProxyType(dances), MappingProxyType(sig), mask, op_masks,
+                         MappingProxyType(timings))
+
+
+# ---------------------------------------------------------------------------- decompose
+
+@dataclass(frozen=True)
+class _Channels:
+    """The decomposed part of a dance's signals (what decompose_together reads)."""
+
+    values: np.ndarray
+    fps: float
+    channel_names: tuple[str, ...]
+
+
+def _inputs(prep: PreparedBlend) -> dict[str, _Channels]:
+    return {n: _Channels(np.ascontiguousarray(s.values[:, prep.mask]), prep.fps, prep.channel_names)
+            for n, s in prep.signals.items()}
+
+
+def decomposition_cache_key(method: str, options: Mapping, inputs: Mapping[str, _Channels]) -> dict:
+    """The content key of one decomposition call: input sha256s + the full resolved config."""
+    from ..hht.cache import array_sha256
+
+    return {
+        "what": "hhtsim decompose_together",
+        "hhtsim": __version__,
+        "method": method,
+        "options": dict(options),
+        "inputs": [{"label": n, "sha256": array_sha256(c.values), "fps": c.fps,
+                    "channels": list(c.channel_names)} for n, c in inputs.items()],
+    }
+
+
+def _decompose(inputs: Mapping[str, _Channels], method: str, options: Mapping,
+               progress_on: bool) -> tuple[Decomposition, ...]:
+    from ..hht.joint import decompose_together
+
+    return decompose_together(list(inputs.values()), method=method, labels=list(inputs),
+                              progress=progress_on, **options)
+
+
+def decompose_prepared(prep: PreparedBlend, *, cache_dir=None, progress_on: bool = True
+                       ) -> tuple[dict[str, Decomposition], dict]:
+    """Step 4: the decompositions of every dance (joint or separate), through the cache.
+
+    Returns
+    -------
+    decompositions : dict name -> Decomposition
+    info : dict
+        ``cache`` (null without a cache dir, else folder, hits, misses, keys) and ``calls``.
+    """
+    from ..hht.cache import DecompositionCache, cache_key_digest
+
+    d = prep.scenario.decomposition
+    opts = d.method_options()
+    inputs = _inputs(prep)
+    groups = [list(inputs)] if d.mode == "joint" else [[n] for n in inputs]
+    cache = DecompositionCache(cache_dir) if cache_dir is not None else None
+    out: dict[str, Decomposition] = {}
+    keys = []
+    for group in groups:
+        part = {n: inputs[n] for n in group}
+        key = decomposition_cache_key(d.method, opts, part)
+        keys.append(cache_key_digest(key))
+        hit = cache is not None and key in cache
+        label = f"blend: decompose {', '.join(group)} ({d.method}, {sum(c.values.shape[1] for c in part.values())} channels)"
+        note(label + (": cached" if hit else ""))
+
+        def compute(part=part):
+            return _decompose(part, d.method, opts, progress_on)
+
+        try:
+            decs = cache.get_or_compute(key, compute) if cache is not None else compute()
+        except ParameterError as exc:
+            raise _err(prep.scenario, "decomposition", str(exc)) from None
+        out.update(zip(group, decs))
+    info = {"calls": len(groups), "keys": keys,
+            "cache": None if cache is None else {"dir": str(cache.root), **cache.stats.as_dict()}}
+    return out, info
+
+
+# --------------------------------------------------------------------------- operations
+
+def _apply(prep: PreparedBlend, decs: Mapping[str, Decomposition]) -> tuple[Decomposition, list[dict]]:
+    sc = prep.scenario
+    result = decs[prep.base]
+    records = []
+    for op, mask in zip(sc.operations, prep.op_channels):
+        t = f"operations[{op.index}]"
+        rec = {"index": op.index, "op": op.op, "label": op.label}
+        try:
+            if op.op == "merge":
+                groups = [[i - 1 for i in g] for g in op.get("groups")]
+                result = _ops.merge(result, groups)
+                rec["groups"] = [list(g) for g in op.get("groups")]
+                records.append(rec)
+                continue
+            src = decs[op.source] if op.source else None
+            rec.update({"from": op.source, "joints": op.get("joints"), "channels": int(mask.sum())})
+            if op.op == "trend":
+                result = _ops.mix_trend(result, src, op.get("weight", 1.0), mask)
+                rec["weight"] = op.get("weight", 1.0)
+                records.append({**rec, "_mask": mask, "_imfs": np.zeros(0, int), "_src_imfs": np.zeros(0, int)})
+                continue
+            idx = _ops.resolve_imfs(op.get("imfs"), result, mask, what=f"{t} imfs")
+            sidx = None
+            if src is not None:
+                sidx = _ops.resolve_imfs(op.get("from_imfs") or op.get("imfs"), src, mask,
+                                         what=f"{t} {'from_imfs' if op.get('from_imfs') else 'imfs'} (in {op.source})")
+            gain = op.get("gain", 1.0)
+            if op.op == "gain":
+                result = _ops.scale_imfs(result, gain, idx, mask)
+            elif op.op == "drop":
+                result = _ops.drop_imfs(result, idx, mask)
+            elif op.op in ("add", "subtract"):
+                f = _ops.add_imfs if op.op == "add" else _ops.subtract_imfs
+                result = f(result, src, idx, mask, gain=gain, other_imfs=sidx)
+            elif op.op == "replace":
+                result = _ops.replace_imfs(result, src, idx, mask, gain=gain, other_imfs=sidx,
+                                           trend=op.get("trend", False))
+            elif op.op in ("paste", "cut"):
+                start, end = _window(op, result)
+                fade = op.get("fade_s", 0.25)
+                if op.op == "cut":
+                    result = _ops.cut_imfs(result, start, end, idx, mask, fade_s=fade)
+                else:
+                    result = _ops.paste_imfs(result, src, start, end, idx, mask, fade_s=fade,
+                                             source_start_s=op.get("source_start_s"), other_imfs=sidx,
+                                             trend=op.get("trend", False))
+                rec["window_s"] = [start, end]
+                rec["fade_s"] = fade
+        except ParameterError as exc:
+            raise _err(sc, t, str(exc)) from None
+        rec.update({"imfs": [int(i) + 1 for i in idx], "gain": gain if op.op not in ("cut", "drop") else None})
+        if sidx is not None:
+            rec["from_imfs"] = [int(i) + 1 for i in sidx]
+        records.append({**rec, "_mask": mask, "_imfs": idx, "_src_imfs": sidx})
+    return result, records
+
+
+def _window(op, dec: Decomposition) -> tuple[float, float]:
+    dur = dec.n_samples / dec.fps
+    if op.get("span") is not None:
+        a, b = op.get("span")
+        return a * dur, b * dur
+    start = op.get("start_s", 0.0)
+    return start, op.get("end_s", dur)
+
+
+# ---------------------------------------------------------------------------------- run
+
+def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_dir=None,
+              progress: bool = True) -> BlendResult:
+    """Run a blend scenario (module notes).
+
+    Parameters
+    ----------
+    scenario : Scenario or path of a scenario TOML file
+    data_root : str or PathLike, optional
+        Folder of the input names (default $HHTSIM_DATA; then the scenario's folder).
+    cache_dir : str or PathLike, optional
+        Decomposition cache folder (:class:`hhtsim.hht.cache.DecompositionCache`); None
+        decomposes without caching.
+    progress : bool
+        Progress lines per stage (and per IMF while sifting).
+
+    Returns
+    -------
+    BlendResult
+    """
+    from .fidelity import bvh_round_trip_m, measure_fidelity
+
+    t_all = time.perf_counter()
+    prep = prepare_blend(scenario, data_root=data_root, progress_on=progress)
+    sc = prep.scenario
+    t0 = time.perf_counter()
+    decs, dec_info = decompose_prepared(prep, cache_dir=cache_dir, progress_on=progress)
+    t_dec = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    result, records = _apply(prep, decs)
+    motion = _motion_of(prep, result.reconstruct())
+    motion = Motion(motion.skeleton, motion.values, motion.fps, {
+        "source": None, "blend": sc.name, "base": prep.base,
+        "length_unit_m": motion.skeleton.length_unit_m,
+    })
+    t_ops = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    sources = {n: d.aligned for n, d in prep.dances.items()}
+    with _stage("blend: fidelity", progress):
+        fid = measure_fidelity(motion, sources, prep.base, decs, result, records, prep.channel_names,
+                               touched=[r["_mask"] for r in records if "_mask" in r],
+                               motion_of=lambda x: _motion_of(prep, x))
+        fid["bvh_round_trip_max_m"] = bvh_round_trip_m(motion)
+    t_fid = time.perf_counter() - t0
+    timings = {**dict(prep.timings_s), "decompose_s": t_dec, "operations_s": t_ops, "fidelity_s": t_fid,
+               "total_s": time.perf_counter() - t_all}
+    report = _report(prep, decs, dec_info, result, records, motion, fid, timings)
+    return BlendResult(motion, MappingProxyType(sources), prep.base, MappingProxyType(dict(decs)), result,
+                       MappingProxyType(fid), MappingProxyType(report), MappingProxyType(timings))
+
+
+def _motion_of(prep: PreparedBlend, decomposed: np.ndarray) -> Motion:
+    """The Motion (output skeleton) of values (T, C_decomposed) of the decomposed channels;
+    the other channels are the base dance's (they are still and equal in every dance)."""
+    base_sig = prep.signals[prep.base]
+    values = np.array(base_sig.values, copy=True)
+    values[:, prep.mask] = decomposed
+    return from_signals(base_sig.with_values(values))
+
+
+class _stage:
+    """One progress line for a stage without steps."""
+
+    def __init__(self, desc: str, show: bool):
+        self.bar = progress(desc, total=1, unit="stage", show=show)
+
+    def __enter__(self):
+        return self.bar
+
+    def __exit__(self, *exc):
+        self.bar.update(1)
+        self.bar.close()
+        return False
+
+
+def _report(prep, decs, dec_info, result, records, motion, fid, timings) -> dict:
+    sc = prep.scenario
+    d = sc.decomposition
+    base_dec = decs[prep.base]
+    sk = motion.skeleton
+    return {
+        "format": "hhtsim.blend",
+        "version": 1,
+        "scenario": {
+            "name": sc.name,
+            "path": None if sc.path is None else str(sc.path),
+            "description": sc.description,
+            "as_written": sc.to_dict(),
+            "resolved": {
+                "base": prep.base, "fps": prep.fps,
+                "align": asdict(sc.align),
+                "decomposition": {**{f.name: getattr(d, f.name) for f in fields(d) if f.name != "options"},
+                                  "method_options": d.method_options()},
+            },
+            "check": dict(sc.check),
+        },
+        "inputs": {n: {"file": sc.inputs[n].file, "path": str(p.path), "sha256": p.file_sha256,
+                       "fps": p.raw.fps, "n_frames": p.raw.n_frames, "skeleton_joints": p.raw.skeleton.n_joints,
+                       "length_unit_m": p.raw.skeleton.length_unit_m, **dict(p.info)}
+                   for n, p in prep.dances.items()},
+        "decomposition": {
+            "method": d.method, "mode": d.mode, "representation": d.representation,
+            "seed": base_dec.config.get("seed"),
+            "config": dict(base_dec.config),
+            "n_imfs": {n: dec.n_imfs for n, dec in decs.items()},
+            "n_frames": prep.n_frames,
+            "channels": list(prep.channel_names),
+            "imf_freq_hz": {n: _ops.imf_frequencies_hz(dec).tolist() for n, dec in decs.items()},
+            "input_sha256": {n: dec.provenance.get("input_sha256") for n, dec in decs.items()},
+            **dec_info,
+        },
+        "operations": [{k: v for k, v in r.items() if not k.startswith("_")} for r in records],
+        "fidelity": fid,
+        "output": {
+            "skeleton": prep.base, "n_frames": motion.n_frames, "fps": motion.fps,
+            "duration_s": motion.duration_s, "joints": sk.n_joints, "channels": sk.n_channels,
+            "length_unit_m": sk.length_unit_m, "up_axis": sk.up_axis,
+            "channel_layout_of": str(prep.dances[prep.base].path),
+        },
+        "provenance": {
+            "hhtsim": __version__, "python": platform.python_version(), "numpy": np.__version__,
+            "created": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
+        },
+        "timings_s": timings,
+    }
+
+
+def write_blend(result: BlendResult, out_dir: str | os.PathLike) -> dict[str, Path]:
+    """Write ``blend.bvh`` and ``blend.json`` into ``out_dir`` (made if missing), atomically.
+
+    Returns ``{"bvh": path, "json": path}``.
+    """
+    from ..io.bvh import write_bvh
+    from ..io.jsonio import write_json
+
+    out = Path(out_dir)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise HHTSimError(f"{out}: cannot create the output folder ({exc.strerror})") from None
+    inputs = [Path(v["path"]) for v in result.report["inputs"].values()]
+    bvh = out / "blend.bvh"
+    if any(bvh.exists() and p.exists() and os.path.samefile(p, bvh) for p in inputs):
+        raise HHTSimError(f"{bvh} is an input of the scenario; choose another output folder")
+    write_bvh(result.motion, bvh)
+    js = write_json(out / "blend.json", dict(result.report))
+    return {"bvh": bvh, "json": js}
