@@ -40,14 +40,15 @@ __all__ = [
     "RADIUS_FRACTIONS",
     "Humanoid",
     "build_model",
+    "find_model",
     "load_model",
     "save_model",
 ]
 
 #: Capsule radius of each body part as a fraction of the figure's height (a 1.70 m figure:
-#: torso 9.4 cm, thigh 6.1 cm, shin 4.8 cm, upper arm 4.1 cm, forearm 3.2 cm).
+#: torso 8.2 cm, thigh 6.1 cm, shin 4.8 cm, upper arm 4.1 cm, forearm 3.2 cm).
 RADIUS_FRACTIONS = MappingProxyType({
-    "torso": 0.055, "pelvis": 0.048, "shoulder": 0.028, "neck": 0.026,
+    "torso": 0.048, "pelvis": 0.045, "shoulder": 0.028, "neck": 0.026,
     "upper_arm": 0.024, "forearm": 0.019, "arm": 0.018, "hand": 0.018,
     "thigh": 0.036, "shin": 0.028, "leg": 0.024, "foot": 0.014,
 })
@@ -307,82 +308,102 @@ def _part_label(an, j: int, kind: str) -> str:
     return "torso"
 
 
-def _foot_frames(reference: Motion | None, sk: Skeleton, an, height_m: float):
-    """Per leg: down direction in the ankle and toe frames and the planted sole heights (m).
+def _fit_point(R: np.ndarray, p: np.ndarray, c0: np.ndarray, radius: float, weight: float) -> np.ndarray:
+    """Body-frame centre c of a sphere of ``radius`` that stands on the floor in the given
+    frames: least squares of (p_z + (R c)_z - radius) with a pull of ``weight`` per frame
+    towards ``c0`` (the rig-based guess; it fixes what the frames do not constrain).
 
-    From the reference clip's planted frames (low and slow) when given, else from the zero
-    pose (when upright) or the shin direction.
+    R : (N, 3, 3) body rotations, p : (N, 3) body origins (world, metres).
+    """
+    A = R[:, 2, :]
+    lam = weight * len(A)
+    lhs = A.T @ A + lam * np.eye(3)
+    rhs = A.T @ (radius - p[:, 2]) + lam * c0
+    return np.linalg.solve(lhs, rhs)
+
+
+def _planted(z: np.ndarray, xy: np.ndarray, fps: float, height_m: float) -> np.ndarray:
+    """Frames where a point is near its lowest and slow: (T,) bool."""
+    speed = np.zeros(len(z))
+    if len(z) > 1:
+        speed[1:] = np.linalg.norm(np.diff(xy, axis=0), axis=1) * fps
+    level = np.percentile(z, 5) + 0.015 * height_m
+    return (z <= level) & (speed <= 0.15 * height_m)
+
+
+def _foot_frames(reference: Motion | None, sk: Skeleton, an, height_m: float):
+    """Per leg, the foot's sphere centres in their bodies' frames (metres).
+
+    ``heel`` and ``ball`` (or ``tip`` without a toe joint) in the ankle frame, ``toe`` and
+    ``tip`` in the toe frame. The rig gives a first guess (spheres on the line through the
+    joints, the heel under the ankle at the level of the toes, "down" from the zero pose when
+    it stands, else perpendicular to the foot on the shin's side); with a reference clip each
+    centre is then fitted by least squares so that it stands on the floor in the frames where
+    it is planted (near its lowest and slow).
     """
     unit = sk.length_unit_m
     A = world_rotation(sk)
     upright = _zero_pose_upright(sk, an)
-    out = {}
-    if reference is not None:
+    r = RADIUS_FRACTIONS["foot"] * height_m
+    have_ref = reference is not None and reference.n_frames >= 10
+    if have_ref:
         R_file, p_file = global_transforms(reference)
         R = np.einsum("ab,tjbc->tjac", A, R_file)
         p = np.einsum("ab,tjb->tja", A, p_file) * unit
-        es_world = {}
-        for e, par in enumerate(sk.end_site_parents):
-            es_world[e] = p[:, par] + np.einsum("tab,b->ta", R[:, par], sk.end_site_offsets[e] * unit)
+    out = {}
     for side, leg in an.legs.items():
         a, t = leg.ankle, leg.toe
         tip_joint = t if t is not None else a
         es = np.flatnonzero(sk.end_site_parents == tip_joint)
-        tip_local = sk.end_site_offsets[es].mean(axis=0) * unit if es.size else None
-        if tip_local is not None and np.linalg.norm(tip_local) < 0.006 * height_m:
-            tip_local = None
+        tip = sk.end_site_offsets[es].mean(axis=0) * unit if es.size else None
+        if tip is not None and np.linalg.norm(tip) < 0.006 * height_m:
+            tip = None
         ball = sk.offsets[t] * unit if t is not None else None
-        info = {"tip_local": tip_local, "ball": ball}
-        planted = None
-        if reference is not None and reference.n_frames >= 10:
-            pts = [p[:, a]] + ([p[:, t]] if t is not None else [])
-            if tip_local is not None:
-                pts.append(p[:, tip_joint] + np.einsum("tab,b->ta", R[:, tip_joint], tip_local))
-            pts = np.stack(pts, axis=1)  # (T, P, 3)
-            low = pts[..., 2].min(axis=1)
-            lowest_pt = pts[np.arange(len(pts)), pts[..., 2].argmin(axis=1)]
-            speed = np.zeros(len(pts))
-            speed[1:] = np.linalg.norm(np.diff(lowest_pt[:, :2], axis=0), axis=1) * reference.fps
-            level = np.percentile(low, 5) + 0.02 * height_m
-            planted = (low <= level) & (speed <= 0.15 * height_m)
-            if planted.sum() < 5:
-                planted = None
         up_file = np.array(_AXIS_VEC[sk.up_axis])
-        d_rig = -up_file
-        fwd = _unit(ball) if ball is not None else (_unit(tip_local) if tip_local is not None else None)
+        front = ball if ball is not None else tip
+        d = -up_file
         if not upright:  # perpendicular to the foot, on the shin's side
-            d_rig = _unit(sk.offsets[a].astype(float), -up_file)
-            if fwd is not None:
-                d_rig = _unit(d_rig - np.dot(d_rig, fwd) * fwd, -up_file)
-        if planted is not None:
-            ankle_z = pts[:, 0, 2]
-            heel = float(np.percentile(ankle_z[planted], 10))
-            toe_pts = pts[planted][:, 1:] if pts.shape[1] > 1 else pts[planted]
-            sole = float(max(np.median(toe_pts[..., 2].min(axis=1)), 0.0))
-            if upright:  # a standing zero pose is the rig's flat foot
-                d_a = d_t = d_rig
-            else:  # world down in the foot's frame while it stands flat (heel down too)
-                down = np.array([0.0, 0.0, -1.0])
-                flat = planted & (ankle_z <= heel + 0.006 * height_m)
-                d_a = _unit(np.einsum("tba,b->a", R[flat, a], down))
-                d_t = _unit(np.einsum("tba,b->a", R[planted, t], down)) if t is not None else d_a
-            info.update(down_ankle=d_a, down_toe=d_t, sole_m=sole, heel_m=heel, fitted=True,
-                        planted_frames=int(planted.sum()))
+            d = _unit(sk.offsets[a].astype(float), -up_file)
+            if front is not None:
+                d = _unit(d - np.dot(d, _unit(front)) * _unit(front), -up_file)
+        if t is not None and tip is None:  # toe without End Site: extend along the foot
+            fwd_t = _unit(ball)
+            if have_ref:
+                h = p[:, t] - p[:, a]
+                h[:, 2] = 0.0
+                lowz = p[:, t, 2]
+                sel = _planted(lowz, p[:, t, :2], reference.fps, height_m)
+                if sel.sum() >= 5:
+                    hu = h[sel] / np.maximum(np.linalg.norm(h[sel], axis=1, keepdims=True), 1e-12)
+                    fwd_t = _unit(np.einsum("tba,tb->a", R[sel, t], hu), fwd_t)
+            tip = TOE_EXTENSION * np.linalg.norm(ball) * fwd_t
+        # first guesses
+        guess = {}
+        if front is None:
+            guess["heel"] = (a, d * r)
         else:
-            r = RADIUS_FRACTIONS["foot"] * height_m
-            drops = [np.dot(x, d_rig) for x in (ball, None if tip_local is None or t is not None else tip_local)
-                     if x is not None]
-            if t is not None and tip_local is not None:
-                drops.append(np.dot(ball + tip_local, d_rig))
-            info.update(down_ankle=d_rig, down_toe=d_rig, sole_m=r,
-                        heel_m=(max(drops) if drops else 0.0) + r, fitted=False, planted_frames=0)
+            tip_in_ankle = ball + tip if (t is not None and tip is not None) else front
+            depth = max(float(np.dot(front, d)), float(np.dot(tip_in_ankle, d)))
+            horiz = front - np.dot(front, d) * d
+            guess["heel"] = (a, d * depth - HEEL_BACK * horiz)
+            if t is not None:
+                guess["ball"] = (a, ball)
+                guess["toe"] = (t, np.zeros(3))
+                guess["tip"] = (t, tip)
+            else:
+                guess["tip"] = (a, tip)
+        info = {"radius": r, "fitted": False, "planted_frames": {}}
+        for key, (body, c0) in guess.items():
+            c = c0
+            if have_ref:
+                world = p[:, body] + np.einsum("tab,b->ta", R[:, body], c0)
+                sel = _planted(world[:, 2], world[:, :2], reference.fps, height_m)
+                if sel.sum() >= 5:
+                    c = _fit_point(R[sel, body], p[sel, body], c0, r, weight=0.1)
+                    info["fitted"] = True
+                    info["planted_frames"][key] = int(sel.sum())
+            info[key] = c
         out[side] = info
-    fitted = [f for f in out.values() if f["fitted"]]
-    if len(fitted) > 1:  # one body: both soles alike (a rarely planted foot would read high)
-        sole = float(np.mean([f["sole_m"] for f in fitted]))
-        heel = float(np.mean([f["heel_m"] for f in fitted]))
-        for f in fitted:
-            f["sole_m"], f["heel_m"] = sole, heel
     return out
 
 
@@ -502,30 +523,21 @@ def _geometry(sk: Skeleton, an, bodies, H: float, feet: dict) -> list[_Geom]:
         length = max(length, 2.5 * r)
         geoms.append(_Geom(j, f"{bodies[j]}:hand", f"{side}_hand", "capsule",
                            u * 0.5 * r, u * (length - r), r))
-    # feet
-    r = RADIUS_FRACTIONS["foot"] * H
+    # feet: heel-to-ball and toe capsules (one heel-to-tip capsule without a toe joint)
     for side, leg in an.legs.items():
         f = feet[side]
-        d_a, d_t = f["down_ankle"], f["down_toe"]
-        sole, heel_h = f["sole_m"], f["heel_m"]
-        ball, tip = f["ball"], f["tip_local"]
-        if ball is None and tip is None:
-            geoms.append(_Geom(leg.ankle, f"{bodies[leg.ankle]}:heel", f"{side}_foot", "sphere",
-                               d_a * (heel_h - r), None, r))
-            continue
-        front = ball if ball is not None else tip
-        horiz = front - np.dot(front, d_a) * d_a
-        back = -HEEL_BACK * horiz
-        heel_c = d_a * (heel_h - r) + back
-        if leg.toe is None:
-            geoms.append(_Geom(leg.ankle, f"{bodies[leg.ankle]}:foot", f"{side}_foot", "capsule",
-                               heel_c, tip + d_a * (sole - r), r))
-            continue
-        geoms.append(_Geom(leg.ankle, f"{bodies[leg.ankle]}:heel", f"{side}_foot", "capsule",
-                           heel_c, ball + d_a * (sole - r), r))
-        tip_t = tip if tip is not None else TOE_EXTENSION * ball
-        geoms.append(_Geom(leg.toe, f"{bodies[leg.toe]}:toe", f"{side}_foot", "capsule",
-                           d_t * (sole - r), tip_t + d_t * (sole - r), 0.9 * r))
+        r, label = f["radius"], f"{side}_foot"
+        if "ball" in f:
+            geoms.append(_Geom(leg.ankle, f"{bodies[leg.ankle]}:heel", label, "capsule",
+                               f["heel"], f["ball"], r))
+            geoms.append(_Geom(leg.toe, f"{bodies[leg.toe]}:toe", label, "capsule",
+                               f["toe"], f["tip"], 0.9 * r))
+        elif "tip" in f:
+            geoms.append(_Geom(leg.ankle, f"{bodies[leg.ankle]}:foot", label, "capsule",
+                               f["heel"], f["tip"], r))
+        else:
+            geoms.append(_Geom(leg.ankle, f"{bodies[leg.ankle]}:heel", label, "sphere",
+                               f["heel"], None, r))
     return geoms
 
 
@@ -794,7 +806,7 @@ def build_model(
         "reference_frames": None if reference is None else int(reference.n_frames),
         "rest_pose": rest_pose, "zero_pose_upright": upright,
         "feet_fitted": {s: bool(f["fitted"]) for s, f in feet.items()},
-        "sole_m": {s: float(f["sole_m"]) for s, f in feet.items()},
+        "foot_planted_frames": {s: dict(f["planted_frames"]) for s, f in feet.items()},
         "density_kg_m3": float(density_kg_m3), "n_excludes": len(excludes),
         "n_rest_touching": len(touching),
     }
@@ -845,3 +857,32 @@ def save_model(humanoid: Humanoid, path) -> Path:
     from ..io.atomic import atomic_write_text
 
     return atomic_write_text(path, humanoid.xml)
+
+
+#: The models hhtsim ships (``models/`` beside the package in a source checkout).
+MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
+
+
+def _same_skeleton(a: Skeleton, b: Skeleton) -> bool:
+    return (a.same_layout(b) and a.up_axis == b.up_axis
+            and np.allclose(a.offsets * a.length_unit_m, b.offsets * b.length_unit_m, rtol=0, atol=1e-6)
+            and np.array_equal(a.position_replaces_offset, b.position_replaces_offset))
+
+
+def find_model(skeleton: Skeleton, folder=None) -> Path | None:
+    """The first ``*.xml`` in ``folder`` (default :data:`MODELS_DIR`) built for this skeleton."""
+    folder = Path(folder) if folder is not None else MODELS_DIR
+    if not folder.is_dir():
+        return None
+    for path in sorted(folder.glob("*.xml")):
+        try:
+            root = ET.parse(path).getroot()
+            el = root.find(f"./custom/text[@name='{METADATA_NAME}']")
+            if el is None:
+                continue
+            sk = _skeleton_from_meta(json.loads(el.get("data"))["skeleton"])
+        except (ET.ParseError, ValueError, KeyError, TypeError, ParameterError):
+            continue
+        if _same_skeleton(sk, skeleton):
+            return path
+    return None

@@ -1,0 +1,151 @@
+"""``hhtsim check``, ``hhtsim repair`` and ``hhtsim model build``: the physics gate.
+
+``check`` exits 0 when the motion passes, 1 when a metric is over its limit (a gate for
+automated blend checks) and 2 on bad input, like every command.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ._common import InFile, check_input_file, check_output_file, load_for_decomposition
+
+__all__ = ["register"]
+
+
+def register(sub) -> None:
+    c = sub.add_parser(
+        "check", help="replay a BVH on a MuJoCo humanoid: foot skating, penetration, PFC, root "
+                      "wrench; exit 0 pass, 1 over thresholds, 2 bad input")
+    c.add_argument("file", metavar="FILE.bvh")
+    _common_flags(c)
+    c.add_argument("--report", metavar="OUT.json", default=None, help="write the quality report (JSON)")
+    c.set_defaults(func=_cmd_check)
+
+    r = sub.add_parser(
+        "repair", help="footskate cleanup (plants locked, two-bone leg IK, root height), grounding "
+                       "and self-penetration removal; writes the same skeleton and channels")
+    r.add_argument("file", metavar="FILE.bvh")
+    r.add_argument("-o", "--output", metavar="FIXED.bvh", required=True, help="the repaired BVH")
+    _common_flags(r)
+    r.add_argument("--report", metavar="OUT.json", default=None,
+                   help="write the quality report of the repaired motion (JSON)")
+    r.add_argument("--no-self", action="store_true", help="leave self-penetration alone")
+    r.set_defaults(func=_cmd_repair)
+
+    m = sub.add_parser("model", help="MuJoCo humanoids for BVH skeletons")
+    msub = m.add_subparsers(dest="model_command", metavar="ACTION")
+    msub.required = True
+    b = msub.add_parser("build", help="build the MJCF humanoid of a BVH file's skeleton, fitted to its motion")
+    b.add_argument("file", metavar="FILE.bvh")
+    b.add_argument("-o", "--output", metavar="MODEL.xml", required=True)
+    b.add_argument("--keep-rest-frame", action="store_true", help="do not drop a detected rest-pose frame 0")
+    b.add_argument("--no-reference", action="store_true",
+                   help="build from the skeleton alone (zero pose and proportions), not fitted to the motion")
+    b.set_defaults(func=_cmd_model_build)
+
+
+def _common_flags(p) -> None:
+    p.add_argument("--model", metavar="MODEL.xml", default=None,
+                   help="humanoid to replay on (default: a models/ humanoid of this skeleton, "
+                        "else one fitted to this file)")
+    p.add_argument("--thresholds", metavar="THRESHOLDS.toml", default=None,
+                   help="detection settings and limits (keys of hhtsim.physics.Thresholds)")
+    p.add_argument("--keep-rest-frame", action="store_true", help="do not drop a detected rest-pose frame 0")
+    p.add_argument("--no-dynamics", action="store_true", help="skip the mj_inverse pass")
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress output")
+
+
+def _prepare(args):
+    """Validate every path and option, then load: (motion, humanoid or None, thresholds)."""
+    from .. import _progress
+    from ..physics.mjcf import load_model
+    from ..physics.thresholds import Thresholds, read_thresholds
+
+    if args.quiet:
+        _progress.set_enabled(False)
+    check_input_file(args.file, "FILE.bvh")
+    if args.model is not None:
+        check_input_file(args.model, "--model")
+    if args.thresholds is not None:
+        check_input_file(args.thresholds, "--thresholds")
+    if getattr(args, "report", None) is not None:
+        check_output_file(args.report, "--report", suffixes=(".json",), inputs=[args.file])
+    if getattr(args, "output", None) is not None and args.func is _cmd_repair:
+        check_output_file(args.output, "-o", suffixes=(".bvh",), inputs=[args.file])
+    th = read_thresholds(args.thresholds) if args.thresholds is not None else Thresholds()
+    body = load_model(args.model) if args.model is not None else None
+    with InFile(args.file):
+        motion = load_for_decomposition(args.file, keep_rest_frame=args.keep_rest_frame)
+        if body is not None:
+            body.check_motion(motion)
+    return motion, body, th
+
+
+def _cmd_check(args) -> int:
+    from ..physics.check import check_motion
+
+    motion, body, th = _prepare(args)
+    with InFile(args.file):
+        report = check_motion(motion, body, th, progress=not args.quiet, dynamics=not args.no_dynamics)
+    print(f"{args.file}: {motion.n_frames} frames at {motion.fps:g} fps")
+    print(report.format_summary())
+    if args.report:
+        report.write(args.report)
+        print(f"wrote {args.report}")
+    return 0 if report.passed else 1
+
+
+def _cmd_repair(args) -> int:
+    from ..io.bvh import write_bvh
+    from ..physics.check import check_motion, humanoid_for
+    from ..physics.repair import repair
+
+    motion, body, th = _prepare(args)
+    with InFile(args.file):
+        body = humanoid_for(motion, body)
+        fixed, info = repair(motion, body, th, self_penetration=not args.no_self,
+                             progress=not args.quiet)
+        write_bvh(fixed, args.output)
+        print(f"{args.file}: {motion.n_frames} frames at {motion.fps:g} fps")
+        print(_format_repair(info))
+        print(f"wrote {args.output}")
+        if args.report:
+            report = check_motion(fixed, body, th, progress=not args.quiet, dynamics=not args.no_dynamics)
+            report.write(args.report)
+            print(report.format_summary())
+            print(f"wrote {args.report}")
+    return 0
+
+
+def _format_repair(info: dict) -> str:
+    b, a = info["before"], info["after"]
+    keys = [("skating_total_m", "skating total m"), ("skating_mm_per_contact_frame", "skating mm/frame"),
+            ("ground_penetration_max_mm", "floor penetration max mm"), ("floating_mean_mm", "floating mm"),
+            ("self_penetration_max_mm", "self-penetration max mm"), ("penalty", "penalty")]
+    lines = [(f"repair       {info['plants']} plants locked, {info['self_frames_fixed']} frames "
+             f"of self-penetration treated; upper body changed {info['upper_body_rms_deg']:.2f} deg RMS")]
+    for k, label in keys:
+        lines.append(f"  {label:26s} {b[k]:10.4g} -> {a[k]:10.4g}")
+    return "\n".join(lines)
+
+
+def _cmd_model_build(args) -> int:
+    from ..physics.mjcf import build_model, save_model
+
+    check_input_file(args.file, "FILE.bvh")
+    out = check_output_file(args.output, "-o", suffixes=(".xml",), inputs=[args.file])
+    with InFile(args.file):
+        motion = load_for_decomposition(args.file, keep_rest_frame=args.keep_rest_frame)
+        body = build_model(motion.skeleton, reference=None if args.no_reference else motion,
+                           name=Path(args.output).stem)
+        save_model(body, out)
+    m = body.model()
+    fitted = "fitted to the clip" if any(body.build.get("feet_fitted", {}).values()) else "from the rig alone"
+    print(f"{args.file}: {body.skeleton.n_joints} joints -> {m.nbody - 1} bodies, {m.njnt} joints "
+          f"({m.nq} qpos), {m.ngeom - 1} geoms, {body.build['n_excludes']} excluded pairs")
+    print(f"height {body.height_m:.3f} m, mass {body.mass_kg:.1f} kg (density "
+          f"{body.build['density_kg_m3']:g} kg/m^3), feet {fitted}, rest pose: "
+          f"{body.build['rest_pose']['pose']}")
+    print(f"wrote {out}")
+    return 0

@@ -1,0 +1,81 @@
+"""``check_motion``: replay, metrics, root wrench, penalty and verdict in one call."""
+
+from __future__ import annotations
+
+from .._progress import note
+from ..errors import ParameterError
+from ..motion.motion import Motion
+from .mjcf import Humanoid, build_model, find_model, load_model
+from .report import QualityReport, fingerprint
+from .thresholds import Thresholds
+
+__all__ = ["check_motion", "humanoid_for"]
+
+
+def humanoid_for(motion: Motion, humanoid: Humanoid | None = None) -> Humanoid:
+    """The body to judge ``motion`` on: ``humanoid`` when given (checked to fit), else a
+    shipped model of the same skeleton (``models/``), else one built with the motion itself as
+    the reference (its soles then sit where its own planted feet are, so a constant height
+    offset of the whole clip goes unseen: pass the humanoid of an unedited clip to see it)."""
+    if humanoid is not None:
+        if not isinstance(humanoid, Humanoid):
+            raise ParameterError(f"humanoid must be a Humanoid, got {type(humanoid).__name__}")
+        humanoid.check_motion(motion)
+        return humanoid
+    path = find_model(motion.skeleton)
+    if path is not None:
+        return load_model(path)
+    return build_model(motion.skeleton, reference=motion)
+
+
+def check_motion(motion: Motion, humanoid: Humanoid | None = None,
+                 thresholds: Thresholds | None = None, *, progress: bool = True,
+                 dynamics: bool = True) -> QualityReport:
+    """Replay ``motion`` on a humanoid and judge it.
+
+    Parameters
+    ----------
+    motion : Motion
+        Any clip (at least 3 frames); its skeleton must be the humanoid's.
+    humanoid : Humanoid, optional
+        See :func:`humanoid_for`.
+    thresholds : Thresholds, optional
+        Defaults: :class:`Thresholds` ().
+    progress : bool
+    dynamics : bool
+        Run the ``mj_inverse`` pass (root wrench, supported frames). Without it the dynamics
+        metrics are NaN, named in ``report.missing``, and do not count.
+
+    Returns
+    -------
+    QualityReport
+    """
+    from .dynamics import root_wrench
+    from .metrics import measure
+    from .penalty import judge, penalty
+    from .replay import replay
+
+    if not isinstance(motion, Motion):
+        raise ParameterError(f"check_motion needs a Motion, got {type(motion).__name__}")
+    if motion.n_frames < 3:
+        raise ParameterError(f"the motion has {motion.n_frames} frame(s); the check needs >= 3")
+    th = thresholds if thresholds is not None else Thresholds()
+    if not isinstance(th, Thresholds):
+        raise ParameterError(f"thresholds must be a Thresholds, got {type(th).__name__}")
+    body = humanoid_for(motion, humanoid)
+    motion = motion.replace(skeleton=body.skeleton)
+    rep = replay(motion, body, progress=progress)
+    wrench = root_wrench(motion, body, cutoff_hz=th.dynamics_cutoff_hz, progress=progress) if dynamics else None
+    if progress:
+        note("measuring contacts, skating, penetration, PFC")
+    series, summary, events = measure(rep, body, th, wrench)
+    total, terms = penalty(summary, th, body.height_m)
+    summary["penalty"] = total
+    verdict, failures, missing = judge(summary, th, body.height_m)
+    return QualityReport(
+        fingerprint=fingerprint(motion), series=series, self_penetration_events=events,
+        summary=summary, thresholds=th, limits=th.limits(body.height_m), verdict=verdict,
+        failures=failures, penalty=total, penalty_terms=terms, missing=missing,
+        humanoid={"height_m": body.height_m, "mass_kg": body.mass_kg, "sha256": body.sha256,
+                  "build": dict(body.build)},
+    )

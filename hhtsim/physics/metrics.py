@@ -1,0 +1,318 @@
+"""Physical plausibility metrics, from their definitions (DESIGN.md section 3).
+
+The functions on arrays are pure and documented with shapes and units; :func:`measure` puts
+them together for a replay. Metres, Z up, seconds throughout; the summary reports millimetres
+where the literature does.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .contacts import contact_labels, foot_spheres, lowest_points, self_penetration
+from .thresholds import Thresholds
+
+__all__ = [
+    "PFC_CLIP_S",
+    "PFC_FPS",
+    "PFC_STILL_M_S2",
+    "cone_residual",
+    "foot_steps",
+    "measure",
+    "pfc",
+    "pfc_clip",
+    "skate_flags",
+    "skating_m",
+]
+
+PFC_FPS = 30.0    # EDGE evaluates at 30 fps ...
+PFC_CLIP_S = 5.0  # ... on 5 s clips
+#: Root accelerations below this (m/s^2) count as none (see :func:`pfc_clip`).
+PFC_STILL_M_S2 = 1e-6
+
+
+def foot_steps(feet, lowest: np.ndarray) -> np.ndarray:
+    """Horizontal slip of the point a foot stands on.
+
+    Parameters
+    ----------
+    feet : FootSpheres
+        The foot's end spheres over the replay (:func:`hhtsim.physics.contacts.foot_spheres`).
+    lowest : np.ndarray [shape=(T,), dtype=int]
+        Which sphere is lowest each frame (the one the foot stands on).
+
+    Returns
+    -------
+    np.ndarray [shape=(T,)]
+        Entry t (>= 1): how far the body point at the bottom of the sphere that was lowest at
+        t - 1 moved horizontally from t - 1 to t, metres (rolling over the sole does not count,
+        sliding does); entry 0 is 0.
+    """
+    T = len(lowest)
+    out = np.zeros(T)
+    if T > 1:
+        out[1:] = np.linalg.norm(feet.slip(lowest[:-1])[:, :2], axis=1)
+    return out
+
+
+def skating_m(step_m: np.ndarray, contact: np.ndarray) -> np.ndarray:
+    """(T,) foot skating: ``step_m`` (see :func:`foot_steps`) where the foot is down at t - 1
+    and t, else 0. Metres per frame."""
+    both = np.zeros(len(contact), dtype=bool)
+    both[1:] = contact[1:] & contact[:-1]
+    return np.where(both, step_m, 0.0)
+
+
+def skate_flags(sole_m: np.ndarray, step_m: np.ndarray, fps: float, *, height_m: float,
+                speed_m_s: float, window_s: float) -> np.ndarray:
+    """GMD's skating frames of one foot.
+
+    Parameters
+    ----------
+    sole_m : np.ndarray [shape=(T,)]
+        Height of the foot's lowest point.
+    step_m : np.ndarray [shape=(T,)]
+        Horizontal displacement of that point from t - 1 to t (entry 0 unused).
+
+    Returns
+    -------
+    np.ndarray [shape=(T,), dtype=bool]
+        Entry t (>= 1): the foot is below ``height_m`` at t - 1 and t, and both its horizontal
+        speed and that speed's centred moving average over ``window_s`` exceed ``speed_m_s``.
+    """
+    T = len(sole_m)
+    out = np.zeros(T, dtype=bool)
+    if T < 2:
+        return out
+    speed = step_m[1:] * fps
+    w = max(1, round(window_s * fps))
+    kernel = np.ones(w) / w
+    avg = np.convolve(np.pad(speed, (w // 2, w - 1 - w // 2), mode="edge"), kernel, mode="valid")
+    low = (sole_m[1:] < height_m) & (sole_m[:-1] < height_m)
+    out[1:] = low & (speed > speed_m_s) & (avg > speed_m_s)
+    return out
+
+
+def pfc_clip(root: np.ndarray, left: np.ndarray, right: np.ndarray) -> float:
+    """EDGE's Physical Foot Contact term of one clip (before the 1e4 factor).
+
+    Parameters
+    ----------
+    root : np.ndarray [shape=(S, 3)]
+        Root (pelvis) positions, metres, Z up, one row per frame at 30 fps.
+    left, right : np.ndarray [shape=(S, 2, 3)]
+        Ankle and toe positions of each foot.
+
+    Returns
+    -------
+    float
+        mean_t(vL * vR * a): a = |root acceleration| with its vertical part clamped at >= 0,
+        divided by its maximum over the clip; vL, vR = the smaller horizontal displacement per
+        frame of ankle and toe (not divided by the frame time). A root that never accelerates
+        (maximum below :data:`PFC_STILL_M_S2`, i.e. still or at constant velocity up to
+        rounding, where EDGE's code divides 0 by 0 or normalises rounding noise to 1) scores 0:
+        it needs no support.
+    """
+    dt = 1.0 / PFC_FPS
+    if len(root) < 3:
+        return 0.0
+    v = (root[1:] - root[:-1]) / dt
+    a = (v[1:] - v[:-1]) / dt
+    a[:, 2] = np.maximum(a[:, 2], 0.0)
+    a = np.linalg.norm(a, axis=-1)
+    peak = a.max()
+    if not peak > PFC_STILL_M_S2:
+        return 0.0
+    a = a / peak
+    vl = np.linalg.norm(left[2:, :, :2] - left[1:-1, :, :2], axis=-1).min(axis=1)
+    vr = np.linalg.norm(right[2:, :, :2] - right[1:-1, :, :2], axis=-1).min(axis=1)
+    return float(np.mean(vl * vr * a))
+
+
+def _resample(x: np.ndarray, fps: float, new_fps: float) -> np.ndarray:
+    T = len(x)
+    t = np.arange(T) / fps
+    n = int(np.floor(t[-1] * new_fps + 1e-9)) + 1 if T else 0
+    tn = np.arange(n) / new_fps
+    flat = x.reshape(T, -1)
+    out = np.stack([np.interp(tn, t, flat[:, c]) for c in range(flat.shape[1])], axis=1)
+    return out.reshape((n,) + x.shape[1:])
+
+
+def pfc(root: np.ndarray, left: np.ndarray, right: np.ndarray, fps: float) -> float:
+    """EDGE's PFC of a motion: resampled to 30 fps (linear), cut into 5 s clips, 1e4 x the mean
+    of :func:`pfc_clip` over the clips.
+
+    A motion shorter than 5 s is one clip; the remainder after the last whole clip counts as a
+    clip when it is at least 1 s long. Shapes as in :func:`pfc_clip`, at ``fps``.
+    """
+    r = _resample(root, fps, PFC_FPS)
+    lf = _resample(left, fps, PFC_FPS)
+    rf = _resample(right, fps, PFC_FPS)
+    n = round(PFC_CLIP_S * PFC_FPS)
+    starts = list(range(0, max(len(r) - n + 1, 1), n))
+    spans = [(s, min(s + n, len(r))) for s in starts]
+    tail = spans[-1][1]
+    if len(r) - tail >= PFC_FPS:
+        spans.append((tail, len(r)))
+    scores = [pfc_clip(r[a:b], lf[a:b], rf[a:b]) for a, b in spans]
+    return 1e4 * float(np.mean(scores))
+
+
+def cone_residual(force: np.ndarray, supported: np.ndarray, mu: float) -> np.ndarray:
+    """The part of a required root force the floor cannot supply, per frame.
+
+    Parameters
+    ----------
+    force : np.ndarray [shape=(T, 3)]
+        Required external force (any unit; body weights in the report), Z up.
+    supported : np.ndarray [shape=(T,), dtype=bool]
+        A foot is on the floor.
+    mu : float
+        Friction coefficient (cone half-angle atan(mu)).
+
+    Returns
+    -------
+    np.ndarray [shape=(T,)]
+        Distance from the force to the friction cone where supported (0 inside it), the whole
+        force where not (in flight nothing can push).
+    """
+    rho = np.linalg.norm(force[:, :2], axis=1)
+    fz = force[:, 2]
+    norm = np.linalg.norm(force, axis=1)
+    s = (mu * rho + fz) / np.sqrt(1.0 + mu * mu)  # along the cone's surface line
+    outside = (rho - mu * fz) / np.sqrt(1.0 + mu * mu)
+    dist = np.where(rho <= mu * fz, 0.0, np.where(s <= 0, norm, outside))
+    return np.where(supported, dist, norm)
+
+
+def _foot_joint_points(replay, humanoid) -> dict:
+    """side -> (T, 2, 3) ankle and toe (toe joint, else toe End Site, else ankle) positions."""
+    from .anatomy import anatomy
+
+    sk = humanoid.skeleton
+    an = anatomy(sk)
+    bids = humanoid.body_ids()
+    out = {}
+    for side, leg in an.legs.items():
+        ankle = replay.body_xpos[:, bids[leg.ankle]]
+        if leg.toe is not None:
+            toe = replay.body_xpos[:, bids[leg.toe]]
+        else:
+            es = np.flatnonzero(sk.end_site_parents == leg.ankle)
+            toe = replay.site_xpos[:, _site_index(humanoid, int(es[0]))] if es.size else ankle
+        out[side] = np.stack([ankle, toe], axis=1)
+    return out, replay.body_xpos[:, bids[an.pelvis]]
+
+
+def _site_index(humanoid, end_site: int) -> int:
+    # sites are written in joint order, End Sites of one joint in file order
+    order = np.argsort(humanoid.skeleton.end_site_parents, kind="stable")
+    return int(np.flatnonzero(order == end_site)[0])
+
+
+def measure(replay, humanoid, thresholds: Thresholds, wrench=None):
+    """Every metric of a replay.
+
+    Parameters
+    ----------
+    replay : Replay
+    humanoid : Humanoid
+    thresholds : Thresholds
+        Detection settings (scaled to ``humanoid.height_m``).
+    wrench : RootWrench, optional
+        From :func:`hhtsim.physics.dynamics.root_wrench`; without it the dynamics metrics are
+        NaN and floating is measured over every frame.
+
+    Returns
+    -------
+    series : dict name -> np.ndarray [shape=(T,)]
+    summary : dict
+    events : list of dict
+        Self-penetration events.
+    """
+    th = thresholds
+    s = th.scale(humanoid.height_m)
+    fps = replay.fps
+    T = replay.n_frames
+    series: dict[str, np.ndarray] = {}
+    feet = foot_spheres(humanoid, replay.geom_xpos, replay.geom_xmat)
+    contact_any = np.zeros(T, dtype=bool)
+    skating_total = 0.0
+    contact_pairs = 0
+    skate_any = np.zeros(T, dtype=bool)
+    for side in ("left", "right"):
+        if side not in feet:
+            for k in ("contact", "sliding"):
+                series[f"{k}_{side}"] = np.zeros(T, dtype=bool)
+            series[f"skate_{side}_mm"] = np.zeros(T)
+            series[f"sole_{side}_mm"] = np.full(T, np.nan)
+            continue
+        contact, sole, lowest = contact_labels(
+            feet[side], fps, height_m=th.contact_height_m * s,
+            speed_m_s=th.contact_speed_m_s * s, hysteresis=th.hysteresis)
+        step = foot_steps(feet[side], lowest)
+        skate = skating_m(step, contact)
+        both = np.zeros(T, dtype=bool)
+        both[1:] = contact[1:] & contact[:-1]
+        series[f"contact_{side}"] = contact
+        series[f"sliding_{side}"] = both & (step * fps > th.slide_speed_m_s * s)
+        series[f"skate_{side}_mm"] = 1000.0 * skate
+        series[f"sole_{side}_mm"] = 1000.0 * sole
+        skate_any |= skate_flags(sole, step, fps, height_m=th.skate_height_m * s,
+                                 speed_m_s=th.skate_speed_m_s * s, window_s=th.skate_window_s)
+        contact_any |= contact
+        skating_total += float(skate.sum())
+        contact_pairs += int(both.sum())
+
+    lowest_z = lowest_points(humanoid, replay.geom_xpos, replay.geom_xmat)
+    series["lowest_point_mm"] = 1000.0 * lowest_z
+    series["ground_penetration_mm"] = 1000.0 * np.maximum(-lowest_z, 0.0)
+    self_depth, events = self_penetration(humanoid, replay.contacts, T,
+                                          tolerance_m=th.self_penetration_tolerance_m * s)
+    series["self_penetration_mm"] = 1000.0 * self_depth
+    self_frames = int((self_depth > th.self_penetration_tolerance_m * s).sum())
+
+    if wrench is not None:
+        f_bw = wrench.force_bw
+        series["root_force_x_bw"], series["root_force_y_bw"], series["root_force_z_bw"] = f_bw.T
+        supported = f_bw[:, 2] >= th.support_force_bw
+        residual = cone_residual(f_bw, contact_any, th.friction_coefficient)
+        violation = contact_any & ((f_bw[:, 2] < 0) | (np.linalg.norm(f_bw[:, :2], axis=1)
+                                                       > th.friction_coefficient * f_bw[:, 2]))
+        series["root_residual_bw"] = residual
+        residual_p95 = float(np.percentile(residual, 95))
+        violation_ratio = float(violation.sum() / contact_any.sum()) if contact_any.any() else 0.0
+    else:
+        supported = np.ones(T, dtype=bool)
+        residual_p95 = violation_ratio = float("nan")
+    series["supported"] = supported
+    floating = np.maximum(lowest_z, 0.0)
+    series["floating_mm"] = 1000.0 * np.where(supported, floating, 0.0)
+
+    pts, root = _foot_joint_points(replay, humanoid)
+    pfc_value = (pfc(root, pts["left"], pts["right"], fps)
+                 if {"left", "right"} <= set(pts) else float("nan"))
+
+    summary = {
+        "n_frames": T,
+        "duration_s": T / fps,
+        "height_m": humanoid.height_m,
+        "mass_kg": humanoid.mass_kg,
+        "skating_mm_per_contact_frame": 1000.0 * skating_total / contact_pairs if contact_pairs else 0.0,
+        "skating_total_m": skating_total,
+        "skate_ratio": float(skate_any[1:].mean()) if T > 1 else 0.0,
+        "contact_ratio": float(contact_any.mean()),
+        "ground_penetration_max_mm": float(series["ground_penetration_mm"].max()),
+        "ground_penetration_mean_mm": float(series["ground_penetration_mm"].mean()),
+        "floating_mean_mm": float(1000.0 * floating[supported].mean()) if supported.any() else 0.0,
+        "self_penetration_max_mm": float(series["self_penetration_mm"].max()),
+        "self_penetration_frames": self_frames,
+        "self_penetration_frame_ratio": self_frames / T,
+        "self_penetration_events": len(events),
+        "pfc": pfc_value,
+        "root_residual_bw_p95": residual_p95,
+        "support_violation_ratio": violation_ratio,
+    }
+    return series, summary, events
+

@@ -1,0 +1,182 @@
+"""The quality report: per-frame series, summary, thresholds, verdict and penalty.
+
+Written as strict JSON (``"format": "hhtsim.quality"``) through :mod:`hhtsim.io.jsonio`; the
+top-level ``summary`` holds the numbers scripts gate on. The ``fingerprint`` (frames, fps,
+sha256 of the motion's values, joint names) says which motion a report belongs to.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+
+import numpy as np
+
+from .._arrays import readonly
+from ..errors import ParameterError
+from ..motion.motion import Motion
+from .thresholds import Thresholds
+
+__all__ = ["FORMAT", "QualityReport", "fingerprint", "read_report"]
+
+FORMAT = "hhtsim.quality"
+VERSION = 1
+_BOOL_SERIES = ("contact_left", "contact_right", "sliding_left", "sliding_right", "supported")
+
+
+def fingerprint(motion: Motion) -> dict:
+    """Which motion a report is of: frames, fps, sha256 of the float64 values, joint names."""
+    values = np.ascontiguousarray(motion.values, dtype=np.float64)
+    return {
+        "n_frames": int(motion.n_frames),
+        "fps": float(motion.fps),
+        "sha256": hashlib.sha256(values.tobytes()).hexdigest(),
+        "joint_names": list(motion.skeleton.joint_names),
+    }
+
+
+@dataclass(frozen=True, eq=False)
+class QualityReport:
+    """What :func:`hhtsim.physics.check_motion` found.
+
+    Attributes
+    ----------
+    fingerprint : Mapping
+        See :func:`fingerprint`.
+    series : Mapping name -> np.ndarray [shape=(T,)]
+        ``contact_left/right``, ``sliding_left/right``, ``supported`` (bool);
+        ``skate_left_mm``, ``skate_right_mm``, ``sole_left_mm``, ``sole_right_mm``,
+        ``lowest_point_mm``, ``ground_penetration_mm``, ``floating_mm``,
+        ``self_penetration_mm`` (mm); ``root_force_x/y/z_bw``, ``root_residual_bw`` (body
+        weights).
+    self_penetration_events : tuple of dict
+        ``bodies`` [a, b], ``frames`` [first, last], ``max_depth_mm``, ``geoms``.
+    summary : Mapping
+        The metrics (keys of the README table) and ``penalty``.
+    thresholds : Thresholds
+    limits : Mapping summary key -> limit for this figure's height
+    verdict : str
+        "pass" or "fail".
+    failures : tuple of dict
+        ``metric``, ``value``, ``limit`` for each exceeded limit.
+    penalty : float
+    penalty_terms : Mapping
+    humanoid : Mapping
+        Height, mass, model sha256 and how it was built.
+    """
+
+    fingerprint: Mapping
+    series: Mapping
+    self_penetration_events: tuple
+    summary: Mapping
+    thresholds: Thresholds
+    limits: Mapping
+    verdict: str
+    failures: tuple
+    penalty: float
+    penalty_terms: Mapping = field(default_factory=dict)
+    humanoid: Mapping = field(default_factory=dict)
+    missing: tuple = ()
+
+    def __post_init__(self):
+        series = {}
+        for k, v in self.series.items():
+            series[k] = readonly(v, bool if k in _BOOL_SERIES else np.float64)
+        object.__setattr__(self, "series", MappingProxyType(series))
+        for k in ("fingerprint", "summary", "limits", "penalty_terms", "humanoid"):
+            object.__setattr__(self, k, MappingProxyType(dict(getattr(self, k))))
+        object.__setattr__(self, "self_penetration_events", tuple(self.self_penetration_events))
+        object.__setattr__(self, "failures", tuple(self.failures))
+        object.__setattr__(self, "missing", tuple(self.missing))
+        if self.verdict not in ("pass", "fail"):
+            raise ParameterError(f"verdict={self.verdict!r} must be 'pass' or 'fail'")
+
+    @property
+    def passed(self) -> bool:
+        return self.verdict == "pass"
+
+    def matches(self, motion: Motion) -> bool:
+        """True when this report is of ``motion`` (same frames, fps, values and joints)."""
+        fp = fingerprint(motion)
+        return all(self.fingerprint.get(k) == fp[k] for k in fp)
+
+    def to_json(self) -> dict:
+        return {
+            "format": FORMAT,
+            "version": VERSION,
+            "verdict": self.verdict,
+            "summary": dict(self.summary),
+            "penalty": self.penalty,
+            "penalty_terms": dict(self.penalty_terms),
+            "failures": list(self.failures),
+            "missing": list(self.missing),
+            "limits": dict(self.limits),
+            "thresholds": self.thresholds.to_dict(),
+            "fingerprint": dict(self.fingerprint),
+            "humanoid": dict(self.humanoid),
+            "self_penetration_events": list(self.self_penetration_events),
+            "series": {k: v.tolist() for k, v in self.series.items()},
+        }
+
+    @classmethod
+    def from_json(cls, d: Mapping, *, source: str = "report") -> QualityReport:
+        if not isinstance(d, Mapping) or d.get("format") != FORMAT:
+            raise ParameterError(f"{source}: not an hhtsim quality report (\"format\": {FORMAT!r} missing)")
+        try:
+            series = {k: np.array([np.nan if x is None else x for x in v],
+                                  dtype=bool if k in _BOOL_SERIES else np.float64)
+                      for k, v in d["series"].items()}
+            summary = {k: (float("nan") if v is None else v) for k, v in d["summary"].items()}
+            return cls(
+                fingerprint=d["fingerprint"], series=series,
+                self_penetration_events=d.get("self_penetration_events", []), summary=summary,
+                thresholds=Thresholds.from_dict(d["thresholds"], source=f"{source}: thresholds"),
+                limits=d["limits"], verdict=d["verdict"], failures=d.get("failures", []),
+                penalty=float(d["penalty"]), penalty_terms=d.get("penalty_terms", {}),
+                humanoid=d.get("humanoid", {}), missing=d.get("missing", []),
+            )
+        except (KeyError, TypeError, ValueError) as exc:
+            raise ParameterError(f"{source}: malformed quality report ({type(exc).__name__}: {exc})") from None
+
+    def write(self, path) -> Path:
+        from ..io.jsonio import write_json
+
+        return write_json(path, self.to_json())
+
+    def format_summary(self) -> str:
+        """A few lines for the terminal."""
+        s = self.summary
+        lines = [
+            (f"verdict      {self.verdict.upper()}  (penalty {self.penalty:.3f}; limits for a "
+            f"{s['height_m']:.2f} m, {s['mass_kg']:.0f} kg figure)"),
+            (f"feet         skating {s['skating_mm_per_contact_frame']:.2f} mm/contact frame, "
+            f"{s['skating_total_m']:.3f} m in all; skate ratio {100 * s['skate_ratio']:.1f} %; "
+            f"down {100 * s['contact_ratio']:.0f} % of frames"),
+            (f"floor        penetration max {s['ground_penetration_max_mm']:.1f} mm, mean "
+            f"{s['ground_penetration_mean_mm']:.1f} mm; floating {s['floating_mean_mm']:.1f} mm"),
+            (f"self         penetration max {s['self_penetration_max_mm']:.1f} mm in "
+            f"{s['self_penetration_frames']} frames ({s['self_penetration_events']} events)"),
+            (f"dynamics     PFC {s['pfc']:.3f}; residual root force p95 "
+            f"{s['root_residual_bw_p95']:.2f} body weights; support violations "
+            f"{100 * s['support_violation_ratio']:.1f} % of contact frames"),
+        ]
+        for f in self.failures:
+            lines.append(f"over limit   {f['metric']} = {f['value']:.4g} > {f['limit']:.4g}")
+        return "\n".join(lines)
+
+
+def read_report(path) -> QualityReport:
+    """Read a report written by :meth:`QualityReport.write` (or ``hhtsim check --report``)."""
+    from ..io.jsonio import read_json
+
+    p = Path(path)
+    try:
+        data = read_json(p)
+    except OSError as exc:
+        raise ParameterError(f"{p}: cannot read ({exc.strerror or exc})") from None
+    except ValueError as exc:
+        raise ParameterError(f"{p}: not valid JSON ({exc})") from None
+    return QualityReport.from_json(data, source=str(p))

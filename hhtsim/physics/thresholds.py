@@ -1,0 +1,196 @@
+"""Detection settings and gate limits of the physics check, for a figure of a reference height.
+
+Every length and speed here is for a ``reference_height_m`` (1.70 m) figure and is scaled by
+``height_m / reference_height_m`` for the humanoid being checked (PFC, which grows with the
+length unit squared, by that ratio squared); ratios and body-weight units are not scaled.
+The limits were calibrated on the unedited real clips of ../shared/data (see the README): each
+is the largest value any of them reached, rounded up with a margin, so every one of them passes.
+
+A thresholds file is TOML with these keys at the top level (or under ``[check]``, as in a
+scenario), plus an optional ``[weights]`` table for the penalty; unknown keys are an error
+that lists the valid ones.
+"""
+
+from __future__ import annotations
+
+import difflib
+import math
+import tomllib
+from collections.abc import Mapping
+from dataclasses import dataclass, field, fields, replace
+from pathlib import Path
+from types import MappingProxyType
+
+from ..errors import ParameterError
+
+__all__ = ["DEFAULT_WEIGHTS", "LIMIT_KEYS", "SCALING", "Thresholds", "read_thresholds"]
+
+#: Penalty weight of each gated metric (they sum to 1, so a motion with every metric at its
+#: limit has penalty 1).
+DEFAULT_WEIGHTS = MappingProxyType({
+    "skating_mm_per_contact_frame": 0.25,
+    "skate_ratio": 0.10,
+    "ground_penetration_max_mm": 0.10,
+    "ground_penetration_mean_mm": 0.05,
+    "floating_mean_mm": 0.10,
+    "self_penetration_max_mm": 0.10,
+    "self_penetration_frame_ratio": 0.10,
+    "pfc": 0.10,
+    "root_residual_bw_p95": 0.05,
+    "support_violation_ratio": 0.05,
+})
+
+#: summary key -> the Thresholds field holding its limit.
+LIMIT_KEYS = MappingProxyType({k: f"max_{k}" for k in DEFAULT_WEIGHTS})
+
+#: How each limit scales with the figure's height (exponent of height / reference height).
+SCALING = MappingProxyType({
+    "skating_mm_per_contact_frame": 1, "skate_ratio": 0, "ground_penetration_max_mm": 1,
+    "ground_penetration_mean_mm": 1, "floating_mean_mm": 1, "self_penetration_max_mm": 1,
+    "self_penetration_frame_ratio": 0, "pfc": 2, "root_residual_bw_p95": 0,
+    "support_violation_ratio": 0,
+})
+
+
+@dataclass(frozen=True)
+class Thresholds:
+    """Settings of :func:`hhtsim.physics.check_motion` (lengths and speeds for a 1.70 m figure).
+
+    Detection
+    ---------
+    contact_height_m : a foot is down when its sole (lowest point of its geoms) is below this...
+    contact_speed_m_s : ...and that point moves slower than this horizontally.
+    hysteresis : a foot that is down stays down until height or speed exceeds this many times
+        the thresholds above.
+    slide_speed_m_s : a foot down in two consecutive frames that moves faster than this is
+        "sliding" (the per-frame ``sliding_left/right`` series the previews colour).
+    skate_height_m, skate_speed_m_s, skate_window_s : GMD's skate ratio: foot below the height
+        in both frames and its horizontal speed, and the speed's moving average over the
+        window, above the speed.
+    self_penetration_tolerance_m : contacts between body parts shallower than this are ignored
+        when counting self-penetration frames and events.
+    friction_coefficient : friction cone of the floor for the root-wrench test.
+    support_force_bw : frames whose required vertical root force exceeds this many body
+        weights "should be supported" (floating is measured there).
+    dynamics_cutoff_hz : low-pass cutoff of the finite-difference velocities before the
+        accelerations for ``mj_inverse`` (zero-phase Butterworth, 2nd order).
+    reference_height_m : the height the lengths above are given for.
+    scale_with_height : scale them with the humanoid's height (False: use them as given).
+
+    Limits (verdict "fail" when any is exceeded): ``max_<summary key>``.
+
+    weights : Mapping summary key -> weight of the penalty (see :mod:`hhtsim.physics.penalty`).
+    """
+
+    contact_height_m: float = 0.025
+    contact_speed_m_s: float = 0.3
+    hysteresis: float = 1.5
+    slide_speed_m_s: float = 0.15
+    skate_height_m: float = 0.025
+    skate_speed_m_s: float = 0.5
+    skate_window_s: float = 0.25
+    self_penetration_tolerance_m: float = 0.005
+    friction_coefficient: float = 0.8
+    support_force_bw: float = 0.5
+    dynamics_cutoff_hz: float = 6.0
+    reference_height_m: float = 1.70
+    scale_with_height: bool = True
+    max_skating_mm_per_contact_frame: float = 2.7
+    max_skate_ratio: float = 0.64
+    max_ground_penetration_max_mm: float = 130.0
+    max_ground_penetration_mean_mm: float = 9.8
+    max_floating_mean_mm: float = 15.0
+    max_self_penetration_max_mm: float = 140.0
+    max_self_penetration_frame_ratio: float = 0.76
+    max_pfc: float = 7.3
+    max_root_residual_bw_p95: float = 2.4
+    max_support_violation_ratio: float = 0.28
+    weights: Mapping = field(default_factory=lambda: dict(DEFAULT_WEIGHTS))
+
+    def __post_init__(self):
+        for f in fields(self):
+            if f.name in ("weights", "scale_with_height"):
+                continue
+            v = getattr(self, f.name)
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+                raise ParameterError(f"thresholds: {f.name}={v!r} must be a finite number >= 0")
+            object.__setattr__(self, f.name, float(v))
+        if not isinstance(self.scale_with_height, bool):
+            raise ParameterError(f"thresholds: scale_with_height={self.scale_with_height!r} must be true or false")
+        for k in ("reference_height_m", "hysteresis", "skate_window_s", "dynamics_cutoff_hz"):
+            if getattr(self, k) <= 0:
+                raise ParameterError(f"thresholds: {k}={getattr(self, k)} must be > 0")
+        if self.hysteresis < 1:
+            raise ParameterError(f"thresholds: hysteresis={self.hysteresis} must be >= 1")
+        w = dict(self.weights)
+        bad = sorted(set(w) - set(DEFAULT_WEIGHTS))
+        if bad:
+            raise ParameterError(
+                f"thresholds: unknown weights {bad}; valid: {', '.join(DEFAULT_WEIGHTS)}")
+        merged = {**DEFAULT_WEIGHTS, **w} if w else dict(DEFAULT_WEIGHTS)
+        for k, v in merged.items():
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+                raise ParameterError(f"thresholds: weights.{k}={v!r} must be a finite number >= 0")
+        object.__setattr__(self, "weights", MappingProxyType({k: float(v) for k, v in merged.items()}))
+
+    # -- scaling --------------------------------------------------------------------------
+    def scale(self, height_m: float) -> float:
+        """Length factor for a figure of ``height_m``."""
+        return height_m / self.reference_height_m if self.scale_with_height else 1.0
+
+    def limit(self, key: str, height_m: float) -> float:
+        """The limit of summary ``key`` for a figure of ``height_m``."""
+        return getattr(self, LIMIT_KEYS[key]) * self.scale(height_m) ** SCALING[key]
+
+    def limits(self, height_m: float) -> dict[str, float]:
+        return {k: self.limit(k, height_m) for k in LIMIT_KEYS}
+
+    # -- dict / file ----------------------------------------------------------------------
+    def to_dict(self) -> dict:
+        d = {f.name: getattr(self, f.name) for f in fields(self)}
+        d["weights"] = dict(self.weights)
+        return d
+
+    @classmethod
+    def from_dict(cls, d: Mapping | None, *, source: str = "thresholds") -> Thresholds:
+        """Thresholds from a mapping (a scenario's ``[check]`` table); unknown keys are errors.
+
+        Keys not given keep their defaults. ``weights`` may be a sub-table.
+        """
+        if d is None:
+            return cls()
+        if not isinstance(d, Mapping):
+            raise ParameterError(f"{source}: must be a table of thresholds, got {type(d).__name__}")
+        valid = [f.name for f in fields(cls)]
+        for k in d:
+            if k not in valid:
+                close = difflib.get_close_matches(str(k), valid, n=1)
+                hint = f" (did you mean {close[0]}?)" if close else ""
+                raise ParameterError(
+                    f"{source}: unknown key {k!r}{hint}; valid keys: {', '.join(valid)}")
+        kw = dict(d)
+        if "weights" in kw:
+            if not isinstance(kw["weights"], Mapping):
+                raise ParameterError(f"{source}: weights must be a table")
+            kw["weights"] = dict(kw["weights"])
+        try:
+            return cls(**kw)
+        except ParameterError as exc:
+            raise ParameterError(f"{source}: {str(exc).removeprefix('thresholds: ')}") from None
+
+    def replace(self, **changes) -> Thresholds:
+        return replace(self, **changes)
+
+
+def read_thresholds(path) -> Thresholds:
+    """Thresholds from a TOML file (keys at the top level, or in a ``[check]`` table)."""
+    p = Path(path)
+    try:
+        data = tomllib.loads(p.read_text())
+    except OSError as exc:
+        raise ParameterError(f"{p}: cannot read ({exc.strerror or exc})") from None
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise ParameterError(f"{p}: not valid TOML ({exc})") from None
+    if set(data) == {"check"} and isinstance(data["check"], Mapping):
+        data = data["check"]
+    return Thresholds.from_dict(data, source=str(p))

@@ -1,0 +1,71 @@
+"""``hhtsim check``, ``repair`` and ``model build``: exit codes 0 / 1 / 2, one-line errors."""
+
+from __future__ import annotations
+
+import pytest
+from conftest import real_bvh
+
+from hhtsim.cli import main
+from hhtsim.io.jsonio import loads_strict
+from hhtsim.physics.mjcf import load_model
+
+
+def _one_line(capsys, rc, *needles):
+    err = capsys.readouterr().err
+    assert rc == 2, err
+    lines = [ln for ln in err.strip().splitlines() if ln]
+    assert len(lines) == 1 and "Traceback" not in err, err
+    for n in needles:
+        assert n in lines[0], lines[0]
+
+
+@pytest.fixture(scope="module")
+def walk():
+    return real_bvh("bandai/dataset-1_walk_normal_001.bvh")
+
+
+def test_check_passes_and_writes_a_report(walk, tmp_path, capsys):
+    out = tmp_path / "q.json"
+    assert main(["check", str(walk), "--report", str(out), "-q"]) == 0
+    text = capsys.readouterr().out
+    assert "verdict      PASS" in text and "skating" in text
+    assert loads_strict(out.read_text())["verdict"] == "pass"
+
+
+def test_check_exits_1_over_a_threshold(walk, tmp_path, capsys):
+    strict = tmp_path / "strict.toml"
+    strict.write_text("max_skating_mm_per_contact_frame = 0.01\n")
+    assert main(["check", str(walk), "--thresholds", str(strict), "-q", "--no-dynamics"]) == 1
+    assert "over limit   skating_mm_per_contact_frame" in capsys.readouterr().out
+
+
+def test_model_build_writes_a_loadable_model(walk, tmp_path, capsys):
+    out = tmp_path / "bandai.xml"
+    assert main(["model", "build", str(walk), "-o", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "22 joints -> 22 bodies" in text and "mass" in text
+    body = load_model(out)
+    assert body.model().nbody == 23
+    assert main(["check", str(walk), "--model", str(out), "-q", "--no-dynamics"]) == 0
+
+
+def test_bad_inputs_give_one_line_and_exit_2(walk, tmp_path, capsys):
+    other = real_bvh("perfume/A_test.bvh")
+    model = tmp_path / "perfume.xml"
+    assert main(["model", "build", str(other), "-o", str(model)]) == 0
+    capsys.readouterr()
+    _one_line(capsys, main(["check", str(walk), "--model", str(model), "-q"]),
+              "built for another skeleton", "hhtsim model build")
+    bad = tmp_path / "unknown.toml"
+    bad.write_text("max_skating = 1\n")
+    _one_line(capsys, main(["check", str(walk), "--thresholds", str(bad), "-q"]),
+              "unknown key 'max_skating'", "valid keys")
+    text = walk.read_text().splitlines()
+    i = next(k for k, ln in enumerate(text) if ln.startswith("Frame Time")) + 5
+    text[i] = " ".join(["nan"] + text[i].split()[1:])
+    nan_bvh = tmp_path / "nan.bvh"
+    nan_bvh.write_text("\n".join(text) + "\n")
+    _one_line(capsys, main(["check", str(nan_bvh), "-q"]), "nan.bvh")
+    _one_line(capsys, main(["check", str(walk), "--report", str(tmp_path / "q.txt")]), "--report", ".json")
+    _one_line(capsys, main(["check", str(tmp_path / "missing.bvh")]), "no such file")
+    _one_line(capsys, main(["model", "build", str(walk), "-o", str(walk)]), "-o")

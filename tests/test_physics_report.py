@@ -1,0 +1,118 @@
+"""QualityReport (strict JSON round trip, fingerprint), Thresholds (scaling, unknown keys),
+the penalty formula and the verdict."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from physics_clips import clip
+
+from hhtsim.errors import ParameterError
+from hhtsim.io.jsonio import loads_strict
+from hhtsim.physics import check_motion
+from hhtsim.physics.penalty import judge, penalty
+from hhtsim.physics.report import QualityReport, read_report
+from hhtsim.physics.thresholds import (
+    DEFAULT_WEIGHTS,
+    LIMIT_KEYS,
+    Thresholds,
+    read_thresholds,
+)
+
+ISSUE_KEYS = ("skating_mm_per_contact_frame", "skating_total_m", "skate_ratio",
+              "ground_penetration_max_mm", "ground_penetration_mean_mm", "floating_mean_mm",
+              "self_penetration_max_mm", "self_penetration_frames", "pfc", "root_residual_bw_p95",
+              "penalty")
+
+
+@pytest.fixture(scope="module")
+def walk_report():
+    c = clip("bandai/dataset-1_walk_normal_001.bvh")
+    return c, check_motion(c.motion, c.humanoid, progress=False)
+
+
+def test_report_json_is_strict_and_round_trips(walk_report, tmp_path):
+    c, rep = walk_report
+    path = rep.write(tmp_path / "q.json")
+    data = loads_strict(path.read_text())
+    assert data["format"] == "hhtsim.quality"
+    assert set(ISSUE_KEYS) <= set(data["summary"])
+    assert data["verdict"] in ("pass", "fail") and data["thresholds"]["contact_height_m"] == 0.025
+    back = read_report(path)
+    assert back.verdict == rep.verdict and back.penalty == pytest.approx(rep.penalty)
+    for k in ("contact_left", "sliding_right", "skate_left_mm", "ground_penetration_mm",
+              "self_penetration_mm", "root_residual_bw"):
+        np.testing.assert_array_equal(back.series[k], rep.series[k])
+        assert len(rep.series[k]) == c.motion.n_frames
+    assert back.series["contact_left"].dtype == bool
+    assert back.self_penetration_events == rep.self_penetration_events
+
+
+def test_report_knows_its_motion(walk_report):
+    c, rep = walk_report
+    assert rep.matches(c.motion)
+    moved = c.motion.values.copy()
+    moved[5, 0] += 1e-9
+    assert not rep.matches(c.motion.with_values(moved))
+    assert not rep.matches(c.motion.with_values(c.motion.values[:-1]))
+
+
+def test_not_a_report_is_refused(tmp_path):
+    p = tmp_path / "x.json"
+    p.write_text('{"format": "something else"}')
+    with pytest.raises(ParameterError, match="not an hhtsim quality report"):
+        read_report(p)
+    with pytest.raises(ParameterError, match="malformed quality report"):
+        QualityReport.from_json({"format": "hhtsim.quality", "summary": {}})
+
+
+def test_penalty_is_the_documented_weighted_sum(walk_report):
+    c, rep = walk_report
+    th, H = rep.thresholds, c.humanoid.height_m
+    expected = sum(DEFAULT_WEIGHTS[k] * rep.summary[k] / th.limit(k, H) for k in LIMIT_KEYS
+                   if math.isfinite(rep.summary[k]))
+    assert rep.penalty == pytest.approx(expected, rel=1e-12)
+    assert rep.summary["penalty"] == rep.penalty
+    at_limits = {k: th.limit(k, H) for k in LIMIT_KEYS}
+    assert penalty(at_limits, th, H)[0] == pytest.approx(1.0)  # the weights sum to 1
+    verdict, failures, missing = judge({**at_limits, "pfc": 1.01 * at_limits["pfc"]}, th, H)
+    assert verdict == "fail" and [f["metric"] for f in failures] == ["pfc"] and not missing
+
+
+def test_limits_scale_with_height():
+    th = Thresholds()
+    assert th.limit("skating_mm_per_contact_frame", 0.85) == pytest.approx(0.5 * th.max_skating_mm_per_contact_frame)
+    assert th.limit("pfc", 0.85) == pytest.approx(0.25 * th.max_pfc)
+    assert th.limit("skate_ratio", 0.85) == th.max_skate_ratio
+    fixed = Thresholds(scale_with_height=False)
+    assert fixed.limit("ground_penetration_max_mm", 0.85) == fixed.max_ground_penetration_max_mm
+
+
+def test_thresholds_reject_unknown_keys_and_bad_values(tmp_path):
+    with pytest.raises(ParameterError, match="unknown key 'max_skatin'.*valid keys: contact_height_m"):
+        Thresholds.from_dict({"max_skatin": 1.0})
+    with pytest.raises(ParameterError, match="hysteresis=0.5 must be >= 1"):
+        Thresholds.from_dict({"hysteresis": 0.5})
+    with pytest.raises(ParameterError, match="unknown weights"):
+        Thresholds.from_dict({"weights": {"speed": 1.0}})
+    p = tmp_path / "t.toml"
+    p.write_text("[check]\nmax_pfc = 1.5\n[check.weights]\npfc = 0.5\n")
+    th = read_thresholds(p)
+    assert th.max_pfc == 1.5 and th.weights["pfc"] == 0.5 and th.weights["skate_ratio"] == 0.10
+    p.write_text("max_pfc = [1]\n")
+    with pytest.raises(ParameterError, match="max_pfc=.*must be a finite number"):
+        read_thresholds(p)
+
+
+def test_default_thresholds_pass_every_unedited_real_clip():
+    from conftest import REAL_BVH
+    from physics_clips import relative
+
+    if not REAL_BVH:
+        pytest.skip("no shared data")
+    for path in REAL_BVH:
+        c = clip(relative(path))
+        rep = check_motion(c.motion, c.humanoid, progress=False)
+        assert rep.verdict == "pass", (path.name, rep.failures)
