@@ -1,4 +1,5 @@
-"""Small stand-in stages for the batch runner's tests (fast, and able to fail on purpose).
+"""Helpers of the batch tests: small stand-in stages for the runner (fast, and able to fail on
+purpose), and a tiny real blend scenario on two built-in demo dances.
 
 A job's name says what its stages do: ``bad*`` fails in ``load`` with a ScenarioError (a
 scenario's own fault), ``crash*`` raises an unexpected error in ``work`` every time,
@@ -67,6 +68,48 @@ def jobs(out, names) -> list[Job]:
 def executions(out) -> list[str]:
     log = Path(out) / "executions.log"
     return [line.split()[0] for line in log.read_text().splitlines()] if log.exists() else []
+
+
+DEMO_BASE = """\
+description = "demo: the upper body of one dance on the other's steps"
+
+[inputs.steps]
+file = "dances/steps.bvh"
+
+[inputs.arms]
+file = "dances/arms.bvh"
+
+[decomposition]
+seed = 0
+
+[[operations]]
+op = "replace"
+from = "arms"
+joints = "upper"
+imfs = "all"
+
+[[operations]]
+op = "gain"
+gain = 1.0
+imfs = [1, 2]
+
+[output]
+skeleton = "steps"
+"""
+DEMO_SECONDS, DEMO_FPS = 3.0, 30.0
+
+
+def write_demo_scenario(root) -> Path:
+    """``root/base.toml`` (:data:`DEMO_BASE`) and its two 3 s demo dances in ``root/dances``."""
+    from hhtsim.io.bvh import write_bvh
+    from hhtsim.motion.demo import demo_motion
+
+    root = Path(root)
+    (root / "dances").mkdir(parents=True, exist_ok=True)
+    write_bvh(demo_motion(DEMO_SECONDS, seed=1, fps=DEMO_FPS), root / "dances" / "steps.bvh")
+    write_bvh(demo_motion(DEMO_SECONDS, seed=2, bpm=100.0, fps=DEMO_FPS), root / "dances" / "arms.bvh")
+    (root / "base.toml").write_text(DEMO_BASE)
+    return root / "base.toml"
 
 
 if __name__ == "__main__":

@@ -5,53 +5,18 @@ from __future__ import annotations
 import tomllib
 
 import pytest
+from batch_standins import write_demo_scenario
 
 from hhtsim.batch.jobs import find_scenarios, make_jobs
 from hhtsim.batch.sweep import expand_grid, parse_grid, set_path, write_sweep
 from hhtsim.errors import HHTSimError, ParameterError, ScenarioError
-from hhtsim.io.bvh import write_bvh
 from hhtsim.io.jsonio import read_json
 from hhtsim.io.scenario import load_scenario
-from hhtsim.motion.demo import demo_motion
-
-BASE = """\
-description = "demo: one dance's upper body on the other's steps"
-
-[inputs.steps]
-file = "dances/steps.bvh"
-
-[inputs.arms]
-file = "dances/arms.bvh"
-
-[decomposition]
-method = "na-memd"
-seed = 0
-noise_ratio = 0.5
-
-[[operations]]
-op = "replace"
-from = "arms"
-joints = "upper"
-imfs = "all"
-
-[[operations]]
-op = "gain"
-gain = 1.0
-imfs = [1, 2]
-
-[output]
-skeleton = "steps"
-"""
 
 
 @pytest.fixture
 def base(tmp_path):
-    (tmp_path / "dances").mkdir()
-    write_bvh(demo_motion(2.0, seed=1), tmp_path / "dances" / "steps.bvh")
-    write_bvh(demo_motion(2.0, seed=2, bpm=100.0), tmp_path / "dances" / "arms.bvh")
-    p = tmp_path / "base.toml"
-    p.write_text(BASE)
-    return p
+    return write_demo_scenario(tmp_path)
 
 
 def test_parse_grid_values_are_toml_values_or_strings():

@@ -29,6 +29,7 @@ from ..errors import HHTSimError, ParameterError
 
 __all__ = [
     "ClusterInfo",
+    "WorkerSetup",
     "check_scheduler_address",
     "client_info",
     "default_memory_per_worker",
@@ -94,17 +95,23 @@ def _worker_check(data_root):
             "data_root_ok": data_root is None or os.path.isdir(data_root)}
 
 
-class _IgnoreInterrupt(WorkerPlugin):
-    """Worker plugin: Ctrl-C in a terminal reaches the workers too (same process group); the
-    client alone handles it (keeps the results, closes the cluster), so workers ignore it.
-    Registered with the client, so restarted workers get it as well."""
+class WorkerSetup(WorkerPlugin):
+    """Worker plugin (registered with the client, so restarted workers get it too):
 
-    name = "hhtsim-ignore-sigint"
+    - Ctrl-C in a terminal reaches the workers as well (same process group); the client alone
+      handles it (keeps the results, closes the cluster), so workers ignore SIGINT;
+    - workers print no progress lines: the client's bar over scenarios is the progress.
+    """
+
+    name = "hhtsim-worker-setup"
 
     def setup(self, worker):
         import signal
         import threading
 
+        from .. import _progress
+
+        _progress.set_enabled(False)
         if threading.current_thread() is threading.main_thread():
             signal.signal(signal.SIGINT, signal.SIG_IGN)
 
@@ -176,7 +183,6 @@ def open_client(*, workers: int | None = None, scheduler: str | None = None,
                 raise HHTSimError(f"--scheduler {scheduler}: no worker joined within {connect_timeout_s:g} s; "
                                   f"start some with `dask worker {scheduler}`") from None
             _check_workers(client, data_root, scheduler)
-            client.register_plugin(_IgnoreInterrupt())
             yield client, client_info(client, "remote", scheduler)
         finally:
             client.close()
@@ -193,7 +199,6 @@ def open_client(*, workers: int | None = None, scheduler: str | None = None,
     try:
         client = Client(cluster)
         try:
-            client.register_plugin(_IgnoreInterrupt())
             yield client, ClusterInfo("local", cluster.scheduler_address, n, n, mem)
         finally:
             client.close()

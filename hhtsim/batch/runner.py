@@ -35,7 +35,7 @@ from pathlib import Path
 from .._progress import progress as _progress
 from ..errors import HHTSimError, ParameterError
 from ..io.jsonio import write_json
-from .cluster import ClusterInfo, client_info, open_client
+from .cluster import ClusterInfo, WorkerSetup, client_info, open_client
 from .results import (
     RESULTS_NAME,
     SUMMARY_NAME,
@@ -203,7 +203,7 @@ def run_batch(
     new_rows: list[dict] = []
     interrupted = False
     info = None
-    bar = _progress("batch", total=len(todo), unit="scenarios", show=progress)
+    bar = None  # made once the cluster is up: a failed connection prints one line, no bar
 
     def record(row: dict) -> None:
         row = _relative_outputs(row, out)
@@ -220,6 +220,8 @@ def run_batch(
             on_row(row)
 
     def run(client, info):
+        nonlocal bar
+        bar = _progress("batch", total=len(todo), unit="scenarios", show=progress)
         out.mkdir(parents=True, exist_ok=True)  # made once a cluster is there to fill it
         if settings.cache_dir:
             Path(settings.cache_dir).mkdir(parents=True, exist_ok=True)
@@ -238,7 +240,8 @@ def run_batch(
     except KeyboardInterrupt:
         interrupted = True
     finally:
-        bar.close()
+        if bar is not None:
+            bar.close()
     rows = tuple(latest_rows(before + new_rows, names))
     if out.is_dir():  # not after a Ctrl-C that came before the cluster was up
         write_summary_csv(out / SUMMARY_NAME, rows)
@@ -256,6 +259,7 @@ def _run_on(client, info: ClusterInfo, pipeline: Pipeline, todo: list[Job], sett
     """Submit ``todo`` in a window and record each row as it finishes; True if interrupted."""
     from distributed import as_completed
 
+    client.register_plugin(WorkerSetup())  # also on workers that join or restart later
     stage_of_key: dict[str, str] = {}
     job_of: dict = {}
     window = max(2, 2 * info.threads)

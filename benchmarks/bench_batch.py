@@ -1,0 +1,112 @@
+"""Batch throughput on the shared dances (prints figures; not a test).
+
+The sweep: ``scenarios/exaggerate_fast_primitives.toml`` (a gain on the arms' beat-band IMFs
+of a 10 s clip) over 5 Perfume dances x 10 gains = 50 scenarios; the 10 scenarios of a dance
+share its decomposition. Every scenario is loaded, decomposed (through the shared cache),
+blended, checked on the MuJoCo humanoid, repaired when it fails (``repair = "auto"``) and
+rendered to a thumbnail.
+
+Figures (the cluster is started, and warmed up on 2 scenarios, before the clock starts):
+
+(a) cold cache, 2 workers: the whole sweep, each dance decomposed once (scenarios per minute);
+(b) warm cache, 1 worker, and (c) warm cache, 2 workers: scenarios per minute, and their ratio
+    (near-linear is 2.0 on this 2-core machine);
+(d) no cache, 2 workers, on 6 of the scenarios: every scenario decomposes its dance itself;
+    the cache's speed-up is (c) / (d) in scenarios per minute;
+and the peak memory (max RSS) of the workers.
+
+Usage: ``python benchmarks/bench_batch.py`` (needs ../shared/data; ~10 minutes on 2 cores).
+"""
+
+from __future__ import annotations
+
+import os
+import resource
+import shutil
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+DATA = Path(os.environ.get("HHTSIM_SHARED_DATA", ROOT.parent / "shared" / "data"))
+BASE = ROOT / "scenarios" / "exaggerate_fast_primitives.toml"
+DANCES = ["perfume/aachan.bvh", "perfume/kashiyuka.bvh", "perfume/A_test.bvh", "perfume/B_test.bvh",
+          "perfume/C_test.bvh"]
+GAINS = [0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.5, 3.0]
+
+
+def _peak_rss_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def _run(client, jobs, settings, out: Path):
+    from hhtsim.batch.runner import run_batch
+
+    shutil.rmtree(out, ignore_errors=True)
+    t0 = time.perf_counter()
+    outcome = run_batch(jobs, settings, out, client=client, progress=False)
+    seconds = time.perf_counter() - t0
+    c = outcome.counts
+    assert c["error"] == 0, [r["error"] for r in outcome.rows if r["error"]]
+    misses = sum((r.get("cache") or {}).get("misses") or 0 for r in outcome.rows)
+    return seconds, 60.0 * len(jobs) / seconds, c, misses
+
+
+def main() -> int:
+    if not DATA.is_dir():
+        print(f"skipped: {DATA} not found (set HHTSIM_SHARED_DATA)")
+        return 0
+    from hhtsim.batch.cluster import open_client
+    from hhtsim.batch.jobs import find_scenarios, make_jobs
+    from hhtsim.batch.stages import BatchSettings
+    from hhtsim.batch.sweep import parse_grid, write_sweep
+
+    tmp = Path(tempfile.mkdtemp(prefix="hhtsim-bench-batch-"))
+    try:
+        sweep = tmp / "sweep"
+        sweep.mkdir()
+        axes = [parse_grid("inputs.dance.file=" + ",".join(DANCES)),
+                parse_grid("operations[0].gain=" + ",".join(map(str, GAINS)))]
+        write_sweep(BASE, axes, sweep, data_root=DATA)
+        files = find_scenarios([sweep])
+        jobs = make_jobs(files, tmp / "out")
+        print(f"sweep: {len(jobs)} scenarios ({len(DANCES)} dances x {len(GAINS)} gains) of {BASE.name}; "
+              f"load average {os.getloadavg()[0]:.2f} at start")
+        cache = tmp / "cache"
+        warm_cache = BatchSettings(data_root=str(DATA), cache_dir=str(cache))
+        no_cache = BatchSettings(data_root=str(DATA), cache_dir=None)
+        figures = {}
+        for n in (2, 1):
+            t0 = time.perf_counter()
+            with open_client(workers=n) as (client, _info):
+                start_s = time.perf_counter() - t0
+                warm = make_jobs(files[:2], tmp / "warm")
+                # warm-up on a throwaway cache: imports, JIT, GL contexts in every worker
+                _run(client, warm, BatchSettings(data_root=str(DATA), cache_dir=str(tmp / "warmcache")), tmp / "warm")
+                if n == 2:
+                    s, rate, c, misses = _run(client, jobs, warm_cache, tmp / "cold")
+                    print(f"(a) cold cache, 2 workers: {len(jobs)} scenarios in {s:.1f} s = {rate:.1f} "
+                          f"scenarios/min ({c['pass']} pass, {c['fail']} fail; {misses} decompositions)")
+                    s, rate, c, misses = _run(client, jobs[:6], no_cache, tmp / "nocache")
+                    figures["nocache"] = rate
+                    print(f"(d) no cache, 2 workers: 6 scenarios in {s:.1f} s = {rate:.1f} scenarios/min")
+                s, rate, c, misses = _run(client, jobs, warm_cache, tmp / f"warm{n}")
+                figures[n] = rate
+                label = "(c)" if n == 2 else "(b)"
+                print(f"{label} warm cache, {n} worker(s): {len(jobs)} scenarios in {s:.1f} s = {rate:.1f} "
+                      f"scenarios/min ({misses} decompositions)")
+                rss = client.run(_peak_rss_mb)
+                print(f"    cluster start {start_s:.1f} s; worker peak RSS "
+                      + ", ".join(f"{v:.0f} MB" for v in rss.values()))
+        print(f"2 workers / 1 worker (warm cache): {figures[2] / figures[1]:.2f}x")
+        print(f"cache speed-up (warm cache vs no cache, 2 workers): {figures[2] / figures['nocache']:.1f}x")
+        print(f"load average {os.getloadavg()[0]:.2f} at the end")
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

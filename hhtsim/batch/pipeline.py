@@ -1,0 +1,196 @@
+"""The real per-scenario pipeline: load -> decompose -> blend -> check -> repair -> render.
+
+Each stage is a plain function ``(job, settings, *upstream values)`` run on a dask worker by
+:func:`hhtsim.batch.stages.run_stage`; files go into ``job.out_dir``:
+
+``load``
+    Parse the scenario, find its input files under the data root and read its ``[check]``
+    table, so a bad file, key or threshold is the scenario's error row before any work.
+``decompose``
+    Align the dances and decompose them through the shared content cache
+    (:class:`hhtsim.hht.cache.DecompositionCache` in ``settings.cache_dir``): a dance (or a
+    joint decomposition of several) used by many scenarios is computed once for the whole batch,
+    and when two workers need the same one at the same moment, one computes while the other
+    waits on the entry's lock and then reads it.
+``blend``
+    :func:`hhtsim.edit.blend.run_blend` (its decomposition now a cache hit): ``blend.bvh``,
+    ``blend.json`` and ``spectrum.png``, the Hilbert spectrum of the edited decomposition in its
+    most energetic channel.
+``check``
+    :func:`hhtsim.physics.check_motion` with the scenario's thresholds: ``quality.json``.
+``repair``
+    With ``repair = "auto"`` only a blend that fails its check is repaired
+    (:func:`hhtsim.physics.repair.repair`) and checked again: ``repaired.bvh``,
+    ``repaired_quality.json``. The delivered motion is the repaired one when there is one.
+``render``
+    ``thumbnail.png`` (and ``preview.mp4`` with ``render = "video"``) of the delivered motion
+    with its quality overlays.
+``summarise``
+    The row: the delivered motion's verdict, penalty and metrics, the blend's own verdict and
+    penalty before repair, the cache's hits and misses, and every output file.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .stages import BatchSettings, Job, Pipeline, Stage
+
+__all__ = ["SPECTRUM_FMAX_HZ", "Blended", "Delivered", "default_pipeline"]
+
+#: Summary entries that describe the clip and body rather than judge the motion.
+_NOT_METRICS = ("penalty", "n_frames", "duration_s", "height_m", "mass_kg")
+#: Top of the report's Hilbert spectra: dance rhythm lives well below this.
+SPECTRUM_FMAX_HZ = 8.0
+
+
+@dataclass(frozen=True)
+class Blended:
+    """What the blend stage hands on: the motion and the files it wrote."""
+
+    motion: Any
+    outputs: dict
+    fidelity: dict
+    decomposition: dict
+
+
+@dataclass(frozen=True)
+class Delivered:
+    """The motion a scenario delivers (repaired or not), its report and humanoid."""
+
+    motion: Any
+    report: Any
+    humanoid: Any
+    repaired: bool
+    outputs: dict
+    repair_info: dict | None = None
+
+
+def _thresholds(scenario):
+    from ..physics.thresholds import Thresholds
+
+    return Thresholds.from_dict(scenario.check, source=f"{scenario.source} [check]")
+
+
+def load(job: Job, settings: BatchSettings):
+    from ..io.scenario import load_scenario
+
+    scenario = load_scenario(job.path)
+    scenario.resolve_inputs(settings.data_root)
+    _thresholds(scenario)
+    return scenario
+
+
+def decompose(job: Job, settings: BatchSettings, scenario) -> dict:
+    if settings.cache_dir is None:  # nothing to share: run_blend decomposes in the blend stage
+        return {"calls": 0, "keys": [], "cache": None}
+    from ..edit.blend import decompose_prepared, prepare_blend
+
+    prep = prepare_blend(scenario, data_root=settings.data_root, progress_on=False)
+    _, info = decompose_prepared(prep, cache_dir=settings.cache_dir, progress_on=False)
+    return info
+
+
+def _spectrum_png(dec, path: Path) -> Path:
+    from ..hht.spectra import hilbert_spectrum
+    from ..render.plots import plot_hilbert_spectrum
+
+    # as `hhtsim analyze` does: the channel whose IMFs carry the most energy
+    ch = int(np.argmax(np.sum(np.asarray(dec.imfs) ** 2, axis=(0, 1))))
+    fmax = min(SPECTRUM_FMAX_HZ, dec.fps / 2)
+    spec = hilbert_spectrum(dec, fmax=fmax, n_freqs=64, time_bin_s=max(1.0 / dec.fps, 0.05), channels=[ch])
+    return plot_hilbert_spectrum(spec, path, title=f"Hilbert spectrum: {dec.channel_names[ch]}",
+                                 figsize=(6.0, 3.0), dpi=64)
+
+
+def blend(job: Job, settings: BatchSettings, scenario, decomposed: dict) -> Blended:
+    from ..edit.blend import run_blend, write_blend
+
+    result = run_blend(scenario, data_root=settings.data_root, cache_dir=settings.cache_dir, progress=False)
+    files = write_blend(result, job.out_dir)
+    spectrum = _spectrum_png(result.result, Path(job.out_dir) / "spectrum.png")
+    return Blended(result.motion, {"blend_bvh": str(files["bvh"]), "blend_json": str(files["json"]),
+                                   "spectrum": str(spectrum)},
+                   dict(result.fidelity), dict(decomposed))
+
+
+def check(job: Job, settings: BatchSettings, scenario, blended: Blended):
+    from ..physics.check import check_motion, humanoid_for
+
+    body = humanoid_for(blended.motion)
+    report = check_motion(blended.motion, body, _thresholds(scenario), progress=False)
+    report.write(Path(job.out_dir) / "quality.json")
+    return report, body
+
+
+def repair(job: Job, settings: BatchSettings, scenario, blended: Blended, checked) -> Delivered:
+    report, body = checked
+    out = Path(job.out_dir)
+    wanted = settings.repair == "always" or (settings.repair == "auto" and not report.passed)
+    if not wanted:
+        return Delivered(blended.motion, report, body, False, {"quality": str(out / "quality.json")})
+    from ..io.bvh import write_bvh
+    from ..io.jsonio import write_json
+    from ..physics.check import check_motion
+    from ..physics.repair import repair as repair_motion
+
+    fixed, info = repair_motion(blended.motion, humanoid=body, report=report, progress=False)
+    fixed_report = check_motion(fixed, body, _thresholds(scenario), progress=False)
+    write_bvh(fixed, out / "repaired.bvh")
+    fixed_report.write(out / "repaired_quality.json")
+    write_json(out / "repair.json", info)
+    return Delivered(fixed, fixed_report, body, True,
+                     {"quality": str(out / "repaired_quality.json"), "repaired_bvh": str(out / "repaired.bvh"),
+                      "blend_quality": str(out / "quality.json"), "repair": str(out / "repair.json")},
+                     dict(info))
+
+
+def render(job: Job, settings: BatchSettings, delivered: Delivered) -> dict:
+    if settings.render == "none":
+        return {}
+    from ..render.video import prepare_clip, render_thumbnail, render_video
+
+    out = Path(job.out_dir)
+    clip = prepare_clip(delivered.motion, humanoid=delivered.humanoid, report=delivered.report, progress=False)
+    files = {"thumbnail": str(render_thumbnail(clip, out / "thumbnail.png"))}
+    if settings.render == "video":
+        files["video"] = str(render_video(clip, out / "preview.mp4", report=delivered.report, progress=False))
+    return files
+
+
+def summarise(job: Job, settings: BatchSettings, decomposed: dict, blended: Blended, checked,
+              delivered: Delivered, rendered: dict) -> dict:
+    blend_report, _ = checked
+    rep = delivered.report
+    cache = decomposed.get("cache") or {}
+    return {
+        "verdict": rep.verdict,
+        "penalty": rep.penalty,
+        "metrics": {k: v for k, v in rep.summary.items()
+                    if isinstance(v, (int, float)) and k not in _NOT_METRICS},
+        "failures": list(rep.failures),
+        "repaired": delivered.repaired,
+        "blend_verdict": blend_report.verdict,
+        "blend_penalty": blend_report.penalty,
+        "cache": {"hits": cache.get("hits"), "misses": cache.get("misses"),
+                  "recomputed_corrupt": cache.get("recomputed_corrupt"), "keys": decomposed.get("keys")},
+        "fidelity": blended.fidelity,
+        "outputs": {**blended.outputs, **delivered.outputs, **rendered},
+    }
+
+
+def default_pipeline() -> Pipeline:
+    """The stages above, wired as each scenario's task graph."""
+    return Pipeline((
+        Stage("load", load),
+        Stage("decompose", decompose, ("load",)),
+        Stage("blend", blend, ("load", "decompose")),
+        Stage("check", check, ("load", "blend")),
+        Stage("repair", repair, ("load", "blend", "check")),
+        Stage("render", render, ("repair",)),
+        Stage("summarise", summarise, ("decompose", "blend", "check", "repair", "render")),
+    ))

@@ -1,0 +1,135 @@
+"""The real per-scenario pipeline on a LocalCluster of 2 workers, on tiny built-in demo dances:
+a sweep whose scenarios share one decomposition, the shared content cache under concurrent
+use, a corrupt cache entry, and scenarios that fail for their own reasons."""
+
+from __future__ import annotations
+
+import os
+import time
+
+import numpy as np
+import pytest
+from batch_standins import DEMO_BASE, DEMO_FPS, DEMO_SECONDS, write_demo_scenario
+
+from hhtsim.batch.cluster import open_client
+from hhtsim.batch.jobs import find_scenarios, make_jobs
+from hhtsim.batch.results import RESULTS_NAME, read_rows
+from hhtsim.batch.runner import run_batch
+from hhtsim.batch.stages import BatchSettings
+from hhtsim.batch.sweep import parse_grid, write_sweep
+from hhtsim.io.bvh import read_bvh
+from hhtsim.io.jsonio import read_json
+from hhtsim.motion.demo import demo_motion
+
+
+def _ask_cache(root, log, start_at):
+    """On a worker: ask the shared cache for one key at ``start_at`` (wall clock)."""
+    from hhtsim.hht.cache import DecompositionCache
+    from hhtsim.hht.decomposition import Decomposition
+
+    def compute():
+        with open(log, "a") as fh:
+            fh.write(f"{os.getpid()}\n")
+        time.sleep(0.5)  # long enough for the other worker to arrive while this one computes
+        x = np.sin(np.linspace(0, 10, 100))[:, None]
+        return (Decomposition(np.stack([x - 0.1]), np.full_like(x, 0.1), 30.0, ("c",), "test", {}),)
+
+    while time.time() < start_at:
+        time.sleep(0.001)
+    cache = DecompositionCache(root)
+    got = cache.get_or_compute({"dance": "shared", "seed": 0}, compute)
+    return os.getpid(), cache.stats.as_dict(), float(got[0].imfs.sum())
+
+
+@pytest.fixture(scope="module")
+def client():
+    with open_client(workers=2, memory_per_worker=3 * 10**9) as (c, _):
+        yield c
+
+
+def test_two_workers_asking_for_one_decomposition_at_once_compute_it_once(client, tmp_path):
+    workers = list(client.scheduler_info()["workers"])
+    assert len(workers) == 2
+    start = time.time() + 0.5
+    futs = [client.submit(_ask_cache, str(tmp_path / "cache"), str(tmp_path / "log"), start,
+                          workers=[w], pure=False) for w in workers]
+    (pid_a, stats_a, sum_a), (pid_b, stats_b, sum_b) = client.gather(futs)
+    assert pid_a != pid_b
+    assert len((tmp_path / "log").read_text().split()) == 1  # computed by one process only
+    assert sorted([stats_a["misses"], stats_b["misses"]]) == [0, 1]
+    assert sorted([stats_a["hits"], stats_b["hits"]]) == [0, 1]  # the other waited, then read
+    assert sum_a == sum_b
+
+
+@pytest.fixture(scope="module")
+def sweep(tmp_path_factory):
+    root = tmp_path_factory.mktemp("demo")
+    write_demo_scenario(root)
+    out = root / "sweep"
+    out.mkdir()
+    paths = write_sweep(root / "base.toml", [parse_grid("operations[1].gain=0.5,1,2")], out)
+    moved = DEMO_BASE.replace('"dances/', '"../dances/')  # these two live in the sweep folder
+    (out / "bad_key.toml").write_text(moved.replace("gain = 1.0", "gian = 1.0"))
+    (out / "bad_file.toml").write_text(moved.replace("/arms.bvh", "/garbage.bvh"))
+    (root / "dances" / "garbage.bvh").write_text("HIERARCHY\nROOT Hips\n{\n")
+    return root, paths
+
+
+@pytest.fixture(scope="module")
+def first_batch(client, sweep):
+    root, _ = sweep
+    out = root / "results"
+    jobs = make_jobs(find_scenarios([root / "sweep"]), out)
+    settings = BatchSettings(cache_dir=str(root / "cache"), render="thumbnails", repair="never")
+    return out, run_batch(jobs, settings, out, client=client, progress=False)
+
+
+def test_batch_of_a_sweep_decomposes_the_shared_dances_once(first_batch):
+    out, outcome = first_batch
+    rows = {r["scenario"]: r for r in outcome.rows}
+    good = ["base__gain=0.5", "base__gain=1", "base__gain=2"]
+    assert set(rows) == set(good) | {"bad_key", "bad_file"}
+    assert all(rows[n]["status"] in ("pass", "fail") for n in good)
+    misses = [rows[n]["cache"]["misses"] for n in good]
+    assert sum(misses) == 1, misses  # one joint NA-MEMD of the two dances for the whole sweep
+    assert len({tuple(rows[n]["cache"]["keys"]) for n in good}) == 1
+    for n in good:
+        r = rows[n]
+        assert r["params"] == {"operations[1].gain": float(n.split("=")[1])}
+        assert r["verdict"] == r["blend_verdict"] and r["repaired"] is False  # repair = never
+        assert set(r["timings_s"]) == {"load", "decompose", "blend", "check", "repair", "render", "summarise"}
+        for key in ("blend_bvh", "blend_json", "quality", "thumbnail", "spectrum", "result"):
+            assert (out / r["outputs"][key]).is_file(), (n, key)
+        quality = read_json(out / r["outputs"]["quality"])
+        assert quality["format"] == "hhtsim.quality" and quality["penalty"] == pytest.approx(r["penalty"])
+        assert set(r["metrics"]) >= {"skate_ratio", "ground_penetration_max_mm", "self_penetration_max_mm"}
+        assert read_bvh(out / r["outputs"]["blend_bvh"]).n_frames == demo_motion(DEMO_SECONDS, fps=DEMO_FPS).n_frames
+    # the gain on IMFs 1-2 does change the blend
+    a, b = (read_bvh(out / rows[n]["outputs"]["blend_bvh"]).values for n in ("base__gain=0.5", "base__gain=2"))
+    assert np.abs(a - b).max() > 1e-3
+    assert rows["bad_key"]["status"] == "error" and rows["bad_key"]["error"]["stage"] == "load"
+    assert "gian" in rows["bad_key"]["error"]["message"] and "\n" not in rows["bad_key"]["error"]["message"]
+    assert rows["bad_file"]["status"] == "error" and rows["bad_file"]["error"]["kind"] == "BVHError"
+    assert "garbage.bvh" in rows["bad_file"]["error"]["message"]
+    assert outcome.exit_status == 2
+    html = (out / "report.html").read_text()
+    assert html.count("data:image/png;base64,") == 6  # a thumbnail and a spectrum per blend
+
+
+def test_corrupt_cache_entry_is_detected_and_recomputed(client, sweep, first_batch):
+    root, paths = sweep
+    out1, _outcome1 = first_batch
+    (entry,) = [p for p in (root / "cache").rglob("*.npz")]
+    data = bytearray(entry.read_bytes())
+    data[len(data) // 2] ^= 0xFF  # one flipped byte in the middle of the arrays
+    entry.write_bytes(bytes(data))
+    out = root / "again"
+    jobs = make_jobs([paths[1]], out)
+    settings = BatchSettings(cache_dir=str(root / "cache"), render="none", repair="never")
+    outcome = run_batch(jobs, settings, out, client=client, progress=False)
+    (row,) = outcome.rows
+    assert row["cache"]["recomputed_corrupt"] == 1 and row["cache"]["hits"] == 0
+    before = read_bvh(out1 / f"scenarios/{row['scenario']}/blend.bvh").values
+    assert np.array_equal(read_bvh(out / row["outputs"]["blend_bvh"]).values, before)  # same blend
+    assert len(read_rows(out / RESULTS_NAME)) == 1
+

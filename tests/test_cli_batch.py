@@ -1,0 +1,88 @@
+"""``hhtsim batch`` and ``hhtsim sweep`` on the command line: bad arguments give one clear line
+and exit 2 before any cluster starts."""
+
+from __future__ import annotations
+
+import socket
+import time
+
+import pytest
+
+from hhtsim.cli import main
+
+
+@pytest.fixture
+def scenario(tmp_path):
+    p = tmp_path / "one.toml"
+    p.write_text('[inputs.a]\nfile = "a.bvh"\n')
+    return p
+
+
+def _one_line_error(capsys, *needles):
+    err = capsys.readouterr().err.strip()
+    assert "\n" not in err and "Traceback" not in err, err
+    for n in needles:
+        assert n in err, err
+    return err
+
+
+def test_no_scenarios_found(tmp_path, capsys):
+    (tmp_path / "empty").mkdir()
+    assert main(["batch", str(tmp_path / "empty"), "-o", str(tmp_path / "out")]) == 2
+    _one_line_error(capsys, "no scenarios found", "empty")
+    assert main(["batch", str(tmp_path / "nope"), "-o", str(tmp_path / "out")]) == 2
+    _one_line_error(capsys, "nope: no such file or folder")
+    (tmp_path / "x.bvh").write_text("")
+    assert main(["batch", str(tmp_path / "x.bvh"), "-o", str(tmp_path / "out")]) == 2
+    _one_line_error(capsys, "not a scenario file")
+    assert not (tmp_path / "out").exists()  # nothing made before the inputs were checked
+
+
+def _free_loopback_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def test_unreachable_scheduler_on_loopback(scenario, tmp_path, capsys):
+    address = f"tcp://127.0.0.1:{_free_loopback_port()}"  # nothing listens there
+    t0 = time.monotonic()
+    rc = main(["batch", str(scenario), "--scheduler", address, "--connect-timeout", "1", "-o", str(tmp_path / "out")])
+    assert rc == 2 and time.monotonic() - t0 < 15
+    _one_line_error(capsys, f"--scheduler {address}: cannot connect within 1 s", "dask scheduler")
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("extra, needle", [
+    (["--scheduler", "127.0.0.1"], "--scheduler 127.0.0.1: use an address such as tcp://HOST:8786"),
+    (["--scheduler", "tcp://127.0.0.1:8786", "--workers", "2"], "--workers applies to the local cluster"),
+    (["--workers", "0"], "argument --workers: 0: must be >= 1"),
+    (["--memory-per-worker", "lots"], "--memory-per-worker lots: use a size such as 4GB"),
+    (["--memory-per-worker", "1MB"], "at least 100MB per worker"),
+    (["--render", "gif"], "argument --render: invalid choice"),
+    (["--data", "/no/such/data"], "--data /no/such/data: no such folder"),
+    (["--connect-timeout", "0"], "argument --connect-timeout: 0: must be > 0"),
+])
+def test_bad_arguments(scenario, tmp_path, capsys, extra, needle):
+    assert main(["batch", str(scenario), "-o", str(tmp_path / "out"), *extra]) == 2
+    _one_line_error(capsys, needle)
+
+
+def test_output_folder_of_an_earlier_batch_needs_resume(scenario, tmp_path, capsys):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "results.jsonl").write_text('{"scenario": "one"}\n')
+    assert main(["batch", str(scenario), "-o", str(out)]) == 2
+    _one_line_error(capsys, "holds the results of an earlier batch", "--resume")
+    (tmp_path / "file").write_text("")
+    assert main(["batch", str(scenario), "-o", str(tmp_path / "file")]) == 2
+    _one_line_error(capsys, "is a file, not a folder")
+
+
+def test_sweep_bad_arguments(scenario, tmp_path, capsys):
+    assert main(["sweep", str(scenario), "-o", str(tmp_path / "s")]) == 2
+    _one_line_error(capsys, "--grid")
+    assert main(["sweep", str(tmp_path / "nope.toml"), "--grid", "a=1", "-o", str(tmp_path / "s")]) == 2
+    _one_line_error(capsys, "BASE.toml", "no such file")
+    assert main(["sweep", str(scenario), "--grid", "operations[0]gain=1", "-o", str(tmp_path / "s")]) == 2
+    _one_line_error(capsys, "is not a path such as operations[0].gain")
