@@ -152,9 +152,12 @@ def paper() -> int:
     s40 = analyze_motions({"salsa 40 fps": hhtsim.resample(salsa, 40.0)}, channel="Zrotation").dances[0]
     print(f"  salsa resampled to the paper's 40 fps: {s40.n_imfs} IMFs, WAFA {_fmt(s40.wafa_hz)}, "
           f"Fibonacci {s40.fibonacci.score:.2f}")
-    legs = hhtsim.beats_from_motion(salsa, joints=["rShin", "rFoot", "lShin", "lFoot"], tempo_range_bpm=(120, 240))
-    print(f"  salsa tempo from the feet only, tracker range 120-240 BPM: {legs.tempo_bpm:.1f} BPM "
-          f"(median beat interval: {legs.median_tempo_bpm:.1f})")
+    for rel in ("cmu/60_01_scaled.bvh", "cmu/61_01_scaled.bvh"):
+        dance = salsa if rel.startswith("cmu/60") else _load(rel)
+        for joints in ("feet", ["rShin", "rFoot", "lShin", "lFoot"]):
+            b = hhtsim.beats_from_motion(dance, joints=joints, tempo_range_bpm=(120, 240))
+            print(f"  {rel} tempo from joints={joints!r}, tracker range 120-240 BPM: "
+                  f"{b.tempo_bpm:.1f} BPM (median beat interval: {b.median_tempo_bpm:.1f})")
     rng = np.random.default_rng(1)
     scores, ratios = [], []
     for seed in range(3):

@@ -161,7 +161,8 @@ def test_trumpet_octave_error_and_how_to_avoid_it():
 
 def test_silence_gives_no_beats_and_one_segment():
     b = beats_from_audio(np.zeros(3 * SR), sr=SR)
-    assert b.n_beats == 0 and b.tempo_bpm == 0.0 and np.isnan(b.median_tempo_bpm)
+    assert b.n_beats == 0 and np.isnan(b.tempo_bpm) and np.isnan(b.median_tempo_bpm)
+    assert "no onsets" in b.note and not b.has_tempo
     segs = segment(90, 30.0, b)
     assert segs.as_list() == [(0, 90)] and not segs.complete.any()
 
@@ -195,7 +196,7 @@ def test_motionless_clip_has_no_beats(demo_120):
     env, _ = motion_onset_envelope(still)
     assert not env.any()
     b = beats_from_motion(still)
-    assert b.n_beats == 0 and b.tempo_bpm == 0.0
+    assert b.n_beats == 0 and np.isnan(b.tempo_bpm) and "no onsets" in b.note
 
 
 def test_tempo_range_is_a_soft_preference():
@@ -363,3 +364,65 @@ def test_other_bad_parameters(clicks_120, demo_120, demo_beats):
         segment(demo_120)
     with pytest.raises(ParameterError, match="must be a hhtsim Motion"):
         beats_from_motion(np.zeros((100, 3)))
+
+
+# --- issue 11: short clips, music shorter than the dance, joint groups, spans per beat ---
+
+
+def test_clip_too_short_for_a_tempo_gets_none_with_the_reason():
+    """30 frames used to give a number; now NaN and a note, unless a tempo is given."""
+    clip = demo_motion(20.0, bpm=120.0, fps=40.0)
+    short = clip.with_values(clip.values[:30])
+    b = beats_from_motion(short)
+    assert np.isnan(b.tempo_bpm) and b.n_beats == 0
+    assert "0.75 s is too short to estimate a tempo" in b.note and "80 BPM" in b.note
+    fixed = beats_from_motion(short, bpm=120.0)
+    assert fixed.tempo_bpm == 120.0 and fixed.note is None
+    y = np.zeros(SR * 2, dtype=np.float32)
+    y[:: SR // 2] = 1.0
+    assert "too short" in beats_from_audio(y, sr=SR).note
+
+
+def test_max_duration_limits_music_to_the_overlap():
+    import librosa
+
+    y = librosa.clicks(times=np.arange(0, 20, 0.5), sr=SR, length=20 * SR)
+    b = beats_from_audio(y, sr=SR, max_duration_s=8.0)
+    assert b.duration_s == pytest.approx(8.0) and b.beat_times_s.max() < 8.0
+    assert b.settings["audio_duration_s"] == pytest.approx(20.0)
+    assert _within(b.tempo_bpm, 120.0, 0.02)
+
+
+def test_motion_beats_from_a_joint_group(demo_120):
+    from hhtsim import select_joints
+
+    feet = select_joints(demo_120.skeleton, "feet")
+    b = beats_from_motion(demo_120, joints="feet")
+    assert b.settings["joints"] == feet and _within(b.tempo_bpm, 120.0, 0.02)
+    env_group, _ = motion_onset_envelope(demo_120, joints="feet")
+    env_names, _ = motion_onset_envelope(demo_120, joints=list(feet))
+    np.testing.assert_array_equal(env_group, env_names)
+    with pytest.raises(ParameterError, match="neither a joint nor a group"):
+        beats_from_motion(demo_120, joints="tail")
+
+
+def test_beat_spans_one_per_beat_with_times():
+    from hhtsim.beats import beat_spans_s, fixed_beats
+
+    b = fixed_beats(120.0, 4.2, offset_s=0.3)
+    spans = beat_spans_s(b)
+    assert spans.shape == (b.n_beats, 2)
+    np.testing.assert_allclose(spans[:, 0], b.beat_times_s)
+    np.testing.assert_allclose(spans[:-1, 1], b.beat_times_s[1:])
+    assert spans[-1, 1] == pytest.approx(4.2)  # the last beat: one interval, cut at the end
+    assert beat_spans_s(b, "bar").shape == (int(b.strong.sum()), 2)
+
+
+def test_librosa_cache_folder(monkeypatch, tmp_path):
+    from hhtsim.beats._librosa import numba_cache_dir
+
+    monkeypatch.setenv("HHTSIM_CACHE_DIR", str(tmp_path / "c"))
+    assert numba_cache_dir() == tmp_path / "c" / "numba"
+    monkeypatch.delenv("HHTSIM_CACHE_DIR")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "x"))
+    assert numba_cache_dir() == tmp_path / "x" / "hhtsim" / "numba"

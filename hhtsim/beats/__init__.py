@@ -13,12 +13,21 @@ librosa is imported only when a tracker runs, so importing this package is cheap
 
 from .audio import AudioError, beats_from_audio, beats_from_envelope, load_audio
 from .kinematic import beats_from_motion, motion_onset_envelope
-from .segment import Beats, Segments, fixed_beats, segment, segment_bounds_s, strong_beats
+from .segment import (
+    Beats,
+    Segments,
+    beat_spans_s,
+    fixed_beats,
+    segment,
+    segment_bounds_s,
+    strong_beats,
+)
 
 __all__ = [
     "AudioError",
     "Beats",
     "Segments",
+    "beat_spans_s",
     "beats_from_audio",
     "beats_from_envelope",
     "beats_from_motion",

@@ -6,9 +6,9 @@ by a prior around ``start_bpm``; then a dynamic programme that picks beat times 
 peaks, penalising intervals that stray from that tempo (``tightness``). ``bpm=`` skips the
 first stage and runs the programme at a fixed tempo.
 
-librosa is imported inside the functions: it takes about a second to import (and numba JIT
-compiles the tracker on first use, ~25 s in a fresh environment), and ``import hhtsim`` must
-stay fast.
+librosa is imported inside the functions (:mod:`hhtsim.beats._librosa`, which caches its
+compiled code in a user folder): it takes seconds to import (and numba compiles the tracker on
+first use, about 28 s with an empty cache), and ``import hhtsim`` must stay fast.
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ import numpy as np
 
 from ..errors import HHTSimError, ParameterError
 from .._validate import check_positive
+from ._librosa import librosa_module
 from .segment import Beats, check_beats_per_bar, strong_beats
 
 __all__ = [
@@ -43,6 +44,17 @@ LOW_BAND_FMAX_HZ = 250.0
 #: 0.1 octave outside loses 0.08 and one a full octave outside loses 8 (librosa's tempogram
 #: score, log(1 + 1e6 * autocorrelation), changes by about 0.7 per halving of the autocorrelation).
 RANGE_SOFTNESS_OCTAVES = 0.25
+#: A tempo is estimated only from a clip holding at least this many beats at the slowest
+#: tempo considered (the low edge of ``tempo_range_bpm``, else an octave below ``start_bpm``):
+#: the autocorrelation of a shorter envelope has no second period to find, and a 30-frame
+#: clip used to come out at any tempo at all.
+MIN_BEATS_FOR_TEMPO = 4
+
+
+def min_duration_for_tempo_s(start_bpm: float, tempo_range_bpm) -> tuple[float, float]:
+    """(shortest clip, slowest tempo) for a tempo estimate, seconds and BPM."""
+    slowest = float(tempo_range_bpm[0]) if tempo_range_bpm is not None else start_bpm / 2.0
+    return MIN_BEATS_FOR_TEMPO * 60.0 / slowest, slowest
 
 
 class AudioError(HHTSimError, ValueError):
@@ -100,8 +112,7 @@ def load_audio(path: str | os.PathLike, sr: int | None = DEFAULT_SR) -> tuple[np
         raise AudioError("contains no audio samples", p)
     y = data.mean(axis=1, dtype=np.float32)
     if target is not None and target != file_sr:
-        import librosa
-
+        librosa = librosa_module()
         y = librosa.resample(y, orig_sr=file_sr, target_sr=target).astype(np.float32, copy=False)
         file_sr = target
     return y, int(file_sr)
@@ -188,10 +199,11 @@ def beats_from_envelope(
     Returns
     -------
     Beats
-        ``tempo_bpm`` 0.0 and no beats when the envelope is all zero (silence, no motion).
+        No beats and ``tempo_bpm`` NaN, with the reason in ``note``, when the envelope is all
+        zero (silence, no motion) or, without ``bpm``, when the clip is shorter than
+        :data:`MIN_BEATS_FOR_TEMPO` beats at the slowest tempo considered.
     """
-    import librosa
-
+    librosa = librosa_module()
     env = np.asarray(envelope, dtype=np.float64)
     if env.ndim != 1 or env.size == 0:
         raise ParameterError(f"envelope must be 1-D (N,) and non-empty; got shape {env.shape}")
@@ -210,6 +222,17 @@ def beats_from_envelope(
         "hop_length": int(hop_length), "frame_rate_hz": sr / hop_length, "trim": bool(trim),
         "tempo_range_bpm": None if tempo_range_bpm is None else tuple(float(v) for v in tempo_range_bpm),
     }
+    duration = env.size * hop_length / sr if duration_s is None else float(duration_s)
+    shortest, slowest = min_duration_for_tempo_s(start_bpm, tempo_range_bpm)
+    none = np.zeros(0)
+    if not env.any():
+        return Beats(float("nan"), none, none.astype(bool), bpb, source, duration_s, settings,
+                     note="no onsets: the envelope is all zero (silence or no motion)")
+    if bpm is None and duration < shortest:
+        return Beats(float("nan"), none, none.astype(bool), bpb, source, duration_s, settings,
+                     note=f"{duration:.2f} s is too short to estimate a tempo: it needs "
+                          f"{MIN_BEATS_FOR_TEMPO} beats at the slowest tempo considered "
+                          f"({slowest:g} BPM), {shortest:.2f} s; give a fixed bpm instead")
     tempo, frames = librosa.beat.beat_track(
         onset_envelope=env, sr=sr, hop_length=int(hop_length), start_bpm=start_bpm,
         tightness=tightness, trim=bool(trim), bpm=bpm, prior=prior, units="frames",
@@ -240,6 +263,7 @@ def beats_from_audio(
     beats_per_bar: int = 4,
     trim: bool = True,
     tempo_range_bpm: tuple[float, float] | None = None,
+    max_duration_s: float | None = None,
 ) -> Beats:
     """Beats of music: tempo, beat times and a downbeat guess.
 
@@ -266,6 +290,10 @@ def beats_from_audio(
         Drop weak leading/trailing beats.
     tempo_range_bpm : (float, float), optional
         Preferred tempo range (soft edges), against octave errors; None = librosa's prior.
+    max_duration_s : float, optional
+        Track only the first ``max_duration_s`` seconds (the part a dance of that length is
+        set to), so tempo and beats describe the overlap. ``settings["audio_duration_s"]``
+        keeps the full length.
 
     Returns
     -------
@@ -290,8 +318,7 @@ def beats_from_audio(
     >>> round(beats_from_audio(y, sr=22050).tempo_bpm, 2)
     120.19
     """
-    import librosa
-
+    librosa = librosa_module()
     check_beats_per_bar(beats_per_bar)
     check_positive("bpm", bpm, optional=True)
     if isinstance(hop_length, bool) or not isinstance(hop_length, (int, np.integer)) or hop_length < 1:
@@ -318,11 +345,18 @@ def beats_from_audio(
         if not np.all(np.isfinite(y)):
             raise ParameterError("audio samples must be finite")
         source = "audio:<array>"
+    full_s = y.size / sr
+    max_duration_s = check_positive("max_duration_s", max_duration_s, optional=True)
+    if max_duration_s is not None:
+        y = y[: max(1, int(round(max_duration_s * sr)))]
     # The same envelope librosa's beat_track computes from y (median over mel bands).
     env = librosa.onset.onset_strength(y=y, sr=sr, hop_length=hop_length, aggregate=np.median)
     low = librosa.onset.onset_strength(y=y, sr=sr, hop_length=hop_length, n_mels=8, fmax=min(LOW_BAND_FMAX_HZ, sr / 2))
-    return beats_from_envelope(
+    beats = beats_from_envelope(
         env, sr, hop_length, start_bpm=start_bpm, tightness=tightness, bpm=bpm,
         beats_per_bar=beats_per_bar, trim=trim, tempo_range_bpm=tempo_range_bpm,
         strength=low if low.any() else env, source=source, duration_s=y.size / sr,
     )
+    from dataclasses import replace
+
+    return replace(beats, settings={**beats.settings, "audio_duration_s": full_s})

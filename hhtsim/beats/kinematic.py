@@ -18,8 +18,10 @@ Envelope choice (measured with librosa 0.11, 100 Hz envelope, default settings, 
 
 CMU salsa 60_01 (no music either; the paper estimates a slow salsa, ~150 BPM) is weakly
 periodic in 18.7 s and gives 95.2 BPM by default (61_01: 117.6); a feet-only envelope
-(``joints=["rShin", "rFoot", "lShin", "lFoot"], tempo_range_bpm=(120, 240)``) gives 146.3 BPM
-(median beat interval: 150 BPM). Treat salsa tempi from motion as uncertain. Perfume
+(``joints="feet", tempo_range_bpm=(120, 240)``; the group is each foot with everything below
+it: rFoot and lFoot there) gives 157.9 BPM (median beat interval 171.4 BPM), 61_01 150.0
+(162.2); shins and feet (``["rShin", "rFoot", "lShin", "lFoot"]``) give 146.3 (150.0) and
+166.7 (166.7); ``benchmarks/bench_paper_analysis.py`` prints these. Treat salsa tempi from motion as uncertain. Perfume
 ``kashiyuka.bvh`` (same song as aachan) gives 122.4 BPM.
 
 Octave errors: a dancer accents beats, half beats and bars, so the envelope's periodicity is
@@ -58,6 +60,21 @@ def _smooth(x: np.ndarray, sigma_frames: float) -> np.ndarray:
     return gaussian_filter1d(x, sigma_frames, mode="nearest") if sigma_frames > 0 else x
 
 
+def _joint_indices(skeleton, joints) -> list[int]:
+    """Indices of a joint selection: a group ("feet", "hands", "lower", ...), comma-separated
+    names, or a sequence of names, groups and indices (see ``hhtsim.motion.select_joints``)."""
+    from ..motion.groups import select_joints
+
+    items = [joints] if isinstance(joints, (str, int, np.integer)) else list(joints)
+    if not items:
+        raise ParameterError("joints must name at least one joint (or be None for all)")
+    idx = {skeleton.index(j) for j in items if isinstance(j, (int, np.integer))}
+    names = [str(j) for j in items if not isinstance(j, (int, np.integer))]
+    if names:
+        idx |= {skeleton.index(n) for n in select_joints(skeleton, names)}
+    return sorted(idx)
+
+
 def motion_onset_envelope(
     motion,
     *,
@@ -72,9 +89,11 @@ def motion_onset_envelope(
     ----------
     motion : Motion
         Any frame rate; positions from forward kinematics in metres.
-    joints : sequence of str or int, optional
-        Joints whose speeds are summed (default: all). Hands/feet only, for example, ignore
-        the slow trunk.
+    joints : str or sequence of str or int, optional
+        Joints whose speeds are summed (default: all): a joint group (``"feet"``,
+        ``"hands"``, ``"lower"``, ... of :func:`hhtsim.motion.joint_groups`), comma-separated
+        names, or a sequence of names, groups and indices. Hands or feet only, for example,
+        ignore the slow trunk.
     kind : {"rise", "fall", "stillness"}
         ``"rise"``: positive part of d(speed)/dt (default, see module notes); ``"fall"``:
         positive part of -d(speed)/dt; ``"stillness"``: max(speed) - speed.
@@ -110,12 +129,7 @@ def motion_onset_envelope(
     fps = motion.fps
     p = forward_kinematics(motion)  # (T, J, 3) metres
     if joints is not None:
-        if isinstance(joints, (str, int, np.integer)):
-            joints = [joints]
-        idx = [motion.skeleton.index(j) for j in joints]
-        if not idx:
-            raise ParameterError("joints must name at least one joint (or be None for all)")
-        p = p[:, idx]
+        p = p[:, _joint_indices(motion.skeleton, joints)]
     # Central differences keep speed on the frame clock (no half-frame shift).
     speed = np.linalg.norm(np.gradient(p, axis=0), axis=-1).sum(axis=1) * fps  # (T,) m/s
     speed = _smooth(speed, smooth_s * fps)
@@ -191,6 +205,6 @@ def beats_from_motion(
         source="motion", duration_s=motion.n_frames / motion.fps,
     )
     if joints is not None:
-        joints = (joints,) if isinstance(joints, (str, int, np.integer)) else tuple(joints)
+        joints = tuple(motion.skeleton.joint_names[j] for j in _joint_indices(motion.skeleton, joints))
     settings = {**beats.settings, "kind": kind, "smooth_s": float(smooth_s), "joints": joints}
     return replace(beats, settings=settings)

@@ -22,7 +22,8 @@ from .._arrays import readonly as _readonly
 from .._validate import check_positive
 from ..errors import ParameterError
 
-__all__ = ["Beats", "Segments", "fixed_beats", "segment", "segment_bounds_s", "strong_beats"]
+__all__ = ["Beats", "Segments", "beat_spans_s", "fixed_beats", "segment", "segment_bounds_s",
+           "strong_beats"]
 
 _PER = ("beat", "bar")
 
@@ -72,7 +73,8 @@ class Beats:
     tempo_bpm : float
         Global tempo in beats per minute: the tempo the dynamic-programming tracker ran at
         (estimated, hence quantised by the envelope frame rate, or the fixed ``bpm``);
-        0.0 when no beat was found. See :attr:`median_tempo_bpm` for the tempo of the beats.
+        NaN when there is none (no onsets, or a clip too short to estimate one), with the
+        reason in ``note``. See :attr:`median_tempo_bpm` for the tempo of the beats.
     beat_times_s : np.ndarray [shape=(B,)]
         Beat times in seconds from the start of the clip, strictly increasing. Read-only.
     strong : np.ndarray [shape=(B,), dtype=bool]
@@ -85,6 +87,8 @@ class Beats:
         Length of the analysed clip in seconds (audio samples / sr, motion frames / fps).
     settings : Mapping
         Tracker settings used (start_bpm, tightness, bpm, hop_length, sr, trim, ...). Read-only.
+    note : str, optional
+        Why there is no tempo, or what limited the beats (e.g. music shorter than the dance).
     """
 
     tempo_bpm: float
@@ -94,6 +98,7 @@ class Beats:
     source: str = "fixed"
     duration_s: float | None = None
     settings: Mapping = field(default_factory=dict)
+    note: str | None = None
 
     def __post_init__(self):
         times = _readonly(self.beat_times_s, np.float64)
@@ -107,8 +112,9 @@ class Beats:
         if np.any(np.diff(times) <= 0):
             raise ParameterError("beat_times_s must be strictly increasing")
         tempo = float(self.tempo_bpm)
-        if not (np.isfinite(tempo) and tempo >= 0):
-            raise ParameterError(f"tempo_bpm={self.tempo_bpm} must be a finite number >= 0")
+        if not (np.isnan(tempo) or (np.isfinite(tempo) and tempo >= 0)):
+            raise ParameterError(f"tempo_bpm={self.tempo_bpm} must be a finite number >= 0 "
+                                 "(or NaN for no tempo)")
         duration = None if self.duration_s is None else float(self.duration_s)
         if duration is not None and not (np.isfinite(duration) and duration >= 0):
             raise ParameterError(f"duration_s={self.duration_s} must be a finite number >= 0")
@@ -119,6 +125,7 @@ class Beats:
         object.__setattr__(self, "duration_s", duration)
         object.__setattr__(self, "source", str(self.source))
         object.__setattr__(self, "settings", MappingProxyType(dict(self.settings)))
+        object.__setattr__(self, "note", None if self.note is None else str(self.note))
 
     @property
     def n_beats(self) -> int:
@@ -154,10 +161,15 @@ class Beats:
             return np.arange(self.n_beats) % self.beats_per_bar
         return (np.arange(self.n_beats) - idx[0]) % self.beats_per_bar
 
+    @property
+    def has_tempo(self) -> bool:
+        return bool(np.isfinite(self.tempo_bpm))
+
     def __repr__(self) -> str:
+        note = f", note={self.note!r}" if self.note else ""
         return (
             f"Beats(tempo_bpm={self.tempo_bpm:.2f}, n_beats={self.n_beats}, "
-            f"beats_per_bar={self.beats_per_bar}, source={self.source!r})"
+            f"beats_per_bar={self.beats_per_bar}, source={self.source!r}{note})"
         )
 
 
@@ -251,6 +263,42 @@ def segment_bounds_s(beats: Beats, per: str = "beat", *, duration_s: float | Non
     duration_s = check_positive("duration_s", duration_s)
     inner = inner[(inner > 0.0) & (inner < duration_s)]
     return np.concatenate([[0.0], inner, [duration_s]])
+
+
+def beat_spans_s(beats: Beats, per: str = "beat", *, duration_s: float | None = None) -> np.ndarray:
+    """One ``[start, end)`` span per beat (or per bar), in seconds.
+
+    The span of a beat runs from that beat to the next one; the last beat's span is one
+    median beat interval long (one median bar for ``per="bar"``), cut at the clip's end. The
+    stretch before the first beat belongs to no beat and is left out, so there are exactly as
+    many spans as beats (or downbeats) inside the clip. A single beat with no interval to go by
+    spans to the clip's end.
+
+    Parameters
+    ----------
+    beats : Beats
+    per : {"beat", "bar"}
+    duration_s : float, optional
+        Clip length in seconds; defaults to ``beats.duration_s``.
+
+    Returns
+    -------
+    np.ndarray [shape=(n, 2)]
+        Start and end times, s; ``n`` beats (downbeats) with ``0 <= t < duration_s``.
+    """
+    marks = _boundary_times(beats, per)
+    if duration_s is None:
+        duration_s = beats.duration_s
+    if duration_s is None:
+        raise ParameterError("duration_s is needed: these Beats do not know the clip length")
+    duration_s = check_positive("duration_s", duration_s)
+    marks = marks[(marks >= 0.0) & (marks < duration_s)]
+    if marks.size == 0:
+        return np.zeros((0, 2))
+    step = np.diff(marks)
+    last = marks[-1] + (float(np.median(step)) if step.size else duration_s)
+    ends = np.concatenate([marks[1:], [min(last, duration_s)]])
+    return np.column_stack([marks, ends])
 
 
 @dataclass(frozen=True, eq=False)
