@@ -69,3 +69,15 @@ def test_bad_inputs_give_one_line_and_exit_2(walk, tmp_path, capsys):
     _one_line(capsys, main(["check", str(walk), "--report", str(tmp_path / "q.txt")]), "--report", ".json")
     _one_line(capsys, main(["check", str(tmp_path / "missing.bvh")]), "no such file")
     _one_line(capsys, main(["model", "build", str(walk), "-o", str(walk)]), "-o")
+
+
+def test_repair_writes_the_same_channels(walk, tmp_path, capsys):
+    from hhtsim.io.bvh import read_bvh
+
+    out, rep = tmp_path / "fixed.bvh", tmp_path / "fixed.json"
+    assert main(["repair", str(walk), "-o", str(out), "--report", str(rep), "-q", "--no-dynamics"]) == 0
+    text = capsys.readouterr().out
+    assert "plants locked" in text and "skating total m" in text
+    assert read_bvh(out).skeleton.channels == read_bvh(walk).skeleton.channels
+    assert loads_strict(rep.read_text())["format"] == "hhtsim.quality"
+    _one_line(capsys, main(["repair", str(walk), "-o", str(walk)]), "-o", "input file")

@@ -98,22 +98,22 @@ def _cmd_check(args) -> int:
 
 def _cmd_repair(args) -> int:
     from ..io.bvh import write_bvh
-    from ..physics.check import check_motion, humanoid_for
+    from ..physics.check import humanoid_for
     from ..physics.repair import repair
 
     motion, body, th = _prepare(args)
     with InFile(args.file):
         body = humanoid_for(motion, body)
         fixed, info = repair(motion, body, th, self_penetration=not args.no_self,
-                             progress=not args.quiet)
+                             dynamics=not args.no_dynamics, progress=not args.quiet)
         write_bvh(fixed, args.output)
         print(f"{args.file}: {motion.n_frames} frames at {motion.fps:g} fps")
         print(_format_repair(info))
         print(f"wrote {args.output}")
+        report = info["report"]
+        print(report.format_summary())
         if args.report:
-            report = check_motion(fixed, body, th, progress=not args.quiet, dynamics=not args.no_dynamics)
             report.write(args.report)
-            print(report.format_summary())
             print(f"wrote {args.report}")
     return 0
 

@@ -1,0 +1,442 @@
+"""Repair: footskate cleanup, grounding, self-penetration removal.
+
+Footskate cleanup after Kovar, Schreiner & Gleicher (2002): the plants are the foot-contact runs
+of the quality check; in each, the point the foot stands on (the lowest of its heel, ball and
+toe spheres, so the foot may roll from heel to toe) is held where it was (the correction
+undoes its slip frame by frame, centred on the plant's mean position) and the foot's lowest
+point is put on the floor (grounding); the
+per-frame corrections are blended into the neighbouring frames with 2t^3 - 3t^2 + 1 so the
+foot eases into and out of the lock; the root is lowered (smoothly) where a leg could not
+reach; then an analytic two-bone IK per leg (hip and knee rotate, the knee in its own plane)
+moves the ankle by the correction while the foot keeps its world orientation, so the whole
+foot moves rigidly onto its target.
+
+Self-penetration removal runs first (a leg moved off the other leg moves its foot, which the
+footskate cleanup then puts back): for each frame where an arm or a leg penetrates another body part
+deeper than the tolerance, a small optimisation (scipy L-BFGS-B) over the Euler channels of
+the offending limb's joints (an arm: shoulder and elbow; leg against leg: both hips) minimises
+the squared penetration depth of the frame plus a cost on the change (1 cm of depth weighs as
+much as 5 degrees), warm-started from the previous frame; the changes are blended into the
+neighbouring frames like the foot corrections.
+
+The result has the input's skeleton and channel layout; only rotation channels of the legs
+and the treated limbs and the moving root's position change.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .._progress import note
+from .._progress import progress as _progress
+from ..errors import ParameterError
+from ..motion.kinematics import global_transforms, local_rotations
+from ..motion.motion import Motion
+from ..motion.rotations import matrix_to_euler
+from .anatomy import anatomy
+from .mjcf import Humanoid, world_rotation
+from .thresholds import Thresholds
+
+__all__ = ["euler_near", "repair", "smoothstep_blend", "two_bone_ik", "upper_body_change_deg"]
+
+BLEND_S = 0.2          # corrections fade in and out over this many seconds
+SELF_WEIGHT_DEG = 5.0  # 1 cm of penetration costs as much as this change of a channel
+SELF_MAX_DEG = 60.0    # a channel moves at most this far
+
+
+def euler_near(R: np.ndarray, order: str, reference_deg: np.ndarray) -> np.ndarray:
+    """Euler angles (degrees, channel order) of rotations ``R`` (..., 3, 3), choosing among
+    the equivalent triples (the twin and shifts by 360) the one nearest ``reference_deg``."""
+    e = matrix_to_euler(R, order)
+    twin = np.stack([e[..., 0] + 180.0, 180.0 - e[..., 1], e[..., 2] + 180.0], axis=-1)
+    best = None
+    for cand in (e, twin):
+        cand = cand - 360.0 * np.round((cand - reference_deg) / 360.0)
+        cost = np.sum((cand - reference_deg) ** 2, axis=-1)
+        if best is None:
+            best, best_cost = cand, cost
+        else:
+            take = cost < best_cost
+            best = np.where(take[..., None], cand, best)
+    return best
+
+
+def smoothstep_blend(values: np.ndarray, active: np.ndarray, width: int) -> np.ndarray:
+    """Extend per-frame corrections past the frames where they are defined.
+
+    Parameters
+    ----------
+    values : np.ndarray [shape=(T, ...)]
+        Corrections; only rows where ``active`` holds are used.
+    active : np.ndarray [shape=(T,), dtype=bool]
+    width : int
+        Frames over which a correction fades to zero on each side, with 2t^3 - 3t^2 + 1.
+
+    Returns
+    -------
+    np.ndarray [shape=(T, ...)]
+        ``values`` where active; elsewhere the corrections of the nearest active frames on
+        either side, each weighted by its fade (their sum where two fades overlap).
+    """
+    T = len(active)
+    out = np.where(active.reshape((T,) + (1,) * (values.ndim - 1)), values, 0.0)
+    if not active.any() or width < 1:
+        return out
+    idx = np.arange(T)
+    act = np.flatnonzero(active)
+    prev = np.searchsorted(act, idx, side="right") - 1   # last active frame <= t
+    nxt = np.searchsorted(act, idx, side="left")          # first active frame >= t
+
+    def fade(dist):
+        x = np.clip(dist / (width + 1), 0.0, 1.0)
+        return 2 * x**3 - 3 * x**2 + 1
+
+    gap = ~active
+    for side, ref in (("prev", prev), ("next", nxt)):
+        ok = gap & (ref >= 0) & (ref < len(act))
+        src = act[np.clip(ref, 0, len(act) - 1)]
+        w = np.where(ok, fade(np.abs(idx - src)), 0.0)
+        out[gap] += (w.reshape((T,) + (1,) * (values.ndim - 1)) * values[src])[gap]
+    return out
+
+
+def _rotation_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(N, 3, 3) minimal rotations taking directions a to b (N, 3)."""
+    from scipy.spatial.transform import Rotation
+
+    a = a / np.linalg.norm(a, axis=1, keepdims=True)
+    b = b / np.linalg.norm(b, axis=1, keepdims=True)
+    axis = np.cross(a, b)
+    s = np.linalg.norm(axis, axis=1)
+    c = np.sum(a * b, axis=1)
+    angle = np.arctan2(s, c)
+    safe = np.where(s[:, None] > 1e-12, axis / np.maximum(s, 1e-12)[:, None], 0.0)
+    return Rotation.from_rotvec(safe * angle[:, None]).as_matrix()
+
+
+def _rotation_about(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    from scipy.spatial.transform import Rotation
+
+    return Rotation.from_rotvec(axis * angle[:, None]).as_matrix()
+
+
+def two_bone_ik(hip: np.ndarray, knee: np.ndarray, ankle: np.ndarray, target: np.ndarray,
+                toe_dir: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Analytic two-bone IK.
+
+    Parameters
+    ----------
+    hip, knee, ankle, target : np.ndarray [shape=(N, 3)]
+        Joint positions and where the ankle should go (any one frame and unit).
+    toe_dir : np.ndarray [shape=(N, 3)]
+        Where the toes point; a straight leg bends with the ankle moving away from it (the
+        knee forwards), as a knee does.
+
+    Returns
+    -------
+    dR_knee : np.ndarray [shape=(N, 3, 3)]
+        World rotation of the shank about the knee, in the leg's plane (the knee angle).
+    dR_hip : np.ndarray [shape=(N, 3, 3)]
+        World rotation of the whole leg about the hip, applied after ``dR_knee``.
+        The ankle ends at the target when it is within reach, else as near as the leg allows.
+    """
+    u, v = hip - knee, ankle - knee
+    l1, l2 = np.linalg.norm(u, axis=1), np.linalg.norm(v, axis=1)
+    d = np.linalg.norm(target - hip, axis=1)
+    d = np.clip(d, np.abs(l1 - l2) + 1e-9, (l1 + l2) * (1 - 1e-6))
+    cos0 = np.sum(u * v, axis=1) / np.maximum(l1 * l2, 1e-30)
+    phi0 = np.arccos(np.clip(cos0, -1, 1))
+    phi1 = np.arccos(np.clip((l1**2 + l2**2 - d**2) / np.maximum(2 * l1 * l2, 1e-30), -1, 1))
+    n = np.cross(u, v)
+    nn = np.linalg.norm(n, axis=1)
+    fallback = np.cross(u, -toe_dir)
+    n = np.where((nn > 1e-6 * l1 * l2)[:, None], n, fallback)
+    n = n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
+    dR_knee = _rotation_about(n, phi1 - phi0)
+    ankle1 = knee + np.einsum("nab,nb->na", dR_knee, v)
+    dR_hip = _rotation_between(ankle1 - hip, target - hip)
+    return dR_knee, dR_hip
+
+
+def _path_sets(sk, leg):
+    """Joints whose world rotation the hip's and the knee's IK rotation reach."""
+    below_knee = set(sk.descendants(leg.knee))
+    below_hip = set(sk.descendants(leg.hip))
+    return below_hip, below_knee
+
+
+def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep, fps: float):
+    """Corrected values and counts (see the module docstring)."""
+    sk = motion.skeleton
+    an = anatomy(sk)
+    A = world_rotation(sk)
+    unit = sk.length_unit_m
+    T = motion.n_frames
+    width = max(1, round(BLEND_S * fps))
+    corrections = {}
+    plants = 0
+    for side, leg in an.legs.items():
+        contact = np.asarray(report.series[f"contact_{side}"])
+        fs = feet_rep[side]
+        heights = fs.centres[..., 2] - fs.radii
+        lowest = heights.argmin(axis=1)
+        corr = np.zeros((T, 3))
+        edges = np.flatnonzero(np.diff(np.r_[0, contact.astype(int), 0]))
+        slip = np.zeros((T, 2))
+        if T > 1:
+            slip[1:] = fs.slip(lowest[:-1])[:, :2]  # of the point stood on at t - 1, to t
+        for a, b in zip(edges[::2], edges[1::2]):
+            if b - a < 2:
+                continue
+            plants += 1
+            # undo the slip of whichever point the foot stands on (heel, then ball, then toe
+            # as it rolls), centred on the plant so the foot stays where it mostly was
+            lock = -np.cumsum(np.vstack([np.zeros((1, 2)), slip[a + 1:b]]), axis=0)
+            corr[a:b, :2] = lock - lock.mean(axis=0)
+            corr[a:b, 2] = -heights[a:b].min(axis=1)  # the lowest point on the floor
+        corrections[side] = smoothstep_blend(corr, contact, width)
+    if not corrections:
+        return motion.values.copy(), 0, np.zeros(T)
+
+    # root height: lower it where a leg cannot reach its target
+    R_file, p_file = global_transforms(motion)
+    p = np.einsum("ab,tjb->tja", A, p_file) * unit
+    p_before = p
+    drop = np.zeros(T)
+    for side, leg in an.legs.items():
+        H, K, Aq = p[:, leg.hip], p[:, leg.knee], p[:, leg.ankle]
+        reach = (np.linalg.norm(K - H, axis=1) + np.linalg.norm(Aq - K, axis=1)) * 0.995
+        tgt = Aq + corrections[side]
+        horiz = np.linalg.norm((tgt - H)[:, :2], axis=1)
+        vert_ok = np.sqrt(np.maximum(reach**2 - horiz**2, 0.0))
+        need = (H[:, 2] - tgt[:, 2]) - vert_ok
+        drop = np.maximum(drop, np.where(np.linalg.norm(tgt - H, axis=1) > reach, need, 0.0))
+    if drop.any():
+        from scipy.ndimage import maximum_filter1d, uniform_filter1d
+
+        drop = uniform_filter1d(maximum_filter1d(drop, size=2 * width + 1), size=2 * width + 1)
+    values = motion.values.copy()
+    root = sk.moving_roots[-1]
+    if drop.any() and sk.has_position[root]:
+        par = int(sk.parents[root])
+        R_par = R_file[:, par] if par >= 0 else np.broadcast_to(np.eye(3), (T, 3, 3))
+        d_world = np.zeros((T, 3))
+        d_world[:, 2] = -drop
+        d_file = np.einsum("tba,tb->ta", R_par, (d_world @ A) / unit)  # into the parent frame
+        values[:, sk.position_columns[root]] += d_file
+    lowered = motion.with_values(values)
+
+    # IK per leg, in the file frame
+    R_file, p_file = global_transforms(lowered)
+    R_loc = local_rotations(lowered)
+    R_new = R_file.copy()
+    ankle0 = {side: p_before[:, leg.ankle] for side, leg in an.legs.items()}
+    for side, leg in an.legs.items():
+        # target: the unlowered ankle plus its correction (a swing foot keeps its place too)
+        target = ((ankle0[side] + corrections[side]) @ A) / unit  # world m -> file axes, units
+        active = (np.linalg.norm(corrections[side], axis=1) > 1e-9) | (drop > 1e-9)
+        if not active.any():
+            continue
+        ts = np.flatnonzero(active)
+        H, K, Aq = p_file[ts, leg.hip], p_file[ts, leg.knee], p_file[ts, leg.ankle]
+        toe = p_file[ts, leg.toe] if leg.toe is not None else Aq + (Aq - K)
+        dR_knee, dR_hip = two_bone_ik(H, K, Aq, target[ts], toe - Aq)
+        below_hip, below_knee = _path_sets(sk, leg)
+        for j in below_hip:
+            if j in below_knee:
+                R_new[ts, j] = np.einsum("nab,nbc,ncd->nad", dR_hip, dR_knee, R_file[ts, j])
+            else:
+                R_new[ts, j] = np.einsum("nab,nbc->nac", dR_hip, R_file[ts, j])
+        # the foot keeps its world orientation (it moves rigidly with the ankle)
+        for j in sk.descendants(leg.ankle):
+            R_new[ts, j] = R_file[ts, j]
+    # back to local rotations and Euler channels, only where they changed
+    for j in range(sk.n_joints):
+        if not sk.has_rotation[j]:
+            continue
+        par = int(sk.parents[j])
+        Rp = R_new[:, par] if par >= 0 else np.broadcast_to(np.eye(3), (T, 3, 3))
+        local = np.einsum("tba,tbc->tac", Rp, R_new[:, j])
+        changed = np.abs(local - R_loc[:, j]).max(axis=(1, 2)) > 1e-12
+        if changed.any():
+            cols = sk.rotation_columns[j]
+            values[np.ix_(changed, cols)] = euler_near(local[changed], sk.rotation_orders[j],
+                                                       values[np.ix_(changed, cols)])
+    return values, plants, drop
+
+
+def _limb_joints(body: Humanoid, an, part_a: str, part_b: str) -> list[int]:
+    """Joints to move for a penetrating pair of body parts (e.g. "left_arm", "torso")."""
+    def side_part(p):
+        s, _, kind = p.partition("_")
+        return (s, kind) if kind else (None, p)
+
+    (sa, ka), (sb, kb) = side_part(part_a), side_part(part_b)
+    arms = [(s, k) for s, k in ((sa, ka), (sb, kb)) if k in ("arm", "hand") and s in an.arms]
+    if arms:
+        if len(arms) == 2 and arms[0][0] != arms[1][0]:
+            return sorted({an.arms[s].shoulder for s, _ in arms})
+        s = arms[0][0]
+        return [an.arms[s].shoulder, an.arms[s].elbow]
+    legs = [s for s, k in ((sa, ka), (sb, kb)) if k in ("leg", "foot") and s in an.legs]
+    if len(set(legs)) == 2:
+        return sorted({an.legs[s].hip for s in legs})
+    return []
+
+
+def _self_penetration(motion: Motion, body: Humanoid, th: Thresholds, progress: bool):
+    """Values with arms and legs moved out of other body parts; (values, frames treated)."""
+    import mujoco
+    from scipy.optimize import minimize
+
+    from .replay import qpos_from_motion, replay
+
+    sk = motion.skeleton
+    an = anatomy(sk)
+    model = body.model()
+    data = mujoco.MjData(model)
+    tol = th.self_penetration_tolerance_m * th.scale(body.height_m)
+    rep = replay(motion, body, progress=False)
+    c = rep.contacts
+    floor = 0
+    names = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) for g in range(model.ngeom)]
+    parts = [body.geom_parts.get(n, "torso") for n in names]
+    deep = (c.geom1 != floor) & (c.geom2 != floor) & (-c.dist_m > tol)
+    per_frame: dict[int, set] = {}
+    for t, g1, g2 in zip(c.frame[deep], c.geom1[deep], c.geom2[deep]):
+        joints = _limb_joints(body, an, parts[g1], parts[g2])
+        if joints:
+            per_frame.setdefault(int(t), set()).update(joints)
+    values = motion.values.copy()
+    if not per_frame:
+        return values, 0
+    qpos, mpos, mquat = qpos_from_motion(motion, model, body.joint_bodies)
+    from .mjcf import joint_names_for
+    from .replay import _addresses
+
+    deltas = np.zeros_like(values)
+    active = np.zeros(motion.n_frames, dtype=bool)
+    lam = (0.01 / SELF_WEIGHT_DEG) ** 2  # per degree^2, against depth in m^2
+    warm: dict[tuple, np.ndarray] = {}
+    frames = sorted(per_frame)
+    with _progress("self-penetration", total=len(frames), unit="frame", show=progress) as bar:
+        for t in frames:
+            joints = tuple(sorted(per_frame[t]))
+            cols = np.concatenate([sk.rotation_columns[j] for j in joints])
+            adrs = np.concatenate([_addresses(model, joint_names_for(sk, body.joint_bodies, j)[1])
+                                   for j in joints])
+            q0 = qpos[t].copy()
+
+            def depth2(x, q0=q0, adrs=adrs, t=t):
+                data.qpos[:] = q0
+                data.qpos[adrs] = q0[adrs] + np.deg2rad(x)
+                if model.nmocap:
+                    data.mocap_pos[:] = mpos[t]
+                    data.mocap_quat[:] = mquat[t]
+                mujoco.mj_kinematics(model, data)
+                mujoco.mj_collision(model, data)
+                n = data.ncon
+                if not n:
+                    return 0.0
+                g = data.contact.geom
+                dist = data.contact.dist
+                self_c = (g[:, 0] != floor) & (g[:, 1] != floor) & (dist < 0)
+                return float(np.sum(dist[self_c] ** 2))
+
+            def cost(x):
+                return depth2(x) + lam * float(np.dot(x, x))
+
+            x0 = warm.get(joints, np.zeros(len(cols)))
+            if t - 1 not in per_frame:
+                x0 = np.zeros(len(cols))
+            res = minimize(cost, x0, method="L-BFGS-B",
+                           bounds=[(-SELF_MAX_DEG, SELF_MAX_DEG)] * len(cols),
+                           options={"maxiter": 60, "eps": 0.05})
+            x = res.x if cost(res.x) < cost(np.zeros(len(cols))) else np.zeros(len(cols))
+            warm[joints] = x
+            deltas[t, cols] = x
+            active[t] = True
+            bar.update(1)
+    width = max(1, round(BLEND_S * motion.fps))
+    values += smoothstep_blend(deltas, active, width)
+    return values, len(frames)
+
+
+def upper_body_change_deg(before: Motion, after: Motion) -> float:
+    """RMS over frames and upper-body joints (spine, head, arms) of the angle each joint's
+    local rotation changed by, degrees."""
+    from ..motion.groups import joint_groups
+
+    sk = before.skeleton
+    upper = [sk.index(n) for n in joint_groups(sk)["upper"] if sk.has_rotation[sk.index(n)]]
+    if not upper:
+        return 0.0
+    Ra = local_rotations(before)[:, upper]
+    Rb = local_rotations(after)[:, upper]
+    rel = np.einsum("tjba,tjbc->tjac", Ra, Rb)
+    cos = np.clip((np.trace(rel, axis1=2, axis2=3) - 1.0) / 2.0, -1.0, 1.0)
+    return float(np.sqrt(np.mean(np.degrees(np.arccos(cos)) ** 2)))
+
+
+def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresholds | None = None,
+           *, footskate: bool = True, self_penetration: bool = True, dynamics: bool = True,
+           progress: bool = True):
+    """Clean up foot skating, ground the plants and push limbs out of the body.
+
+    Parameters
+    ----------
+    motion : Motion
+        At least 3 frames.
+    humanoid : Humanoid, optional
+        As in :func:`hhtsim.physics.check_motion` (default: a shipped model of the skeleton,
+        else one fitted to the motion).
+    thresholds : Thresholds, optional
+        Contact detection and the self-penetration tolerance.
+    footskate : bool
+        Lock the plants and ground them (Kovar et al. 2002).
+    self_penetration : bool
+        Move arms (and legs against legs) out of other body parts.
+    dynamics : bool
+        Run the ``mj_inverse`` pass in the before/after checks.
+    progress : bool
+
+    Returns
+    -------
+    fixed : Motion
+        Same skeleton, channel layout and fps.
+    info : dict
+        ``before`` and ``after`` summaries, ``plants``, ``root_drop_max_m``,
+        ``self_frames_fixed``, ``upper_body_rms_deg``, ``report`` (the QualityReport of the
+        repaired motion).
+    """
+    from .check import check_motion, humanoid_for
+    from .contacts import foot_spheres
+    from .replay import replay
+
+    if not isinstance(motion, Motion):
+        raise ParameterError(f"repair needs a Motion, got {type(motion).__name__}")
+    th = thresholds if thresholds is not None else Thresholds()
+    body = humanoid_for(motion, humanoid)
+    motion = motion.replace(skeleton=body.skeleton)
+    before = check_motion(motion, body, th, progress=progress, dynamics=dynamics)
+    fixed, n_self = motion, 0
+    if self_penetration:  # first, so that the feet the leg changes move are locked after
+        values, n_self = _self_penetration(motion, body, th, progress)
+        fixed = motion.with_values(values, repaired=True)
+    plants, drop = 0, np.zeros(motion.n_frames)
+    if footskate:
+        if progress:
+            note("footskate cleanup: plants, leg IK, root height")
+        labels = check_motion(fixed, body, th, progress=False, dynamics=False) if n_self else before
+        rep = replay(fixed, body, collisions=False, progress=False)
+        feet = foot_spheres(body, rep.geom_xpos, rep.geom_xmat)
+        values, plants, drop = _footskate(fixed, body, th, labels, feet, motion.fps)
+        fixed = motion.with_values(values, repaired=True)
+    after = check_motion(fixed, body, th, progress=progress, dynamics=dynamics)
+    info = {
+        "before": dict(before.summary), "after": dict(after.summary),
+        "plants": plants, "root_drop_max_m": float(drop.max()) if drop.size else 0.0,
+        "self_frames_fixed": n_self, "upper_body_rms_deg": upper_body_change_deg(motion, fixed),
+        "report": after,
+    }
+    return fixed, info
