@@ -123,3 +123,10 @@ def fixtures_dir() -> Path:
 def tiny_bvh(fixtures_dir) -> Path:
     """The hand-written 3-joint fixture whose forward kinematics the tests know exactly."""
     return fixtures_dir / "tiny.bvh"
+
+
+@pytest.fixture(scope="session")
+def blend_cache_dir(tmp_path_factory) -> Path:
+    """One decomposition cache folder for the whole session: blend tests that decompose the
+    same aligned dances share the work (``hhtsim.hht.cache.DecompositionCache``)."""
+    return tmp_path_factory.mktemp("decomposition-cache")

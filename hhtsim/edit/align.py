@@ -262,7 +262,7 @@ def loop(motion: Motion, n_frames: int, *, joint: int | str, crossfade_s: float 
         return motion.with_values(motion.values[:n_frames])
     L = motion.n_frames
     F = int(min(max(round(crossfade_s * motion.fps), 0), L // 2))
-    if L - F < 1:
+    if L < 2 or L - F < 1:
         raise ParameterError(f"a clip of {L} frames cannot loop with a {crossfade_s} s cross-fade")
     j = motion.skeleton.index(joint)
     out = motion

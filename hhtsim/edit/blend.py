@@ -376,10 +376,8 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None,
     base = sc.base
     names = list(sc.inputs)
     raw: dict[str, Motion] = {}
-    with progress("blend: read", total=len(names), unit="file", show=progress_on) as bar:
-        for n in names:
-            raw[n] = read_bvh(paths[n], length_unit_m=sc.inputs[n].length_unit_m)
-            bar.update(1)
+    for n in names:  # quick: no progress line, so an error found here is the only line
+        raw[n] = read_bvh(paths[n], length_unit_m=sc.inputs[n].length_unit_m)
     rests = {n: rest_pose(raw[n], sc.inputs[n].rest_pose) for n in names}
     clips, spans = {}, {}
     for n in names:

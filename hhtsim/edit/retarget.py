@@ -458,7 +458,9 @@ def retarget(
         else:
             W[:, j] = Wp @ L0t[j]
         L[:, j] = np.swapaxes(Wp, -1, -2) @ W[:, j]
-    values = np.repeat(target_rest.values[None], T, axis=0)
+    # channels not set below (position channels of joints other than the root) keep the
+    # target rest's values, or the motion's own on its own skeleton
+    values = np.array(motion.values, copy=True) if target == ss else np.repeat(target_rest.values[None], T, axis=0)
     for j in np.flatnonzero(target.has_rotation):
         values[:, target.rotation_columns[j]] = matrix_to_euler(L[:, j], target.rotation_orders[j])
     # the root: the target pelvis follows the source pelvis's (scaled) world path

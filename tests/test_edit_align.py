@@ -1,0 +1,115 @@
+"""Alignment: time maps, beat warps, cross-fades, loops, root placement on the floor."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import hhtsim
+from hhtsim.edit.align import (
+    beat_time_map,
+    crossfade,
+    ground_transform,
+    heading_rad,
+    loop,
+    place_root,
+    raised_cosine,
+    stretch_time_map,
+)
+from hhtsim.errors import ParameterError
+from hhtsim.motion.ops import sample_at
+
+FK = hhtsim.forward_kinematics
+
+
+@pytest.fixture(scope="module")
+def dance():
+    return hhtsim.demo_motion(6.0, bpm=120, fps=30, seed=1)
+
+
+def _rz(a):
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def test_ground_transform_is_a_rigid_motion_on_the_floor(dance):
+    out = ground_transform(dance, 0.7, [0.5, -0.2], [1.0, 2.0])
+    p0, p1 = FK(dance, end_sites=True), FK(out, end_sites=True)
+    pivot = np.array([0.5, -0.2, 0.0])
+    want = (p0 - pivot) @ _rz(0.7).T + pivot + [1.0, 2.0, 0.0]
+    assert np.abs(p1 - want).max() < 1e-9
+    assert out.skeleton == dance.skeleton and np.array_equal(dance.values, hhtsim.demo_motion(6.0, bpm=120, fps=30, seed=1).values)
+    np.testing.assert_allclose(heading_rad(out, "Hips"), heading_rad(dance, "Hips") + 0.7, atol=1e-9)
+
+
+def test_ground_transform_of_a_z_up_placeholder_rooted_rig():
+    m = hhtsim.demo_motion(2.0, fps=30)
+    sk = m.skeleton
+    # Bandai-like: a 6-channel placeholder root holding a Hips that carries the translation
+    from hhtsim.motion.skeleton import Skeleton
+
+    root = ("Xposition", "Yposition", "Zposition", "Zrotation", "Xrotation", "Yrotation")
+    sk2 = Skeleton(("Root",) + sk.joint_names, np.concatenate([[-1], sk.parents + 1]),
+                   np.vstack([[0.0, 0.0, 0.0], sk.offsets]), (root,) + sk.channels,
+                   sk.end_site_parents + 1, sk.end_site_offsets, length_unit_m=0.01)
+    m2 = hhtsim.Motion(sk2, np.hstack([np.zeros((m.n_frames, 6)), m.values]), m.fps)
+    out = ground_transform(m2, -1.2, [0.0, 0.0], [0.3, 0.0])
+    want = FK(m2) @ _rz(-1.2).T + [0.3, 0.0, 0.0]
+    assert np.abs(FK(out) - want).max() < 1e-9
+
+
+def test_place_root_matches_start_position_and_facing(dance):
+    ref = ground_transform(hhtsim.demo_motion(6.0, bpm=100, fps=30, seed=3), 2.5, [0, 0], [3.0, -1.0])
+    placed, info = place_root(dance, ref, "Hips", "start")
+    hip = dance.skeleton.index("Hips")
+    assert np.abs(FK(placed)[0, hip, :2] - FK(ref)[0, hip, :2]).max() < 1e-9
+    d = (heading_rad(placed, hip)[0] - heading_rad(ref, hip)[0]) % (2 * np.pi)
+    assert min(d, 2 * np.pi - d) < 1e-9
+    assert set(info) == {"turn_deg", "shift_m"}
+    # heights are untouched
+    assert np.abs(FK(placed)[..., 2] - FK(dance)[..., 2]).max() < 1e-9
+    mean_placed, _ = place_root(dance, ref, "Hips", "mean")
+    assert np.abs(FK(mean_placed)[:, hip, :2].mean(0) - FK(ref)[:, hip, :2].mean(0)).max() < 1e-9
+
+
+def test_beat_time_map_puts_beats_on_the_reference_beats():
+    ref = np.arange(10) * 0.5 + 0.2  # 120 BPM from 0.2 s
+    src = np.arange(12) * 0.45 + 0.1  # 133 BPM from 0.1 s
+    t, info = beat_time_map(ref, src, ref)
+    np.testing.assert_allclose(t, src[:10], atol=1e-12)
+    assert info["n_pairs"] == 10 and info["mean_speed"] == pytest.approx(0.9)
+    tau = np.array([0.0, 10.0])  # outside the pairs: the mean tempo ratio
+    out, _ = beat_time_map(tau, src, ref)
+    assert out[0] == pytest.approx(0.1 - 0.2 * 0.9) and out[1] == pytest.approx(src[9] + (10.0 - ref[9]) * 0.9)
+    with pytest.raises(ParameterError, match="octave error"):
+        beat_time_map(ref, np.arange(12) * 0.25, ref)
+    with pytest.raises(ParameterError, match="at least 2 beats"):
+        beat_time_map(ref, src[:1], ref)
+
+
+def test_stretch_and_sample_at(dance):
+    t = stretch_time_map(60, 30.0, 4.0, 2.0)
+    assert t[1] == pytest.approx(2.0 / 30.0)
+    fast = sample_at(dance, t, 30.0)
+    np.testing.assert_allclose(FK(fast)[::2], FK(dance)[: 120 : 4], atol=1e-9)
+
+
+def test_crossfade_ends_and_raised_cosine(dance):
+    a = dance.with_values(dance.values[:30])
+    b = dance.with_values(dance.values[60:90])
+    np.testing.assert_allclose(FK(a.with_values(crossfade(a, b, np.zeros(30)))), FK(a), atol=1e-9)
+    np.testing.assert_allclose(FK(a.with_values(crossfade(a, b, np.ones(30)))), FK(b), atol=1e-9)
+    w = raised_cosine(9)
+    assert 0 < w[0] < w[-1] < 1 and np.all(np.diff(w) > 0)
+    assert w[4] == pytest.approx(0.5) and w[0] == pytest.approx(1 - w[-1])
+
+
+def test_loop_continues_where_the_last_repetition_ended(dance):
+    out = loop(dance, 500, joint="Hips", crossfade_s=0.5)
+    assert out.n_frames == 500 and out.skeleton == dance.skeleton
+    step = np.linalg.norm(np.diff(FK(out), axis=0), axis=-1).max()
+    own = np.linalg.norm(np.diff(FK(dance), axis=0), axis=-1).max()
+    assert step < 1.5 * own  # no jump at the seams
+    np.testing.assert_allclose(out.values[: dance.n_frames - 15], dance.values[: dance.n_frames - 15])
+    with pytest.raises(ParameterError, match="cannot loop"):
+        loop(dance.with_values(dance.values[:1]), 10, joint="Hips", crossfade_s=0.0)

@@ -1,0 +1,198 @@
+"""run_blend end to end: identity, trend-only, upper-body transfer, trend swap, alignment, cache,
+and every shipped scenario on the shared data."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from conftest import DATA_DIR, HAVE_DATA, MISSING_DATA_REASON
+
+import hhtsim
+from hhtsim.edit.blend import prepare_blend, run_blend, write_blend
+from hhtsim.io.jsonio import read_json
+from hhtsim.io.scenario import load_scenario, write_scenario
+from hhtsim.motion.groups import joint_groups
+from hhtsim.motion.represent import from_signals, to_signals
+
+FK = hhtsim.forward_kinematics
+SCENARIOS = sorted((Path(__file__).resolve().parents[1] / "scenarios").glob("*.toml"))
+
+
+@pytest.fixture(scope="module")
+def dances(tmp_path_factory) -> Path:
+    """Two built-in dances on one skeleton (8 s, 30 fps; 120 and 100 BPM) and a 50 fps one."""
+    d = tmp_path_factory.mktemp("dances")
+    hhtsim.write_bvh(hhtsim.demo_motion(8.0, bpm=120, fps=30, seed=1), d / "a.bvh")
+    hhtsim.write_bvh(hhtsim.demo_motion(8.0, bpm=100, fps=30, seed=2), d / "b.bvh")
+    hhtsim.write_bvh(hhtsim.demo_motion(5.0, bpm=110, fps=50, seed=3), d / "c50.bvh")
+    # another posture: leaning forward, arms lower, knees bent, travelling sideways (a trend of its own)
+    m = hhtsim.demo_motion(8.0, bpm=100, fps=30, seed=4)
+    v = np.array(m.values, copy=True)
+    for joint, channel, deg in (("Chest", "Xrotation", 25.0), ("LeftArm", "Zrotation", -30.0),
+                                ("RightArm", "Zrotation", 30.0), ("LeftLeg", "Xrotation", 20.0),
+                                ("RightLeg", "Xrotation", 20.0)):
+        sk = m.skeleton
+        j = sk.index(joint)
+        v[:, sk.channel_offsets[j] + sk.channels[j].index(channel)] += deg
+    v[:, 0] += np.linspace(0.0, 80.0, m.n_frames)  # Hips Xposition, cm
+    hhtsim.write_bvh(m.with_values(v), d / "lean.bvh")
+    return d
+
+
+def _scenario(folder: Path, name: str, ops=(), *, inputs=("a", "b"), base="a", **tables) -> Path:
+    d = {"description": name, "inputs": {n: {"file": f"{n}.bvh"} for n in inputs}, **tables,
+         "operations": list(ops), "output": {"skeleton": base, **tables.pop("output", {})}}
+    d.setdefault("decomposition", {"seed": 0})
+    return write_scenario(d, folder / f"{name}.toml")
+
+
+def _run(path, cache):
+    return run_blend(path, cache_dir=cache, progress=False)
+
+
+def test_identity_reproduces_the_input_pose(dances, blend_cache_dir):
+    r = _run(_scenario(dances, "identity", inputs=("a",)), blend_cache_dir)
+    src = hhtsim.read_bvh(dances / "a.bvh")
+    assert r.motion.skeleton == src.skeleton and r.motion.n_frames == src.n_frames
+    assert np.abs(FK(r.motion, end_sites=True) - FK(src, end_sites=True)).max() < 1e-6
+    assert r.fidelity["bvh_round_trip_max_m"] < 1e-6
+
+
+def test_all_gains_zero_give_the_trends_motion(dances, blend_cache_dir):
+    path = _scenario(dances, "trend_only", [{"op": "gain", "gain": 0.0}])
+    r = _run(path, blend_cache_dir)
+    prep = prepare_blend(path, progress_on=False)
+    sig = prep.signals["a"]
+    values = np.array(sig.values, copy=True)
+    values[:, prep.mask] = r.decompositions["a"].trend
+    want = from_signals(sig.with_values(values))
+    assert np.abs(FK(r.motion) - FK(want)).max() < 1e-9
+    again = to_signals(r.motion, "rotvec", joints=list(r.motion.skeleton.joint_names), include_constant=True,
+                       reference=sig).values[:, prep.mask]
+    assert np.abs(again - r.decompositions["a"].trend).max() < 1e-9
+    assert r.fidelity["operations"][0]["achieved_gain"] == pytest.approx(0.0, abs=1e-12)
+    # the trend alone is slow: it moves far less than the dance
+    speed = lambda m: np.abs(np.diff(FK(m), axis=0)).mean()
+    assert speed(r.motion) < 0.1 * speed(r.sources["a"])
+
+
+def test_upper_body_transfer_leaves_the_lower_body_equal(dances, blend_cache_dir):
+    path = _scenario(dances, "upper", [{"op": "replace", "from": "b", "joints": "upper"}])
+    r = _run(path, blend_cache_dir)
+    sk = r.motion.skeleton
+    lower = [sk.index(n) for n in joint_groups(sk)["lower"]]
+    upper = [sk.index(n) for n in ("Head", "LeftHand", "RightHand")]
+    out, base, other = FK(r.motion), FK(r.sources["a"]), FK(r.sources["b"])
+    assert np.abs(out[:, lower] - base[:, lower]).max() < 1e-6  # no retargeting involved
+    assert np.abs(out[:, upper] - base[:, upper]).max() > 0.02
+    fid = r.fidelity
+    assert fid["untouched_joints_max_dev_m"] < 1e-6 and {"LeftFoot", "RightToe", "Hips"} <= set(fid["untouched_joints"])
+    op = fid["operations"][0]
+    assert op["corr_source"] > 0.999 and op["corr_intended"] > 0.999 and op["corr_base"] < 0.99
+    assert min(op["per_imf_corr_source"]) > 0.999
+    # arm swing relative to the chest now follows b: its hands' motion correlates with b's
+    rel = lambda P: (P[:, upper] - P[:, [sk.index("Chest")]]).reshape(len(P), -1)
+    c_b = np.corrcoef(rel(out).ravel() - rel(out).mean(), rel(other).ravel() - rel(other).mean())[0, 1]
+    c_a = np.corrcoef(rel(out).ravel() - rel(out).mean(), rel(base).ravel() - rel(base).mean())[0, 1]
+    assert c_b > c_a
+    written = write_blend(r, dances / "out_upper")
+    rep = read_json(written["json"])
+    assert rep["format"] == "hhtsim.blend" and rep["inputs"]["b"]["sha256"]
+    assert rep["decomposition"]["seed"] == 0 and rep["provenance"]["hhtsim"] == hhtsim.__version__
+    assert rep["output"]["length_unit_m"] == 0.01 and set(rep["timings_s"]) >= {"decompose_s", "total_s"}
+    back = hhtsim.read_bvh(written["bvh"])
+    assert back.skeleton.same_layout(sk) and np.abs(FK(back) - out).max() < 1e-6
+
+
+def test_trend_swap_gives_the_other_dances_slow_posture(dances, blend_cache_dir):
+    r = _run(_scenario(dances, "trend_swap", [{"op": "trend", "from": "lean"}], inputs=("a", "lean")),
+             blend_cache_dir)
+    op = r.fidelity["operations"][0]
+    assert op["trend_max_abs_error"] == 0.0
+    assert op["posture_rms_to_base_trend_m"] > 0.05 and op["root_path_rms_to_base_trend_m"] > 0.1  # they differ
+    assert op["posture_rms_to_intended_trend_m"] < 0.5 * op["posture_rms_to_base_trend_m"]
+    assert op["root_path_rms_to_intended_trend_m"] < 0.5 * op["root_path_rms_to_base_trend_m"]
+
+
+def test_mixed_rates_separate_decompositions_loop_and_paste(dances, blend_cache_dir):
+    path = _scenario(dances, "mixed", [
+        {"op": "paste", "from": "c50", "joints": "arms", "imfs": {"fastest": 3}, "span": [0.3, 0.6], "fade_s": 0.5},
+        {"op": "gain", "gain": 1.4, "joints": "legs", "imfs": {"min_hz": 1.0}},
+    ], inputs=("a", "c50"), align={"length": "loop", "crossfade_s": 0.4},
+        decomposition={"mode": "separate", "seed": 1})
+    r = _run(path, blend_cache_dir)
+    a = hhtsim.read_bvh(dances / "a.bvh")
+    assert r.motion.fps == pytest.approx(a.fps) and r.motion.n_frames == a.n_frames  # c50 looped, resampled
+    assert r.report["inputs"]["c50"]["looped_s"] > 5.0
+    paste, gain = r.fidelity["operations"]
+    assert paste["corr_source"] > 0.99 and gain["achieved_gain"] == pytest.approx(1.4)
+    assert r.report["operations"][0]["window_s"] == pytest.approx([0.3 * 8.0, 0.6 * 8.0], abs=0.05)
+    assert r.report["decomposition"]["calls"] == 2
+
+
+def test_beat_alignment_warps_onto_the_base_tempo(dances, blend_cache_dir):
+    r = _run(_scenario(dances, "beats", [{"op": "replace", "from": "b", "joints": "arms"}],
+                       align={"beats": True}), blend_cache_dir)
+    tm = r.report["inputs"]["b"]["time_map"]
+    assert tm["kind"] == "beats" and tm["n_pairs"] >= 10
+    assert tm["mean_speed"] == pytest.approx(120 / 100, rel=0.03)  # b's 100 BPM played at a's 120
+    assert r.report["inputs"]["a"]["beats"]["tempo_bpm"] == pytest.approx(120, rel=0.02)
+
+
+def test_cache_makes_the_second_run_identical_and_free(dances, tmp_path):
+    path = _scenario(dances, "cached", [{"op": "gain", "gain": 1.2, "imfs": {"fastest": 2}}], inputs=("a",))
+    first = run_blend(path, cache_dir=tmp_path, progress=False)
+    second = run_blend(path, cache_dir=tmp_path, progress=False)
+    assert first.report["decomposition"]["cache"]["misses"] == 1
+    assert second.report["decomposition"]["cache"]["hits"] == 1 and second.report["decomposition"]["cache"]["misses"] == 0
+    assert np.array_equal(first.motion.values, second.motion.values)
+    plain = run_blend(path, progress=False)
+    assert np.array_equal(plain.motion.values, first.motion.values) and plain.report["decomposition"]["cache"] is None
+
+
+# ------------------------------------------------------------------------------ shipped
+
+def _check_shipped(name: str, r) -> None:
+    fid = r.fidelity
+    ops = {o["label"]: o for o in fid["operations"]}
+    if name == "identity":
+        assert np.abs(FK(r.motion, end_sites=True) - FK(r.sources["dance"], end_sites=True)).max() < 1e-6
+    elif name == "perfume_upper_on_salsa_steps":
+        (op,) = ops.values()
+        assert op["corr_source"] > 0.99
+        assert fid["untouched_joints_max_dev_m"] < 1e-6 and {"lFoot", "rShin", "hip"} <= set(fid["untouched_joints"])
+        assert r.report["inputs"]["perfume"]["retarget"]["bone_agreement"]["median_cos"] > 0.99
+        assert r.report["inputs"]["perfume"]["time_map"]["kind"] == "beats"
+    elif name in ("perfume_with_salsa_trend", "salsa_with_perfume_trend"):
+        (op,) = ops.values()
+        assert op["posture_rms_to_intended_trend_m"] < 0.5 * op["posture_rms_to_base_trend_m"]
+        assert op["root_path_rms_to_intended_trend_m"] < 0.5 * op["root_path_rms_to_base_trend_m"]
+    elif name == "perfume_trio_exchange":
+        (op,) = ops.values()
+        assert op["corr_source"] > 0.99 and op["corr_base"] < 0.9
+        assert fid["untouched_joints_max_dev_m"] < 1e-6 and "LeftKnee" in fid["untouched_joints"]
+    elif name == "exaggerate_fast_primitives":
+        (op,) = ops.values()
+        assert op["achieved_gain"] == pytest.approx(1.5) and r.report["operations"][0]["imfs"]
+    else:
+        pytest.fail(f"no fidelity check written for the shipped scenario {name}")
+
+
+@pytest.mark.skipif(not HAVE_DATA, reason=MISSING_DATA_REASON)
+@pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
+def test_shipped_scenario_runs_on_the_shared_data(path, blend_cache_dir, tmp_path):
+    bvhio = pytest.importorskip("bvhio")
+    r = run_blend(load_scenario(path), data_root=DATA_DIR, cache_dir=blend_cache_dir, progress=False)
+    _check_shipped(path.stem, r)
+    assert r.fidelity["bvh_round_trip_max_m"] < 1e-6
+    written = write_blend(r, tmp_path)
+    b = bvhio.readAsBvh(str(written["bvh"]))  # the independent parser
+    layout = [j for j, _, _ in b.Root.layout()]
+    assert [j.Name for j in layout] == list(r.motion.skeleton.joint_names)
+    assert [tuple(j.Channels) for j in layout] == list(r.motion.skeleton.channels)
+    assert b.FrameCount == r.motion.n_frames and all(len(j.Keyframes) == r.motion.n_frames for j in layout)
+    assert b.FrameTime == pytest.approx(1.0 / r.motion.fps, rel=1e-6)
+    base_file = hhtsim.read_bvh(r.report["inputs"][r.base]["path"])
+    assert r.motion.skeleton == base_file.skeleton  # the base file's joints, layout and units
