@@ -62,7 +62,7 @@ def test_report_is_one_self_contained_file(batch_dir):
     assert not any(re.match(r"^[a-z]+:|^/", h) for h in hrefs)  # relative: works from disk, movable
     assert "<link" not in text and "@import" not in text  # no external style sheets
     for col in ("penalty", "operations[0].gain", "skate_ratio", "ground_penetration_max_mm"):
-        assert f">{col}</th>" in text
+        assert f">{col}</th>" in text.replace("<wbr>", "")
     assert render_report([], out_dir=path.parent).count("<tr") == 1  # header only
 
 

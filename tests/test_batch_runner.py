@@ -11,7 +11,6 @@ import time
 from pathlib import Path
 
 import batch_standins as sb
-import cloudpickle
 import dask
 import pytest
 
@@ -21,8 +20,6 @@ from hhtsim.batch.runner import run_batch
 from hhtsim.batch.stages import BatchSettings
 from hhtsim.errors import HHTSimError
 from hhtsim.io.jsonio import read_json
-
-cloudpickle.register_pickle_by_value(sb)  # workers need not import the tests folder
 
 SETTINGS = BatchSettings(render="none")
 
@@ -150,6 +147,43 @@ def test_ctrl_c_in_a_terminal_keeps_partial_results(client, tmp_path):
     outcome = _run(client, tmp_path, names, resume=True)
     assert outcome.n_skipped == len(kept) and [r["scenario"] for r in outcome.rows] == names
     assert {r["scenario"] for r in read_rows(results)} == set(names)
+
+
+@pytest.fixture
+def running_cluster(tmp_path):
+    """A `dask scheduler` and a `dask worker` as separate processes on loopback, as a user
+    would start them (README), torn down afterwards."""
+    sched_file = tmp_path / "scheduler.json"
+    # the stand-in stages must import there, as a user's code would be installed on a cluster
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(Path(sb.__file__).parent),
+                                                       os.environ.get("PYTHONPATH", "")]))
+    procs = [subprocess.Popen([sys.executable, "-m", "dask", "scheduler", "--host", "127.0.0.1", "--port", "0",
+                               "--scheduler-file", str(sched_file), "--dashboard-address", "127.0.0.1:0"],
+                              env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
+    try:
+        deadline = time.monotonic() + 30
+        while not sched_file.exists() and time.monotonic() < deadline:
+            time.sleep(0.05)
+        address = read_json(sched_file)["address"]
+        procs.append(subprocess.Popen([sys.executable, "-m", "dask", "worker", address, "--nworkers", "2",
+                                       "--nthreads", "1", "--memory-limit", "1GB", "--no-dashboard"],
+                                      env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
+        yield address
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+            try:
+                p.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                p.kill()
+
+
+def test_batch_on_a_running_cluster(running_cluster, tmp_path):
+    outcome = run_batch(sb.jobs(tmp_path, ["aa", "bad1", "bbb"]), SETTINGS, tmp_path, pipeline=sb.PIPELINE,
+                        scheduler=running_cluster, connect_timeout_s=30, progress=False)
+    assert outcome.cluster.kind == "remote" and outcome.cluster.address == running_cluster
+    assert outcome.cluster.memory_per_worker == 10**9
+    assert [r["status"] for r in outcome.rows] == ["pass", "error", "fail"], [r["error"] for r in outcome.rows]
 
 
 def test_results_folder_of_another_batch_needs_resume(tmp_path):

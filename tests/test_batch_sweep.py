@@ -61,7 +61,7 @@ def test_expand_grid_product_and_names():
     pts = expand_grid({"operations": [{"gain": 1.0}], "decomposition": {}}, axes, stem="demo")
     assert len(pts) == 6
     assert [p[0] for p in pts[:2]] == ["demo__gain=0.5__seed=1", "demo__gain=0.5__seed=2"]
-    assert pts[3][1] == {"operations[0].gain": 1, "decomposition.seed": 1}
+    assert pts[3][1] == {"operations[0].gain": 1.0, "decomposition.seed": 1}
     assert pts[3][2]["operations"][0]["gain"] == 1.0
     same_key = [parse_grid("operations[0].gain=1,2"), parse_grid("operations[1].gain=3")]
     pts = expand_grid({"operations": [{}, {}]}, same_key, stem="b")

@@ -36,14 +36,15 @@ span.pass{color:#17702e;font-weight:600}span.fail{color:#b35900;font-weight:600}
 span.error{color:#b00020;font-weight:600}
 table.results{border-collapse:collapse;margin-top:1em}
 table.results th,table.results td{border:1px solid #ccc;padding:4px 6px;vertical-align:middle}
-table.results th{background:#f0f0f0;position:sticky;top:0;cursor:pointer;user-select:none;white-space:nowrap}
+table.results th{background:#f0f0f0;position:sticky;top:0;cursor:pointer;user-select:none;max-width:9em;
+  font-size:.9em}
 table.results th[aria-sort=ascending]::after{content:" \\25B2"}
 table.results th[aria-sort=descending]::after{content:" \\25BC"}
 table.results td.num{text-align:right;font-variant-numeric:tabular-nums}
 tr.status-pass td.status{background:#e6f4ea}tr.status-fail td.status{background:#fff0e0}
 tr.status-error td.status{background:#fde7ea}
 td.err{color:#b00020;max-width:30em}
-img{display:block;max-width:200px;height:auto}
+img{display:block;max-width:240px;height:auto}
 """
 
 _JS = """
@@ -75,6 +76,11 @@ _JS = """
 
 def _esc(x) -> str:
     return html.escape(str(x), quote=True)
+
+
+def _label(name: str) -> str:
+    """A column name that may wrap after ``_``, ``.`` and ``]`` (long metric names)."""
+    return "".join(_esc(ch) + ("<wbr>" if ch in "_.]" else "") for ch in name)
 
 
 def _fmt(v) -> str:
@@ -142,11 +148,10 @@ def render_report(rows: Iterable[Mapping], *, out_dir: str | os.PathLike, title:
 
     head = ['<th data-type="text">scenario</th>', '<th data-type="text">status</th>',
             '<th data-type="number">penalty</th>']
-    head += [f'<th data-type="{"number" if param_num[k] else "text"}">{_esc(k)}</th>' for k in params]
-    head += [f'<th data-type="{"number" if metric_num[k] else "text"}">{_esc(k)}</th>' for k in metrics]
-    head += ['<th data-type="number">time (s)</th>']
     head += [f"<th>{_esc(k)}</th>" for k in images]
-    head += ["<th>files</th>", '<th data-type="text">error</th>']
+    head += [f'<th data-type="{"number" if param_num[k] else "text"}">{_label(k)}</th>' for k in params]
+    head += [f'<th data-type="{"number" if metric_num[k] else "text"}">{_label(k)}</th>' for k in metrics]
+    head += ['<th data-type="number">time (s)</th>', "<th>files</th>", '<th data-type="text">error</th>']
 
     body = []
     for r in rows:
@@ -156,10 +161,10 @@ def render_report(rows: Iterable[Mapping], *, out_dir: str | os.PathLike, title:
         cells = [_cell(r["scenario"], numeric=False),
                  f'<td class="status" data-value="{_esc(status)}"><span class="{_esc(status)}">{_esc(status)}</span></td>',
                  _cell(r.get("penalty"), numeric=True)]
+        cells += [_embed_png(out / outs[k]) if k in outs else '<td data-value=""></td>' for k in images]
         cells += [_cell((r.get("params") or {}).get(k), numeric=param_num[k]) for k in params]
         cells += [_cell((r.get("metrics") or {}).get(k), numeric=metric_num[k]) for k in metrics]
         cells.append(_cell(round(sum((r.get("timings_s") or {}).values()), 3), numeric=True))
-        cells += [_embed_png(out / outs[k]) if k in outs else '<td data-value=""></td>' for k in images]
         links = [f'<a href="{_esc(Path(v).as_posix())}">{_esc(_LINK_LABELS.get(k, k))}</a>'
                  for k, v in outs.items() if k not in IMAGE_OUTPUTS]
         cells.append(f"<td>{' '.join(links)}</td>")

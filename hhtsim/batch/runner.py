@@ -242,14 +242,17 @@ def run_batch(
     finally:
         if bar is not None:
             bar.close()
-    rows = tuple(latest_rows(before + new_rows, names))
+    # the file is the record: a row written just before Ctrl-C counts even if not yet tallied
+    all_rows = read_rows(results) if results.exists() else []
+    rows = tuple(latest_rows(all_rows, names))
+    ran = {r["scenario"] for r in all_rows[len(before):]} & {j.name for j in todo}
     if out.is_dir():  # not after a Ctrl-C that came before the cluster was up
         write_summary_csv(out / SUMMARY_NAME, rows)
         if write_report:
             from .report import write_report as _write_report
 
             _write_report(out / REPORT_NAME, rows, out_dir=out, cluster=info)
-    return BatchOutcome(rows=rows, n_run=len(new_rows), n_skipped=len(jobs) - len(todo),
+    return BatchOutcome(rows=rows, n_run=len(ran), n_skipped=len(jobs) - len(todo),
                         interrupted=interrupted, cluster=info, seconds=time.perf_counter() - t0,
                         out_dir=str(out), n_total=len(jobs))
 

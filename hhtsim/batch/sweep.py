@@ -138,6 +138,12 @@ def set_path(d: Mapping, path: Sequence, value, *, spec: str = "", flag: str = "
     return out
 
 
+def _get_path(d, path):
+    for key in path:
+        d = d[key]
+    return d
+
+
 def _labels(axes: Sequence[GridAxis]) -> list[str]:
     """Last key of each path, or the whole path (indices inlined) where two end alike."""
     def last_key(a):
@@ -163,7 +169,7 @@ def expand_grid(base: Mapping, axes: Sequence[GridAxis], *, stem: str) -> list[t
         params, parts = {}, [stem]
         for a, label, i in zip(axes, labels, combo):
             d = set_path(d, a.path, a.values[i], spec=a.spec)
-            params[a.name] = a.values[i]
+            params[a.name] = _get_path(d, a.path)  # as written (an int given for a float: float)
             parts.append(f"{label}={a.texts[i]}")
         points.append((safe_name("__".join(parts)), params, d))
     stems = [p[0] for p in points]
