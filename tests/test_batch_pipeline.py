@@ -71,6 +71,8 @@ def sweep(tmp_path_factory):
     moved = DEMO_BASE.replace('"dances/', '"../dances/')  # these two live in the sweep folder
     (out / "bad_key.toml").write_text(moved.replace("gain = 1.0", "gian = 1.0"))
     (out / "bad_file.toml").write_text(moved.replace("/arms.bvh", "/garbage.bvh"))
+    (out / "diverging.toml").write_text(moved.replace(
+        "seed = 0", "seed = 0\noptions = { max_iterations = 1, on_max_iterations = \"raise\" }"))
     (root / "dances" / "garbage.bvh").write_text("HIERARCHY\nROOT Hips\n{\n")
     return root, paths
 
@@ -88,7 +90,7 @@ def test_batch_of_a_sweep_decomposes_the_shared_dances_once(first_batch):
     out, outcome = first_batch
     rows = {r["scenario"]: r for r in outcome.rows}
     good = ["base__gain=0.5", "base__gain=1", "base__gain=2"]
-    assert set(rows) == set(good) | {"bad_key", "bad_file"}
+    assert set(rows) == set(good) | {"bad_key", "bad_file", "diverging"}
     assert all(rows[n]["status"] in ("pass", "fail") for n in good)
     misses = [rows[n]["cache"]["misses"] for n in good]
     assert sum(misses) == 1, misses  # one joint NA-MEMD of the two dances for the whole sweep
@@ -111,6 +113,8 @@ def test_batch_of_a_sweep_decomposes_the_shared_dances_once(first_batch):
     assert "gian" in rows["bad_key"]["error"]["message"] and "\n" not in rows["bad_key"]["error"]["message"]
     assert rows["bad_file"]["status"] == "error" and rows["bad_file"]["error"]["kind"] == "BVHError"
     assert "garbage.bvh" in rows["bad_file"]["error"]["message"]
+    diverging = rows["diverging"]["error"]
+    assert diverging["stage"] == "decompose" and diverging["kind"] == "ConvergenceError", diverging
     assert outcome.exit_status == 2
     html = (out / "report.html").read_text()
     assert html.count("data:image/png;base64,") == 6  # a thumbnail and a spectrum per blend
