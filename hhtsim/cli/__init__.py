@@ -17,7 +17,7 @@ from ._common import Parser, UsageError
 __all__ = ["main", "build_parser"]
 
 #: Command modules, in the order ``hhtsim --help`` lists them.
-COMMAND_MODULES = ("analysis", "batch", "blend", "demo", "physics")
+COMMAND_MODULES = ("analysis", "batch", "blend", "demo", "physics", "render")
 
 
 def build_parser() -> Parser:

@@ -1,5 +1,43 @@
-"""Rendering: matplotlib figures now; offscreen previews of motions in later releases."""
+"""Rendering: offscreen previews of replayed motions (MP4, contact sheets) and matplotlib figures.
 
-from .plots import plot_hht_vs_stft, plot_hilbert_spectrum, plot_imf_stack, plot_marginal_spectra
+Names load on first use (PEP 562), so importing this package pulls in neither OpenGL nor
+matplotlib. The OpenGL platform (EGL or OSMesa) is fixed when :mod:`.offscreen` is first
+imported; see that module for the environment variables.
+"""
 
-__all__ = ["plot_hht_vs_stft", "plot_hilbert_spectrum", "plot_imf_stack", "plot_marginal_spectra"]
+from __future__ import annotations
+
+import importlib
+
+_EXPORTS = {
+    "plot_hht_vs_stft": "plots",
+    "plot_hilbert_spectrum": "plots",
+    "plot_imf_stack": "plots",
+    "plot_marginal_spectra": "plots",
+    "render_video": "video",
+    "render_contact_sheet": "video",
+    "render_comparison": "video",
+    "render_thumbnail": "video",
+    "prepare_clip": "video",
+    "VIEWS": "camera",
+    "BACKENDS": "offscreen",
+}
+
+__all__ = [  # the names of _EXPORTS
+    "BACKENDS", "VIEWS", "plot_hht_vs_stft", "plot_hilbert_spectrum", "plot_imf_stack",
+    "plot_marginal_spectra", "prepare_clip", "render_comparison", "render_contact_sheet",
+    "render_thumbnail", "render_video",
+]
+
+
+def __getattr__(name):
+    module = _EXPORTS.get(name)
+    if module is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f".{module}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_EXPORTS))

@@ -1,0 +1,165 @@
+"""``hhtsim render FILE.bvh -o out.mp4|out.png``: headless previews of the checked humanoid.
+
+An ``.mp4`` output is a video (H.264); a ``.png`` output a contact sheet of ``--shots`` time
+shots (one shot: a still). ``--compare`` puts more motions side by side in one video.
+Every path and option is checked before the replay and the rendering start.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+from pathlib import Path
+
+from ..errors import HHTSimError
+from ._common import (
+    InFile,
+    check_input_file,
+    check_output_file,
+    load_for_decomposition,
+    number,
+)
+
+__all__ = ["add_render_arguments", "parse_size", "register", "render_outputs"]
+
+_VIEWS = ("follow", "fixed", "front", "side", "top")  # hhtsim.render.camera.VIEWS (no GL import)
+_BACKENDS = ("pyrender", "mujoco")
+
+
+def parse_size(text: str) -> tuple[int, int]:
+    """``640x480`` -> (640, 480); an argparse ``type=`` (errors name the value)."""
+    m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", text)
+    if not m:
+        raise argparse.ArgumentTypeError(f"{text!r}: use WIDTHxHEIGHT in pixels, e.g. 640x480")
+    w, h = int(m.group(1)), int(m.group(2))
+    if not (16 <= w <= 8192 and 16 <= h <= 8192):
+        raise argparse.ArgumentTypeError(f"{text}: width and height must be 16 to 8192 pixels")
+    return w, h
+
+
+def add_render_arguments(p, *, sizes: str = "640x480 for videos, 240x320 per shot for sheets") -> None:
+    """The look-and-range options shared by ``render`` and ``blend --render``."""
+    p.add_argument("--size", type=parse_size, default=None, metavar="WxH",
+                   help=f"picture size in pixels (default {sizes})")
+    p.add_argument("--view", choices=_VIEWS, default="follow",
+                   help="camera: follow the dancer (default), fixed, front, side or top")
+    p.add_argument("--backend", choices=_BACKENDS, default="pyrender",
+                   help="pyrender (trimesh meshes, shadows; default) or mujoco (mujoco.Renderer, faster)")
+
+
+def register(sub) -> None:
+    r = sub.add_parser(
+        "render",
+        help="render a motion on its MuJoCo humanoid: MP4 video or PNG contact sheet, with physics overlays",
+        description="Replay FILE.bvh on its MuJoCo humanoid and render it offscreen (EGL or OSMesa; "
+                    "no display needed): -o NAME.mp4 writes a video, -o NAME.png a contact sheet. "
+                    "--report draws a quality report's findings (feet in contact green, sliding "
+                    "red, self-penetration violet, floor penetration marked, caption).",
+    )
+    r.add_argument("file", metavar="FILE.bvh")
+    r.add_argument("-o", "--output", required=True, metavar="OUT.mp4|OUT.png")
+    r.add_argument("--report", metavar="REPORT.json", default=None,
+                   help="quality report of FILE.bvh (hhtsim check) to draw")
+    r.add_argument("--model", metavar="MODEL.xml", default=None,
+                   help="humanoid to replay on (hhtsim model build; default: built for the file)")
+    r.add_argument("--ghost", metavar="SOURCE.bvh", default=None,
+                   help="draw this motion as a translucent ghost (e.g. the source of a blend)")
+    r.add_argument("--compare", nargs="+", metavar="B.bvh", default=None,
+                   help="more motions side by side with FILE.bvh in one video (e.g. blend repaired)")
+    add_render_arguments(r)
+    r.add_argument("--fps", type=number(float, lo=0, lo_open=True), default=None,
+                   help="video frame rate (default: the motion's)")
+    r.add_argument("--start", type=number(float, lo=0), default=None, metavar="S",
+                   help="first second to show (default 0)")
+    r.add_argument("--end", type=number(float, lo=0, lo_open=True), default=None, metavar="S",
+                   help="last second to show (default: the end)")
+    r.add_argument("--shots", type=number(int, lo=1, hi=64), default=6,
+                   help="time shots in a PNG contact sheet (default 6; 1 = a still)")
+    r.add_argument("--no-caption", action="store_true", help="no time/findings caption on video frames")
+    r.add_argument("--keep-rest-frame", action="store_true", help="do not drop a detected rest-pose frame 0")
+    r.add_argument("-q", "--quiet", action="store_true", help="no progress output")
+    r.set_defaults(func=_cmd_render)
+
+
+def _load(path, flag: str, keep_rest_frame: bool):
+    check_input_file(path, flag)
+    with InFile(path):
+        return load_for_decomposition(path, keep_rest_frame=keep_rest_frame)
+
+
+def _read_report(path, motion, flag: str = "--report"):
+    from ..physics.report import read_report
+
+    check_input_file(path, flag)
+    with InFile(path):
+        report = read_report(path)
+    if not report.matches(motion):
+        raise HHTSimError(f"{flag} {path}: this report is of another motion, not of the file "
+                          f"rendered ({motion.n_frames} frames at {motion.fps:g} fps); "
+                          "make one with `hhtsim check` on that file")
+    return report
+
+
+def _check_times(args, duration_s: float) -> None:
+    if args.start is not None and args.start >= duration_s:
+        raise HHTSimError(f"--start {args.start:g}: the clip is only {duration_s:.2f} s long")
+    if args.start is not None and args.end is not None and args.end <= args.start:
+        raise HHTSimError(f"--end {args.end:g} must be after --start {args.start:g}")
+
+
+def _cmd_render(args) -> int:
+    from .. import _progress
+
+    if args.quiet:
+        _progress.set_enabled(False)
+    inputs = [args.file, args.ghost, *(args.compare or []), args.report, args.model]
+    out = check_output_file(args.output, "-o", suffixes=(".mp4", ".png"), inputs=inputs)
+    video = out.suffix.lower() == ".mp4"
+    if args.compare and not video:
+        raise HHTSimError(f"-o {args.output}: --compare makes a video; use a name ending in .mp4")
+    if video and args.size is not None and (args.size[0] % 2 or args.size[1] % 2):
+        raise HHTSimError(f"--size {args.size[0]}x{args.size[1]}: an MP4 needs an even width and height")
+    if not video and args.fps is not None:
+        raise HHTSimError("--fps applies to videos; -o names a PNG contact sheet")
+    motion = _load(args.file, "FILE.bvh", args.keep_rest_frame)
+    _check_times(args, motion.duration_s)
+    report = _read_report(args.report, motion) if args.report is not None else None
+    humanoid = None
+    if args.model is not None:
+        from ..physics.mjcf import load_model
+
+        check_input_file(args.model, "--model")
+        with InFile(args.model):
+            humanoid = load_model(args.model)
+            humanoid.check_motion(motion)
+    ghost = _load(args.ghost, "--ghost", args.keep_rest_frame) if args.ghost is not None else None
+    others = [_load(p, "--compare", args.keep_rest_frame) for p in (args.compare or [])]
+    written = render_outputs(motion, out, args, report=report, humanoid=humanoid, ghost=ghost,
+                             compare=others, labels=[Path(p).stem for p in [args.file, *(args.compare or [])]])
+    print(f"wrote {written}")
+    return 0
+
+
+def render_outputs(motion, out: Path, args, *, report=None, humanoid=None, ghost=None,
+                   compare=(), labels=None) -> Path:
+    """Render ``motion`` to ``out`` (.mp4 video or .png contact sheet) as ``args`` says."""
+    from ..render import video as v
+
+    progress = not getattr(args, "quiet", False)
+    common = {"view": args.view, "backend": args.backend,
+                  "start_s": getattr(args, "start", None), "end_s": getattr(args, "end", None)}
+    if out.suffix.lower() == ".png":
+        return v.render_contact_sheet(motion, out, n_shots=getattr(args, "shots", 6), report=report,
+                                      ghost=ghost, humanoid=humanoid, size=args.size or (240, 320),
+                                      progress=progress, **common)
+    captions = not getattr(args, "no_caption", False)
+    if compare:
+        n = 1 + len(compare)
+        size = args.size or (min(640 * n, 1920), 480)
+        return v.render_comparison([motion, *compare], labels, out, reports=[report] + [None] * len(compare),
+                                   humanoids=[humanoid] + [None] * len(compare), size=size,
+                                   fps=getattr(args, "fps", None), captions=captions, progress=progress,
+                                   **common)
+    return v.render_video(motion, out, report=report, ghost=ghost, humanoid=humanoid,
+                          size=args.size or (640, 480), fps=getattr(args, "fps", None),
+                          captions=captions, progress=progress, **common)

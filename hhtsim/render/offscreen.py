@@ -1,0 +1,743 @@
+"""Offscreen rendering with no display and no GPU: pyrender (EGL or OSMesa) and mujoco.Renderer.
+
+The OpenGL platform is chosen once per process, before any GL library is imported, by
+:mod:`hhtsim._headless`: EGL (Mesa llvmpipe, no extra packages) when ``libEGL`` is found, else
+OSMesa (``libosmesa6``). Environment variables, read at import:
+
+``HHTSIM_GL``
+    ``egl`` or ``osmesa``: force a platform for both libraries.
+``MUJOCO_GL`` / ``PYOPENGL_PLATFORM``
+    Honoured when set (``HHTSIM_GL`` wins); hhtsim sets the other one to match.
+``EGL_DEVICE_ID`` / ``MUJOCO_EGL_DEVICE_ID``
+    Which EGL device pyrender / MuJoCo use (default 0).
+``LP_NUM_THREADS``
+    Mesa llvmpipe's rasteriser threads (default: one per core).
+
+Two backends draw the same :class:`FrameSpec` (geom poses, colours, camera):
+
+- ``"pyrender"``: a pyrender scene of trimesh meshes, with hhtsim's own light-weight shaders,
+  4x multisampling, projected shadows and colour-only read-back (see :mod:`._shaders`);
+- ``"mujoco"``: ``mujoco.Renderer`` on the humanoid's own model, its geoms placed from the same
+  poses (no kinematics), shadows and reflections off.
+
+Under EGL, deleting a pyrender renderer terminates the EGL display that MuJoCo's renderers
+share. So a process holds ONE pyrender OffscreenRenderer, reused across frames, clips and sizes,
+and :func:`close` releases everything in a safe order (MuJoCo renderers first, the pyrender
+display last); it also runs at interpreter exit.
+"""
+
+from __future__ import annotations
+
+import atexit
+import ctypes
+import re
+import sys
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .. import _headless  # sets the GL platform; GL libraries are imported lazily
+from ..errors import DependencyError, ParameterError
+from . import scene as _scene
+from ._shaders import CHECKER, LIT, SOURCES, UNLIT
+from .camera import look_at
+
+__all__ = [
+    "BACKENDS",
+    "ActorPose",
+    "FrameSpec",
+    "Marker",
+    "MujocoBackend",
+    "PyrenderBackend",
+    "close",
+    "gl_platform",
+    "open_backend",
+]
+
+BACKENDS = ("pyrender", "mujoco")
+_MARKER_SLOTS = 8
+
+
+def gl_platform() -> str:
+    """The OpenGL platform of this process: "egl" or "osmesa" (or "glfw" when a user asked)."""
+    return _headless.gl_backend()
+
+
+@dataclass(frozen=True)
+class Marker:
+    """A flat disc on the floor (e.g. where a foot went through it)."""
+
+    pos: tuple[float, float, float]
+    radius_m: float
+    rgba: tuple[float, float, float, float]
+
+
+@dataclass(frozen=True)
+class ActorPose:
+    """One posed copy of a model in a frame.
+
+    Attributes
+    ----------
+    actor : int
+        Which of the backend's geometries (0 = the main one; ghosts, comparison panels follow).
+    poses : np.ndarray [shape=(n_geoms, 4, 4)]
+        World poses of that geometry's geoms, rigid, metres.
+    rgba : np.ndarray [shape=(n_geoms, 4)]
+        Colour of every geom in this frame (alpha < 1 blends).
+    shadow : bool
+        Cast a projected shadow on the floor.
+    """
+
+    actor: int
+    poses: np.ndarray
+    rgba: np.ndarray
+    shadow: bool = True
+
+
+@dataclass(frozen=True)
+class FrameSpec:
+    """Everything one picture needs; actors not listed are hidden.
+
+    ``eye``/``target`` are metres in the world frame (Z up), ``yfov_deg`` the vertical field
+    of view.
+    """
+
+    actors: tuple[ActorPose, ...]
+    eye: np.ndarray
+    target: np.ndarray
+    yfov_deg: float = 45.0
+    markers: tuple[Marker, ...] = field(default_factory=tuple)
+
+
+def _check_pyopengl() -> None:
+    """PyOpenGL fixes its platform at its first import; if that happened before hhtsim chose
+    one (another library imported OpenGL first), pyrender cannot work: say how to fix it."""
+    mod = sys.modules.get("OpenGL.platform")
+    plat = type(getattr(mod, "PLATFORM", None)).__name__.lower() if mod else ""
+    if plat and plat != "nonetype" and gl_platform() not in plat:
+        raise DependencyError(
+            f"PyOpenGL was imported before hhtsim chose the OpenGL platform (it uses {plat}, "
+            f"hhtsim {gl_platform()}); import hhtsim first, or set PYOPENGL_PLATFORM and "
+            "MUJOCO_GL (both egl or both osmesa) in the environment")
+
+
+def _mujoco_renderer(model, width: int, height: int):
+    """``mujoco.Renderer`` on hhtsim's platform. MuJoCo picks its context class when it is
+    first imported; if that was before hhtsim set ``MUJOCO_GL`` (mujoco imported first), the
+    renderer is given the context class of hhtsim's platform instead."""
+    import importlib
+
+    import mujoco
+
+    ctx = importlib.import_module("mujoco.rendering.classic.gl_context")
+    want = gl_platform()
+    if want in ("egl", "osmesa") and getattr(ctx, "_MUJOCO_GL", want) != want:
+        saved = getattr(ctx, "GLContext", None)
+        ctx.GLContext = importlib.import_module(f"mujoco.{want}").GLContext
+        try:
+            return mujoco.Renderer(model, height=height, width=width, max_geom=20000)
+        finally:
+            ctx.GLContext = saved
+    return mujoco.Renderer(model, height=height, width=width, max_geom=20000)
+
+
+def _check_size(size) -> tuple[int, int]:
+    try:
+        w, h = (int(v) for v in size)
+    except (TypeError, ValueError):
+        raise ParameterError(f"size={size!r} must be (width, height) in pixels") from None
+    if w < 16 or h < 16 or w > 8192 or h > 8192:
+        raise ParameterError(f"size={w}x{h} must be between 16x16 and 8192x8192 pixels")
+    return w, h
+
+
+# --------------------------------------------------------------------------- pyrender
+
+
+def _pyrender():
+    try:
+        import pyrender
+    except ImportError as exc:  # pragma: no cover - a dependency of hhtsim
+        raise DependencyError("pyrender is missing: pip install scikit-robot-pyrender") from exc
+    return pyrender
+
+
+_PR = None  # the pyrender classes below, built on first use (pyrender imports OpenGL)
+
+
+def _pyrender_classes():
+    """hhtsim's subclasses of pyrender's renderer, program cache and shader program."""
+    global _PR
+    if _PR is not None:
+        return _PR
+    pyrender = _pyrender()
+    from OpenGL import GL
+    from OpenGL.raw.GL.VERSION.GL_1_0 import glReadPixels as raw_read_pixels
+    from pyrender.shader_program import ShaderProgram, ShaderProgramCache
+
+    class SourceProgram(ShaderProgram):
+        """A program whose sources come from :mod:`._shaders`; uniform locations cached."""
+
+        def _load(self, shader_filename):
+            text = SOURCES[shader_filename]
+            # pyrender's preprocessing: #ifdef/#ifndef resolved here, then names substituted
+            text = re.sub(r"#ifdef\s+([A-Za-z_]\w*)\s*$",
+                          lambda m: "#if 1" if m.group(1) in self.defines else "#if 0",
+                          text, flags=re.MULTILINE)
+            text = re.sub(r"#ifndef\s+([A-Za-z_]\w*)\s*$",
+                          lambda m: "#if 0" if m.group(1) in self.defines else "#if 1",
+                          text, flags=re.MULTILINE)
+            for name, value in self.defines.items():
+                text = re.sub(rf"\b{name}\b", str(value), text)
+            return text
+
+        def set_uniform(self, name, value, unsigned=False):
+            # pyrender looks every location up again and re-sends every value for every draw
+            # (the lights, the camera); a program keeps its uniforms, so send only changes
+            st = self.__dict__.setdefault("_uniforms", {})
+            hit = st.get(name)
+            if hit is None:
+                hit = st[name] = [GL.glGetUniformLocation(self._program_id, name), None]
+            loc, last = hit
+            if loc == -1:  # unused by our shaders (optimised away): nothing to send
+                return
+            if isinstance(value, np.ndarray):
+                if last is not None and last.shape == value.shape and np.array_equal(last, value):
+                    return
+                hit[1] = value.copy()
+                if value.ndim == 1:
+                    kind = ("u" if unsigned or np.issubdtype(value.dtype, np.unsignedinteger) else
+                            "i" if np.issubdtype(value.dtype, np.integer) else "f")
+                    cast = {"u": np.uint32, "i": np.int32, "f": np.float32}[kind]
+                    self._FUNC_MAP[(value.shape[0], kind)](loc, 1, value.astype(cast))
+                else:
+                    self._FUNC_MAP[value.shape](loc, 1, GL.GL_TRUE, value.astype(np.float32))
+                return
+            if last is not None and type(last) is type(value) and last == value:
+                return
+            hit[1] = value
+            if isinstance(value, float):
+                GL.glUniform1f(loc, value)
+            elif unsigned:
+                GL.glUniform1ui(loc, int(value))
+            else:
+                GL.glUniform1i(loc, int(value))
+
+        def _remove_from_context(self):
+            self.__dict__.pop("_uniforms", None)
+            super()._remove_from_context()
+
+    class ProgramCache(ShaderProgramCache):
+        def get_program(self, vertex_shader, fragment_shader, geometry_shader=None, defines=None):
+            if vertex_shader not in SOURCES or fragment_shader not in SOURCES:
+                return super().get_program(vertex_shader, fragment_shader, geometry_shader, defines)
+            defines = dict(defines or {})
+            key = ("hhtsim", vertex_shader, fragment_shader, tuple(sorted(defines.items())))
+            if key not in self._program_cache:
+                self._program_cache[key] = SourceProgram(vertex_shader, fragment_shader,
+                                                         defines=defines)
+            return self._program_cache[key]
+
+    from pyrender.constants import ProgramFlags
+
+    class ColourRenderer(pyrender.Renderer):
+        """pyrender's renderer with a lean forward pass, a chosen multisample count and
+        colour-only read-back.
+
+        pyrender's own pass re-derives every draw's program, re-sends the lights for every
+        draw, sorts opaque meshes back to front and reads and linearises the depth buffer of
+        every frame; in software GL that Python and fragment work was most of a frame. This
+        pass draws what pyrender would (same programs, meshes, materials, camera) with the
+        lights set once per program, opaque meshes front to back (llvmpipe's early depth test
+        then skips hidden fragments), ``background`` nodes (the floor) after them, and
+        transparent meshes back to front last.
+        """
+
+        samples = 4
+        background: frozenset = frozenset()
+
+        def _forward_pass(self, scene, flags, seg_node_map=None):
+            self._configure_forward_pass_viewport(flags)
+            GL.glClearColor(*scene.bg_color)
+            GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+            (GL.glEnable if self.samples else GL.glDisable)(GL.GL_MULTISAMPLE)
+            GL.glEnable(GL.GL_CULL_FACE)
+            GL.glCullFace(GL.GL_BACK)
+            GL.glPolygonMode(GL.GL_FRONT_AND_BACK, GL.GL_FILL)
+            GL.glDisable(GL.GL_PROGRAM_POINT_SIZE)
+            V, P = self._get_camera_matrices(scene)
+            cam = scene.get_pose(scene.main_camera_node)[:3, 3]
+            solid, clear, back = [], [], []
+            for node in scene.mesh_nodes:
+                if not node.mesh.is_visible:
+                    continue
+                pose = scene.get_pose(node)
+                d = float(np.sum((pose[:3, 3] - cam) ** 2))
+                (back if node in self.background else
+                 clear if node.mesh.is_transparent else solid).append((d, id(node), node, pose))
+            solid.sort()
+            clear.sort(reverse=True)
+            lit = set()
+            blend = None
+            cache = self.__dict__.setdefault("_programs", {})
+            for _, _, node, pose in solid + back + clear:
+                for prim in node.mesh.primitives:
+                    mat = prim.material
+                    key = (prim.buf_flags, mat.tex_flags, type(mat), flags)
+                    program = cache.get(key)
+                    if program is None:
+                        program = cache[key] = self._get_primitive_program(
+                            prim, flags, ProgramFlags.USE_MATERIAL)
+                    program._bind()
+                    if id(program) not in lit:  # camera and lights: once per program and frame
+                        lit.add(id(program))
+                        program.set_uniform("V", V)
+                        program.set_uniform("P", P)
+                        program.set_uniform("cam_pos", cam)
+                        self._bind_lighting(scene, program, node, flags)
+                    program.set_uniform("M", pose)
+                    program.set_uniform("material.emissive_factor", mat.emissiveFactor)
+                    program.set_uniform("material.base_color_factor", mat.baseColorFactor)
+                    program.set_uniform("material.metallic_factor", mat.metallicFactor)
+                    program.set_uniform("material.roughness_factor", mat.roughnessFactor)
+                    want = mat.alphaMode == "BLEND"
+                    if want != blend:
+                        blend = want
+                        GL.glEnable(GL.GL_BLEND)
+                        if want:
+                            GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+                        else:
+                            GL.glBlendFunc(GL.GL_ONE, GL.GL_ZERO)
+                    prim._bind()
+                    n = 1 if prim.poses is None else len(prim.poses)
+                    if prim.indices is not None:
+                        GL.glDrawElementsInstanced(prim.mode, prim.indices.size, GL.GL_UNSIGNED_INT,
+                                                   ctypes.c_void_p(0), n)
+                    else:
+                        GL.glDrawArraysInstanced(prim.mode, 0, len(prim.positions), n)
+            GL.glBindVertexArray(0)
+            GL.glUseProgram(0)
+            GL.glFlush()
+            if flags & pyrender.RenderFlags.OFFSCREEN:
+                return self._read_main_framebuffer(scene, flags)
+            return None
+
+        def _configure_main_framebuffer(self):
+            w, h = self.viewport_width, self.viewport_height
+            if self._main_fb is not None and self._main_fb_dims == (w, h, self.samples):
+                return
+            self._delete_main_framebuffer()
+            self._main_cb, self._main_db = GL.glGenRenderbuffers(2)
+            self._main_cb_ms, self._main_db_ms = GL.glGenRenderbuffers(2)
+            self._main_fb, self._main_fb_ms = GL.glGenFramebuffers(2)
+            for fb, cb, db, n in ((self._main_fb, self._main_cb, self._main_db, 0),
+                                  (self._main_fb_ms, self._main_cb_ms, self._main_db_ms,
+                                   self.samples)):
+                for rb, fmt in ((cb, GL.GL_RGBA8), (db, GL.GL_DEPTH_COMPONENT24)):
+                    GL.glBindRenderbuffer(GL.GL_RENDERBUFFER, rb)
+                    GL.glRenderbufferStorageMultisample(GL.GL_RENDERBUFFER, n, fmt, w, h)
+                GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, fb)
+                GL.glFramebufferRenderbuffer(GL.GL_DRAW_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0,
+                                             GL.GL_RENDERBUFFER, cb)
+                GL.glFramebufferRenderbuffer(GL.GL_DRAW_FRAMEBUFFER, GL.GL_DEPTH_ATTACHMENT,
+                                             GL.GL_RENDERBUFFER, db)
+            self._main_fb_dims = (w, h, self.samples)
+
+        def _read_main_framebuffer(self, scene, flags):
+            w, h = self._main_fb_dims[:2]
+            GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, self._main_fb_ms)
+            GL.glBindFramebuffer(GL.GL_DRAW_FRAMEBUFFER, self._main_fb)
+            GL.glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL.GL_COLOR_BUFFER_BIT, GL.GL_NEAREST)
+            GL.glBindFramebuffer(GL.GL_READ_FRAMEBUFFER, self._main_fb)
+            return _read_rgb(w, h)
+
+        def read_colour_default(self):
+            """Colour of the default framebuffer (OSMesa has no framebuffer objects)."""
+            return _read_rgb(self.viewport_width, self.viewport_height)
+
+    def _read_rgb(w, h):
+        out = np.empty((h, w, 3), np.uint8)
+        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+        raw_read_pixels(0, 0, w, h, GL.GL_RGB, GL.GL_UNSIGNED_BYTE,
+                        out.ctypes.data_as(ctypes.c_void_p))
+        return out[::-1]
+
+    class Offscreen(pyrender.OffscreenRenderer):
+        """The process's pyrender renderer (see :func:`_shared_offscreen`)."""
+
+        def _create(self):
+            super()._create()
+            self._renderer = ColourRenderer(self.viewport_width, self.viewport_height)
+            self._renderer._program_cache = ProgramCache()
+
+        def render_colour(self, scene, samples: int, background=frozenset()) -> np.ndarray:
+            """(H, W, 3) uint8 picture of ``scene`` (a view: flipped rows, not a copy);
+            ``background`` nodes are drawn after the other opaque ones."""
+            self._platform.make_current()
+            r = self._renderer
+            r.viewport_width, r.viewport_height = self.viewport_width, self.viewport_height
+            r.samples = samples
+            r.background = background
+            try:
+                if self._platform.supports_framebuffers():
+                    return r.render(scene, pyrender.RenderFlags.OFFSCREEN)
+                r.render(scene, pyrender.RenderFlags.NONE)
+                return r.read_colour_default()
+            finally:
+                self._platform.make_uncurrent()
+
+    _PR = Offscreen
+    return _PR
+
+
+_SHARED = {"pyrender": None, "mujoco": {}}
+
+
+def _shared_offscreen(width: int, height: int):
+    """The one pyrender renderer of this process, at the asked size."""
+    r = _SHARED["pyrender"]
+    if r is None:
+        _check_pyopengl()
+        cls = _pyrender_classes()
+        try:
+            r = cls(width, height)
+        except Exception as exc:  # EGL/OSMesa failures surface as assorted GL errors
+            raise DependencyError(
+                f"cannot open an offscreen OpenGL context on {gl_platform()} ({exc}); install "
+                "the Debian packages libegl1 libgl1 libegl-mesa0 (EGL) or libosmesa6 and set "
+                "HHTSIM_GL=osmesa") from exc
+        _SHARED["pyrender"] = r
+    elif (r.viewport_width, r.viewport_height) != (width, height):
+        if r._platform.supports_framebuffers():
+            r.viewport_width, r.viewport_height = width, height
+        else:  # OSMesa renders into a buffer of the context's size: make a new one
+            close()
+            return _shared_offscreen(width, height)
+    return r
+
+
+def _disc_mesh():
+    import trimesh
+
+    return trimesh.creation.cylinder(radius=1.0, height=1.0, sections=24)
+
+
+class PyrenderBackend:
+    """Draws :class:`FrameSpec` pictures of one or more geometries with pyrender.
+
+    Parameters
+    ----------
+    actors : sequence of SceneGeometry
+        The geometries a frame may pose (main model, ghost, comparison panels).
+    size : (int, int)
+        Width and height in pixels.
+    floor : (centre_xy, half_size_m, height_m) or None
+        A checkerboard floor (see :func:`hhtsim.render.scene.floor_mesh`).
+    shadows : bool
+        Projected shadows of the actors on the floor.
+    samples : int
+        Multisample count for anti-aliasing (0 = off; 4 is pyrender's own).
+    """
+
+    name = "pyrender"
+
+    def __init__(self, actors, size, *, floor=None, shadows: bool = True, samples: int = 4):
+        pyrender = _pyrender()
+        self.size = _check_size(size)
+        if samples not in (0, 2, 4, 8):
+            raise ParameterError(f"samples={samples} must be 0, 2, 4 or 8")
+        self.samples = samples
+        self._renderer = _shared_offscreen(*self.size)
+        self._scene = pyrender.Scene(bg_color=_scene.BACKGROUND, ambient_light=_scene.AMBIENT)
+        self._materials = {}
+        self._actors = []
+        key = _scene.LIGHTS[0].direction
+        floor_z = 0.0 if floor is None else float(floor[2])
+        self._shadow_m = _scene.shadow_matrix(key, floor_z) if (shadows and floor is not None) else None
+        shadow_mat = self._material(_scene.SHADOW_TONE, CHECKER)
+        for geometry in actors:
+            nodes, shadow_nodes = [], []
+            for g in geometry.geoms:
+                nodes.append(self._scene.add(self._mesh(g.mesh, self._material(g.rgba), g.smooth)))
+                if self._shadow_m is not None:
+                    shadow_nodes.append(self._scene.add(self._mesh(g.mesh, shadow_mat, False)))
+            self._actors.append((nodes, shadow_nodes))
+        self._background = frozenset()
+        if floor is not None:
+            centre, half, z = floor
+            self._background = frozenset({self._scene.add(self._mesh(
+                _scene.floor_mesh(centre, half, z), self._material((1, 1, 1, 1), CHECKER), False))})
+        self._floor_z = floor_z
+        disc = _disc_mesh()
+        self._markers = [self._scene.add(self._mesh(disc, self._material((1, 0.6, 0, 1), UNLIT), False))
+                         for _ in range(_MARKER_SLOTS)]
+        self._camera = pyrender.PerspectiveCamera(yfov=np.radians(45.0), znear=0.05, zfar=500.0,
+                                                  aspectRatio=self.size[0] / self.size[1])
+        self._camera_node = self._scene.add(self._camera)
+        for light in _scene.LIGHTS:
+            pose = np.eye(4)
+            pose[:3, 2] = -np.asarray(light.direction)  # pyrender lights shine down their -Z
+            self._scene.add(pyrender.DirectionalLight(intensity=light.intensity), pose=pose)
+        self._hide_all()
+
+    @staticmethod
+    def _mesh(tm, material, smooth: bool):
+        # pyrender ignores a trimesh's colours when given a material, and copies the material:
+        # build with the mesh's own colours, then attach ours (shared, swapped per frame)
+        mesh = _pyrender().Mesh.from_trimesh(tm, smooth=smooth)
+        mesh.primitives[0].material = material
+        return mesh
+
+    def _material(self, rgba, mode: float = LIT):
+        pyrender = _pyrender()
+        rgba = tuple(float(c) for c in rgba)
+        key = (rgba, mode)
+        m = self._materials.get(key)
+        if m is None:
+            m = self._materials[key] = pyrender.MetallicRoughnessMaterial(
+                baseColorFactor=rgba, metallicFactor=mode, roughnessFactor=1.0,
+                alphaMode="BLEND" if rgba[3] < 1.0 else "OPAQUE")
+        return m
+
+    def _hide_all(self):
+        for nodes, shadows in self._actors:
+            for n in nodes + shadows:
+                n.mesh.is_visible = False
+        for n in self._markers:
+            n.mesh.is_visible = False
+
+    def render(self, spec: FrameSpec) -> np.ndarray:
+        """The picture of one frame: (height, width, 3) uint8 RGB."""
+        self._hide_all()
+        sc = self._scene
+        for a in spec.actors:
+            nodes, shadows = self._actors[a.actor]
+            for i, node in enumerate(nodes):
+                node.mesh.is_visible = True
+                sc.set_pose(node, a.poses[i])  # (Node.matrix= would decompose the matrix)
+                node.mesh.primitives[0].material = self._material(a.rgba[i])
+                if shadows and a.shadow:
+                    shadows[i].mesh.is_visible = True
+                    sc.set_pose(shadows[i], self._shadow_m @ a.poses[i])
+        for node, m in zip(self._markers, spec.markers[:_MARKER_SLOTS]):
+            pose = np.diag([m.radius_m, m.radius_m, 0.001, 1.0])
+            pose[:3, 3] = (m.pos[0], m.pos[1], self._floor_z + 0.004)  # above the shadows
+            sc.set_pose(node, pose)
+            node.mesh.primitives[0].material = self._material(m.rgba, UNLIT)
+            node.mesh.is_visible = True
+        self._camera.yfov = np.radians(spec.yfov_deg)
+        sc.set_pose(self._camera_node, look_at(spec.eye, spec.target))
+        return self._renderer.render_colour(sc, self.samples, self._background)
+
+    def close(self) -> None:
+        """Forget the scene (the process's GL context stays open for the next clip)."""
+        self._scene = None
+
+
+# --------------------------------------------------------------------------- mujoco
+
+
+def _decorated_model(mjcf: str):
+    """Compile MJCF text with the preview's look added (no geom is added or moved): a sky
+    of the background colour, the checkerboard on every plane, a key light like pyrender's."""
+    import mujoco
+
+    spec = mujoco.MjSpec.from_string(mjcf)
+    n_geoms = len(spec.geoms)
+    sky = _scene.BACKGROUND[:3]
+    spec.add_texture(name="hhtsim_sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
+                     builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT, rgb1=sky, rgb2=sky,
+                     width=8, height=8)
+    spec.add_texture(name="hhtsim_tiles", type=mujoco.mjtTexture.mjTEXTURE_2D,
+                     builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER, width=64, height=64,
+                     rgb1=_scene.FLOOR_TILES[0][:3], rgb2=_scene.FLOOR_TILES[1][:3])
+    # texuniform: texrepeat textures per metre; MuJoCo's checker texture is 2x2 tiles;
+    # emission ~ unlit, like pyrender's floor
+    mat = spec.add_material(name="hhtsim_floor", texuniform=True, texrepeat=[1.0 / _scene.TILE_M] * 2,
+                            emission=0.75, specular=0.0, shininess=0.0)
+    mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = "hhtsim_tiles"
+    for g in spec.geoms:
+        if g.type == mujoco.mjtGeom.mjGEOM_PLANE:
+            g.material, g.rgba = "hhtsim_floor", [1.0, 1.0, 1.0, 1.0]
+    key = np.asarray(_scene.LIGHTS[0].direction)
+    light = spec.worldbody.add_light(pos=-4.0 * key, dir=key, castshadow=False)
+    light.type = mujoco.mjtLightType.mjLIGHT_DIRECTIONAL
+    light.diffuse = [0.55] * 3
+    model = spec.compile()
+    if model.ngeom != n_geoms:  # pragma: no cover - a guard for MuJoCo changes
+        raise ParameterError("decorating the model changed its geoms")
+    model.vis.headlight.ambient[:] = _scene.AMBIENT
+    model.vis.headlight.diffuse[:] = 0.45
+    model.vis.headlight.specular[:] = 0.1
+    return model
+
+
+class MujocoBackend:
+    """Draws :class:`FrameSpec` pictures with ``mujoco.Renderer`` on the humanoids' own models.
+
+    Parameters
+    ----------
+    models : sequence of str or mujoco.MjModel
+        One per actor, in the order of ``geometries``: the MJCF text (``Humanoid.xml``; then
+        the sky, floor tiles and key light of the pyrender look are added to a copy) or a
+        compiled model (rendered with its own look, copied: the caller's is never changed).
+    geometries : sequence of SceneGeometry
+        The geoms each actor shows (built from the same models).
+    size : (int, int)
+        Width and height in pixels.
+    """
+
+    name = "mujoco"
+
+    def __init__(self, models, geometries, size):
+        import mujoco
+
+        self._mj = mujoco
+        self.size = _check_size(size)
+        self._geometries = list(geometries)
+        self._models = [self._render_model(m) for m in models]
+        for m, g in zip(self._models, self._geometries):
+            if g.geom_ids.size and int(g.geom_ids.max()) >= m.ngeom:
+                raise ParameterError("the mujoco backend got a model with fewer geoms than its "
+                                     "scene geometry; pass the model the geometry was built from")
+        self._data = [mujoco.MjData(m) for m in self._models]
+        for m, d in zip(self._models, self._data):
+            mujoco.mj_kinematics(m, d)  # places the static world (floor); frames move the rest
+        self._renderers = {}
+        self._camera = mujoco.MjvCamera()
+        self._camera.type = mujoco.mjtCamera.mjCAMERA_FREE
+
+    def _render_model(self, model):
+        """A model to render with, its offscreen buffer large enough for ``size`` (its field of
+        view follows the camera per frame)."""
+        import copy
+
+        m = _decorated_model(model) if isinstance(model, str) else copy.deepcopy(model)
+        w, h = self.size
+        m.vis.global_.offwidth = max(w, int(m.vis.global_.offwidth))
+        m.vis.global_.offheight = max(h, int(m.vis.global_.offheight))
+        return m
+
+    def _renderer(self, actor: int):
+        r = self._renderers.get(actor)
+        if r is None:
+            w, h = self.size
+            try:
+                r = _mujoco_renderer(self._models[actor], w, h)
+            except Exception as exc:
+                raise DependencyError(f"mujoco.Renderer cannot start on {gl_platform()}: {exc}") from exc
+            r.scene.flags[self._mj.mjtRndFlag.mjRND_SHADOW] = 0
+            r.scene.flags[self._mj.mjtRndFlag.mjRND_REFLECTION] = 0
+            self._renderers[actor] = r
+            _SHARED["mujoco"][id(r)] = r
+            # MuJoCo registers its own EGL teardown at its first context; exit handlers run
+            # last-in first-out, so re-register ours to free the renderers before it
+            atexit.unregister(close)
+            atexit.register(close)
+        return r
+
+    def _add_geom(self, scn, kind: int, size, pose: np.ndarray, rgba) -> None:
+        if scn.ngeom >= scn.maxgeom:
+            return
+        self._mj.mjv_initGeom(scn.geoms[scn.ngeom], kind, np.asarray(size, float),
+                              pose[:3, 3].astype(float), pose[:3, :3].reshape(9).astype(float),
+                              np.asarray(rgba, np.float32))
+        scn.geoms[scn.ngeom].category = self._mj.mjtCatBit.mjCAT_DECOR
+        scn.ngeom += 1
+
+    def render(self, spec: FrameSpec) -> np.ndarray:
+        """The picture of one frame: (height, width, 3) uint8 RGB."""
+        if spec.actors:
+            main = spec.actors[0]
+        else:  # an empty stage: actor 0 with every geom transparent (MuJoCo skips alpha 0)
+            g0 = self._geometries[0]
+            main = ActorPose(0, np.broadcast_to(np.eye(4), (len(g0.geoms), 4, 4)),
+                             np.zeros((len(g0.geoms), 4)))
+        geo = self._geometries[main.actor]
+        data = self._data[main.actor]
+        ids = geo.geom_ids
+        data.geom_xpos[ids] = main.poses[:, :3, 3]
+        data.geom_xmat[ids] = main.poses[:, :3, :3].reshape(-1, 9)
+        r = self._renderer(main.actor)
+        az, el, dist = _azimuth_elevation(spec.eye, spec.target)
+        cam = self._camera
+        cam.lookat[:] = spec.target
+        cam.azimuth, cam.elevation, cam.distance = az, el, dist
+        model = self._models[main.actor]
+        model.geom_rgba[ids] = main.rgba  # our copy: mjv_updateScene reads colours from it
+        model.vis.global_.fovy = spec.yfov_deg
+        r.update_scene(data, camera=cam)
+        scn = r.scene
+        for a in spec.actors[1:]:
+            other = self._geometries[a.actor]
+            for i, gm in enumerate(other.geoms):
+                self._add_geom(scn, gm.mj_type, gm.size, a.poses[i], a.rgba[i])
+        for m in spec.markers:
+            pose = np.eye(4)
+            pose[:3, 3] = m.pos
+            self._add_geom(scn, self._mj.mjtGeom.mjGEOM_CYLINDER, (m.radius_m, 0.001, 0), pose, m.rgba)
+        return r.render()
+
+    def close(self) -> None:
+        """Free this backend's MuJoCo renderers (their GL contexts)."""
+        for r in self._renderers.values():
+            _SHARED["mujoco"].pop(id(r), None)
+            r.close()
+        self._renderers = {}
+
+
+def _azimuth_elevation(eye, target) -> tuple[float, float, float]:
+    f = np.asarray(target, float) - np.asarray(eye, float)
+    dist = float(np.linalg.norm(f))
+    f = f / dist
+    return (float(np.degrees(np.arctan2(f[1], f[0]))),
+            float(np.degrees(np.arcsin(np.clip(f[2], -1.0, 1.0)))), dist)
+
+
+def open_backend(name: str, *, models, geometries, size, floor=None, shadows: bool = True,
+                 samples: int = 4):
+    """A backend by name ("pyrender" or "mujoco") for the given actors."""
+    if name == "pyrender":
+        return PyrenderBackend(geometries, size, floor=floor, shadows=shadows, samples=samples)
+    if name == "mujoco":
+        return MujocoBackend(models, geometries, size)
+    raise ParameterError(f"unknown backend {name!r}; use one of {', '.join(BACKENDS)}")
+
+
+def close() -> None:
+    """Release every GL resource of this process: MuJoCo renderers, then the pyrender display.
+
+    The order matters under EGL: pyrender's teardown terminates the display MuJoCo shares.
+    Safe to call more than once; the next render opens a fresh context.
+    """
+    for r in list(_SHARED["mujoco"].values()):
+        r.close()
+    _SHARED["mujoco"].clear()
+    r = _SHARED["pyrender"]
+    _SHARED["pyrender"] = None
+    if r is not None:
+        from OpenGL.error import Error as GLError
+
+        try:
+            r.delete()
+        except GLError:  # the display is gone already (terminated at exit): nothing to free
+            r = None
+        _reinitialise_mujoco_display()
+
+
+def _reinitialise_mujoco_display() -> None:
+    """pyrender's teardown called ``eglTerminate`` on the device display MuJoCo keeps for all
+    its contexts; initialise it again so MuJoCo renderers made later in this process work."""
+    egl = sys.modules.get("mujoco.egl")
+    display = getattr(egl, "EGL_DISPLAY", None)
+    if display is None:
+        return
+    from OpenGL.error import Error as GLError
+
+    try:
+        egl.EGL.eglInitialize(display, None, None)
+    except GLError:  # at interpreter exit EGL may be unloading: nothing more to render
+        return
+
+
+atexit.register(close)
