@@ -130,3 +130,32 @@ def blend_cache_dir(tmp_path_factory) -> Path:
     """One decomposition cache folder for the whole session: blend tests that decompose the
     same aligned dances share the work (``hhtsim.hht.cache.DecompositionCache``)."""
     return tmp_path_factory.mktemp("decomposition-cache")
+
+
+@pytest.fixture(scope="session")
+def blend_dances(tmp_path_factory) -> Path:
+    """A folder of built-in dances for blend tests: ``a.bvh`` (8 s, 30 fps, 120 BPM), ``b.bvh``
+    (100 BPM), ``c50.bvh`` (5 s, 50 fps), ``lean.bvh`` (b's dance in another posture, travelling
+    sideways: a trend of its own) and ``anon.bvh`` (b with joint names j0, j1, ...)."""
+    from hhtsim.io.bvh import write_bvh
+    from hhtsim.motion.demo import demo_motion
+    from hhtsim.motion.skeleton import Skeleton
+
+    d = tmp_path_factory.mktemp("blend-dances")
+    write_bvh(demo_motion(8.0, bpm=120, fps=30, seed=1), d / "a.bvh")
+    b = demo_motion(8.0, bpm=100, fps=30, seed=2)
+    write_bvh(b, d / "b.bvh")
+    write_bvh(demo_motion(5.0, bpm=110, fps=50, seed=3), d / "c50.bvh")
+    sk = b.skeleton
+    v = np.array(b.values, copy=True)
+    for joint, channel, deg in (("Chest", "Xrotation", 25.0), ("LeftArm", "Zrotation", -30.0),
+                                ("RightArm", "Zrotation", 30.0), ("LeftLeg", "Xrotation", 20.0),
+                                ("RightLeg", "Xrotation", 20.0)):
+        j = sk.index(joint)
+        v[:, sk.channel_offsets[j] + sk.channels[j].index(channel)] += deg
+    v[:, 0] += np.linspace(0.0, 80.0, b.n_frames)  # Hips Xposition, cm
+    write_bvh(b.with_values(v), d / "lean.bvh")
+    anon = Skeleton(tuple(f"j{i}" for i in range(sk.n_joints)), sk.parents, sk.offsets, sk.channels,
+                    sk.end_site_parents, sk.end_site_offsets, length_unit_m=sk.length_unit_m)
+    write_bvh(b.replace(skeleton=anon), d / "anon.bvh")
+    return d

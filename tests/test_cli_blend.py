@@ -14,23 +14,13 @@ import hhtsim
 from hhtsim.cli import main
 from hhtsim.io.jsonio import loads_strict
 from hhtsim.io.scenario import write_scenario
-from hhtsim.motion.skeleton import Skeleton
 
 REPO = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
-def folder(tmp_path_factory) -> Path:
-    d = tmp_path_factory.mktemp("cli_blend")
-    hhtsim.write_bvh(hhtsim.demo_motion(8.0, bpm=120, fps=30, seed=1), d / "a.bvh")
-    hhtsim.write_bvh(hhtsim.demo_motion(8.0, bpm=100, fps=30, seed=2), d / "b.bvh")
-    hhtsim.write_bvh(hhtsim.demo_motion(5.0, bpm=110, fps=50, seed=3), d / "c50.bvh")
-    m = hhtsim.demo_motion(8.0, bpm=100, fps=30, seed=2)
-    sk = m.skeleton
-    anon = Skeleton(tuple(f"j{i}" for i in range(sk.n_joints)), sk.parents, sk.offsets, sk.channels,
-                    sk.end_site_parents, sk.end_site_offsets, length_unit_m=sk.length_unit_m)
-    hhtsim.write_bvh(m.replace(skeleton=anon), d / "anon.bvh")
-    return d
+def folder(blend_dances) -> Path:
+    return blend_dances
 
 
 def _scenario(folder: Path, name: str, *, inputs=("a", "b"), ops=({"op": "replace", "from": "b", "joints": "upper"},),

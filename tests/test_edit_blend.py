@@ -21,24 +21,8 @@ SCENARIOS = sorted((Path(__file__).resolve().parents[1] / "scenarios").glob("*.t
 
 
 @pytest.fixture(scope="module")
-def dances(tmp_path_factory) -> Path:
-    """Two built-in dances on one skeleton (8 s, 30 fps; 120 and 100 BPM) and a 50 fps one."""
-    d = tmp_path_factory.mktemp("dances")
-    hhtsim.write_bvh(hhtsim.demo_motion(8.0, bpm=120, fps=30, seed=1), d / "a.bvh")
-    hhtsim.write_bvh(hhtsim.demo_motion(8.0, bpm=100, fps=30, seed=2), d / "b.bvh")
-    hhtsim.write_bvh(hhtsim.demo_motion(5.0, bpm=110, fps=50, seed=3), d / "c50.bvh")
-    # another posture: leaning forward, arms lower, knees bent, travelling sideways (a trend of its own)
-    m = hhtsim.demo_motion(8.0, bpm=100, fps=30, seed=4)
-    v = np.array(m.values, copy=True)
-    for joint, channel, deg in (("Chest", "Xrotation", 25.0), ("LeftArm", "Zrotation", -30.0),
-                                ("RightArm", "Zrotation", 30.0), ("LeftLeg", "Xrotation", 20.0),
-                                ("RightLeg", "Xrotation", 20.0)):
-        sk = m.skeleton
-        j = sk.index(joint)
-        v[:, sk.channel_offsets[j] + sk.channels[j].index(channel)] += deg
-    v[:, 0] += np.linspace(0.0, 80.0, m.n_frames)  # Hips Xposition, cm
-    hhtsim.write_bvh(m.with_values(v), d / "lean.bvh")
-    return d
+def dances(blend_dances) -> Path:
+    return blend_dances
 
 
 def _scenario(folder: Path, name: str, ops=(), *, inputs=("a", "b"), base="a", **tables) -> Path:
@@ -90,7 +74,7 @@ def test_upper_body_transfer_leaves_the_lower_body_equal(dances, blend_cache_dir
     fid = r.fidelity
     assert fid["untouched_joints_max_dev_m"] < 1e-6 and {"LeftFoot", "RightToe", "Hips"} <= set(fid["untouched_joints"])
     op = fid["operations"][0]
-    assert op["corr_source"] > 0.999 and op["corr_intended"] > 0.999 and op["corr_base"] < 0.99
+    assert op["corr_source"] > 0.999 and op["corr_intended"] > 0.999 and op["corr_before"] < 0.99
     assert min(op["per_imf_corr_source"]) > 0.999
     # arm swing relative to the chest now follows b: its hands' motion correlates with b's
     rel = lambda P: (P[:, upper] - P[:, [sk.index("Chest")]]).reshape(len(P), -1)
@@ -171,7 +155,7 @@ def _check_shipped(name: str, r) -> None:
         assert op["root_path_rms_to_intended_trend_m"] < 0.5 * op["root_path_rms_to_base_trend_m"]
     elif name == "perfume_trio_exchange":
         (op,) = ops.values()
-        assert op["corr_source"] > 0.99 and op["corr_base"] < 0.9
+        assert op["corr_source"] > 0.99 and op["corr_before"] < 0.9
         assert fid["untouched_joints_max_dev_m"] < 1e-6 and "LeftKnee" in fid["untouched_joints"]
     elif name == "exaggerate_fast_primitives":
         (op,) = ops.values()
@@ -196,3 +180,15 @@ def test_shipped_scenario_runs_on_the_shared_data(path, blend_cache_dir, tmp_pat
     assert b.FrameTime == pytest.approx(1.0 / r.motion.fps, rel=1e-6)
     base_file = hhtsim.read_bvh(r.report["inputs"][r.base]["path"])
     assert r.motion.skeleton == base_file.skeleton  # the base file's joints, layout and units
+
+
+def test_the_demo_blend_of_make_demo(tmp_path, blend_cache_dir):
+    from hhtsim.edit.demo import write_demo_blend
+
+    path = write_demo_blend(tmp_path, seconds=6.0)
+    r = run_blend(path, cache_dir=blend_cache_dir, progress=False)
+    assert r.motion.fps == 30.0 and r.base == "steps" and r.motion.n_frames > 150
+    replace, gain = r.fidelity["operations"]
+    assert replace["corr_source"] > 0.95 and gain["achieved_gain"] == pytest.approx(1.3)
+    assert r.fidelity["untouched_joints_max_dev_m"] < 1e-6
+    assert r.report["inputs"]["arms"]["time_map"]["kind"] == "beats"

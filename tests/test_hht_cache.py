@@ -191,3 +191,24 @@ def test_concurrent_processes_decompose_a_key_once(tmp_path):
     assert sorted(o["hits"] for o in outs) == [0, 1, 1]
     assert len({o["sum"] for o in outs}) == 1
     assert len(list(root.rglob("*.npz"))) == 1 and not list(root.rglob("*.tmp"))
+
+
+def test_json_records_hit_and_survive_corruption(tmp_path):
+    cache = DecompositionCache(tmp_path)
+    calls = []
+
+    def compute():
+        calls.append(1)
+        return {"tempo_bpm": np.float64(120.0), "beat_times_s": np.array([0.5, 1.0]), "note": None}
+
+    key = {"what": "beats", "values": "abc"}
+    first = cache.get_or_compute_record(key, compute)
+    assert first == {"tempo_bpm": 120.0, "beat_times_s": [0.5, 1.0], "note": None}
+    assert cache.get_or_compute_record(key, compute) == first and calls == [1]
+    assert cache.record_stats.as_dict() == {"hits": 1, "misses": 1, "recomputed_corrupt": 0}
+    assert cache.stats.as_dict() == {"hits": 0, "misses": 0, "recomputed_corrupt": 0}
+    (path,) = list((tmp_path / "records").rglob("*.json"))
+    path.write_text(path.read_text().replace("120.0", "121.0"))
+    with pytest.warns(CacheWarning, match="checksum mismatch"):
+        assert cache.get_or_compute_record(key, compute) == first
+    assert calls == [1, 1]

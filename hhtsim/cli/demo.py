@@ -39,10 +39,14 @@ def _cmd_demo(args) -> int:
 
     out = check_output_dir(args.output, "-o")
     bvh = str(_demo_input(out))
+    from ..edit.demo import write_demo_blend
+
+    blend = str(write_demo_blend(out))
     steps = [
         ["info", bvh],
         ["decompose", bvh, "-o", str(out / "demo_decomposition.npz")],
         ["analyze", bvh, "--channel", "Xrotation", "-o", str(out / "analysis")],
+        ["blend", blend, "-o", str(out / "blend"), "--cache", str(out / "cache")],
     ]
     for argv in steps:
         print(f"\n$ hhtsim {' '.join(argv)}", flush=True)

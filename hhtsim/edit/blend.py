@@ -234,7 +234,7 @@ def _cut(motion: Motion, start_s: float, end_s: float) -> Motion:
 def _drop_rest(motion: Motion, mode: str) -> Motion:
     from ..motion.ops import drop_rest_frame
 
-    if mode == "keep" or motion.n_frames < 4:
+    if mode == "keep" or motion.n_frames < 2:
         return motion.with_values(motion.values, rest_frame_dropped=False)
     return drop_rest_frame(motion, force=(mode == "drop"))
 
@@ -313,6 +313,32 @@ def _check_imf_numbers(scenario: Scenario, bound: int, n_frames: int, fps: float
                            f"min_hz = {s.min_hz} is at or above the Nyquist frequency {fps / 2:g} Hz")
 
 
+def _beats_cached(scenario: Scenario, name: str, clip: Motion, start_s: float, data_root, cache):
+    """:func:`_beats_for`, through the cache's records when there is a cache (beat tracking
+    loads librosa, which costs more than a cached decomposition)."""
+    if cache is None:
+        return _beats_for(scenario, name, clip, start_s, data_root)
+    from ..beats import Beats
+    from ..hht.cache import array_sha256
+
+    opts = dict(scenario.inputs[name].beats)
+    if "audio" in opts:
+        opts["audio_sha256"] = _sha256_file(scenario.resolve_file(opts["audio"], data_root))
+        opts["start_s"] = start_s
+    key = {"what": "hhtsim beats", "hhtsim": __version__, "values": array_sha256(clip.values),
+           "fps": clip.fps, "joints": list(clip.skeleton.joint_names), "options": opts}
+
+    def compute():
+        b = _beats_for(scenario, name, clip, start_s, data_root)
+        return {"tempo_bpm": b.tempo_bpm, "beat_times_s": b.beat_times_s, "strong": b.strong,
+                "beats_per_bar": b.beats_per_bar, "source": b.source, "duration_s": b.duration_s,
+                "settings": dict(b.settings), "note": b.note}
+
+    r = cache.get_or_compute_record(key, compute)
+    return Beats(r["tempo_bpm"], np.array(r["beat_times_s"], dtype=np.float64), np.array(r["strong"], dtype=bool),
+                 r["beats_per_bar"], r["source"], r["duration_s"], r["settings"], r["note"])
+
+
 def _beats_for(scenario: Scenario, name: str, clip: Motion, start_s: float, data_root):
     from ..beats import beats_from_audio, beats_from_motion, fixed_beats
 
@@ -357,9 +383,11 @@ def _euler_to_reference(values: np.ndarray, base: np.ndarray, names) -> np.ndarr
 
 # ------------------------------------------------------------------------------ prepare
 
-def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None,
+def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_dir=None,
                   progress_on: bool = True) -> PreparedBlend:
     """Steps 1-3 of :func:`run_blend`: check everything, align, and build the signals.
+
+    ``cache_dir``: beat grids are kept in the decomposition cache's records.
 
     Raises
     ------
@@ -378,10 +406,16 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None,
     raw: dict[str, Motion] = {}
     for n in names:  # quick: no progress line, so an error found here is the only line
         raw[n] = read_bvh(paths[n], length_unit_m=sc.inputs[n].length_unit_m)
-    rests = {n: rest_pose(raw[n], sc.inputs[n].rest_pose) for n in names}
-    clips, spans = {}, {}
+    from ..motion.ops import detect_rest_frame
+
+    rests, clips, spans = {}, {}, {}
     for n in names:
-        m = _drop_rest(raw[n], sc.inputs[n].rest_frame)
+        spec = sc.inputs[n]
+        auto = "auto" in (spec.rest_pose, spec.rest_frame) and raw[n].n_frames >= 4
+        is_rest = bool(detect_rest_frame(raw[n])) if auto else False  # once per file: it is not free
+        rests[n] = rest_pose(raw[n], {"auto": "first" if is_rest else "zero"}.get(spec.rest_pose, spec.rest_pose))
+        mode = {"auto": "drop" if is_rest else "keep"}.get(spec.rest_frame, spec.rest_frame)
+        m = _drop_rest(raw[n], mode)
         spans[n] = _clip_span(sc, sc.inputs[n], m)
         clips[n] = _cut(m, *spans[n])
     fps = float(sc.output.fps or clips[base].fps)
@@ -440,9 +474,12 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None,
     t0 = time.perf_counter()
     beats = {}
     if al.beats:
+        from ..hht.cache import DecompositionCache
+
+        cache = DecompositionCache(cache_dir) if cache_dir is not None else None
         with progress("blend: beats", total=len(names), unit="dance", show=progress_on) as bar:
             for n in names:
-                beats[n] = _beats_for(sc, n, clips[n], spans[n][0], data_root)
+                beats[n] = _beats_cached(sc, n, clips[n], spans[n][0], data_root, cache)
                 bar.set_postfix_str(f"{n} {beats[n].tempo_bpm:.1f} BPM")
                 bar.update(1)
     timings["beats_s"] = time.perf_counter() - t0
@@ -493,7 +530,7 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None,
     # retarget and place
     t0 = time.perf_counter()
     aligned = {base: sampled[base]}
-    with progress("blend: retarget", total=len(names) - 1, unit="dance", show=progress_on and len(names) > 1) as bar:
+    with progress("blend: retarget and place", total=len(names) - 1, unit="dance", show=progress_on and len(names) > 1) as bar:
         for n in names:
             if n == base:
                 continue
@@ -632,7 +669,7 @@ def _apply(prep: PreparedBlend, decs: Mapping[str, Decomposition]) -> tuple[Deco
     records = []
     for op, mask in zip(sc.operations, prep.op_channels):
         t = f"operations[{op.index}]"
-        rec = {"index": op.index, "op": op.op, "label": op.label}
+        rec = {"index": op.index, "op": op.op, "label": op.label, "_before": result}
         try:
             if op.op == "merge":
                 groups = [[i - 1 for i in g] for g in op.get("groups")]
@@ -645,7 +682,8 @@ def _apply(prep: PreparedBlend, decs: Mapping[str, Decomposition]) -> tuple[Deco
             if op.op == "trend":
                 result = _ops.mix_trend(result, src, op.get("weight", 1.0), mask)
                 rec["weight"] = op.get("weight", 1.0)
-                records.append({**rec, "_mask": mask, "_imfs": np.zeros(0, int), "_src_imfs": np.zeros(0, int)})
+                records.append({**rec, "_mask": mask, "_imfs": np.zeros(0, int), "_src_imfs": np.zeros(0, int),
+                                "_after": result})
                 continue
             idx = _ops.resolve_imfs(op.get("imfs"), result, mask, what=f"{t} imfs")
             sidx = None
@@ -679,7 +717,7 @@ def _apply(prep: PreparedBlend, decs: Mapping[str, Decomposition]) -> tuple[Deco
         rec.update({"imfs": [int(i) + 1 for i in idx], "gain": gain if op.op not in ("cut", "drop") else None})
         if sidx is not None:
             rec["from_imfs"] = [int(i) + 1 for i in sidx]
-        records.append({**rec, "_mask": mask, "_imfs": idx, "_src_imfs": sidx})
+        records.append({**rec, "_mask": mask, "_imfs": idx, "_src_imfs": sidx, "_after": result})
     return result, records
 
 
@@ -716,7 +754,7 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
     from .fidelity import bvh_round_trip_m, measure_fidelity
 
     t_all = time.perf_counter()
-    prep = prepare_blend(scenario, data_root=data_root, progress_on=progress)
+    prep = prepare_blend(scenario, data_root=data_root, cache_dir=cache_dir, progress_on=progress)
     sc = prep.scenario
     t0 = time.perf_counter()
     decs, dec_info = decompose_prepared(prep, cache_dir=cache_dir, progress_on=progress)

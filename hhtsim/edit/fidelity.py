@@ -1,17 +1,17 @@
 """Does a blend contain what its scenario asked for? Figures for ``blend.json``.
 
 Per operation, on the final edited decomposition (so a later operation that undoes an earlier
-one shows up):
+one shows up; right after the operation when a later ``merge`` renumbers the IMFs):
 
 * IMF operations with a source (``replace``, ``add``, ``subtract``, ``paste``): in the touched
   channels, the band content of the result ``out`` (the sum of the touched IMFs) against the
   intended content (the source's band for a replace or paste, base + gain x source for an add),
-  the source's band and the base dance's own band: cosine similarities ``corr_intended``,
-  ``corr_source``, ``corr_base``, the share of the result's band energy along the source
+  the source's band and the band as it was before the operation: cosine similarities
+  ``corr_intended``, ``corr_source``, ``corr_before``, the share of the result's band energy along the source
   (``source_energy_share = corr_source**2``) and, when IMFs pair one to one, the cosine of each
   result IMF with its source IMF. A paste is measured inside its window only.
-* ``gain`` / ``drop`` / ``cut``: the achieved gain of the band against the base's
-  (``<out, base> / <base, base>``; 0 expected for drop and cut).
+* ``gain`` / ``drop`` / ``cut``: the achieved gain of the band against the band before the
+  operation (``<out, before> / <before, before>``; 0 expected for drop and cut).
 * ``trend``: the low-pass posture difference (metres) of the blend to the intended trend and to
   the base dance's trend, both as motions (the paper's Fig. 9), on pelvis-relative,
   heading-free joint positions of the touched joints, low-passed below the slowest IMF
@@ -104,6 +104,7 @@ def _band(dec: Decomposition, idx, mask, frames=None) -> np.ndarray:
 
 
 def _imf_op(rec: Mapping, result: Decomposition, base: Decomposition, src: Decomposition | None) -> dict:
+    """``base``: the decomposition the operation was applied to."""
     mask, idx, sidx = rec["_mask"], rec["_imfs"], rec["_src_imfs"]
     frames = None
     if rec["op"] in ("paste", "cut"):
@@ -111,7 +112,7 @@ def _imf_op(rec: Mapping, result: Decomposition, base: Decomposition, src: Decom
         frames = np.flatnonzero(w > 0.999) if np.any(w > 0.999) else np.flatnonzero(w > 0)
     out = _band(result, idx, mask, frames)
     own = _band(base, idx, mask, frames)
-    fig: dict = {"corr_base": cosine(out, own)}
+    fig: dict = {"corr_before": cosine(out, own)}
     if rec["op"] in ("gain", "drop", "cut"):
         e = float(np.sum(own * own))
         fig["achieved_gain"] = float(np.sum(out * own) / e) if e > 0 else None
@@ -225,7 +226,11 @@ def measure_fidelity(motion: Motion, sources: Mapping[str, Motion], base: str,
         if rec["op"] == "trend":
             fig = _trend_op(rec, motion, base, channel_names, result, decs, motion_of)
         else:
-            fig = _imf_op(rec, result, decs[base], decs.get(rec.get("from")) if rec.get("from") else None)
+            # the final result, unless a later merge renumbered its IMFs: then right after the op
+            after = rec.get("_after", result)
+            final = result if result.n_imfs == after.n_imfs else after
+            fig = _imf_op(rec, final, rec.get("_before", decs[base]),
+                          decs.get(rec.get("from")) if rec.get("from") else None)
         per_op.append({"label": rec["label"], "op": rec["op"], **fig})
     joints: set[str] = set()
     for m in touched:

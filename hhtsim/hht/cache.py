@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import HHTSimError
-from ..io.atomic import atomic_path
+from ..io.atomic import atomic_path, atomic_write_text
 from ..io.jsonio import to_jsonable
 from .decomposition import Decomposition
 
@@ -112,7 +112,9 @@ class DecompositionCache:
     Attributes
     ----------
     stats : CacheStats
-        ``hits``, ``misses`` and ``recomputed_corrupt`` of this object.
+        ``hits``, ``misses`` and ``recomputed_corrupt`` of decompositions, by this object.
+    record_stats : CacheStats
+        The same for small JSON records (:meth:`get_or_compute_record`).
 
     Examples
     --------
@@ -138,6 +140,7 @@ class DecompositionCache:
         if not os.access(self.root, os.W_OK | os.X_OK):
             raise HHTSimError(f"cache {self.root}: not a writable folder")
         self.stats = CacheStats()
+        self.record_stats = CacheStats()
 
     def path_for(self, key: Mapping) -> Path:
         """The entry file of ``key`` (it may not exist)."""
@@ -201,6 +204,51 @@ class DecompositionCache:
         else:
             self.stats.misses += 1
         return result
+
+    def get_or_compute_record(self, key: Mapping, compute: Callable[[], Mapping]) -> dict:
+        """Like :meth:`get_or_compute` for a small JSON-serialisable result (e.g. a beat
+        grid): stored as checksummed JSON in ``root/records/``, counted in ``record_stats``."""
+        digest = cache_key_digest(key)
+        path = self.root / "records" / digest[:2] / f"{digest}.json"
+        canon = _canonical(key)
+        try:
+            found = self._read_record(path, canon)
+        except _Corrupt as exc:
+            found = None
+            warnings.warn(f"cache entry {path} is corrupt ({exc}); recomputing it", CacheWarning, stacklevel=2)
+        if found is None:
+            path.parent.mkdir(parents=True, exist_ok=True)
+            with self._lock(path):
+                try:
+                    found = self._read_record(path, canon)
+                except _Corrupt:
+                    found = None
+                if found is None:
+                    record = to_jsonable(dict(compute()))
+                    body = json.dumps({"key": canon, "record": record}, sort_keys=True, allow_nan=False)
+                    atomic_write_text(path, json.dumps({"format": FORMAT, "version": VERSION, "body": body,
+                                                        "checksum": hashlib.sha256(body.encode()).hexdigest()}))
+                    self.record_stats.misses += 1
+                    return json.loads(body)["record"]
+        self.record_stats.hits += 1
+        return found
+
+    @staticmethod
+    def _read_record(path: Path, canon: str) -> dict | None:
+        if not path.is_file():
+            return None
+        try:
+            outer = json.loads(path.read_text(encoding="utf-8"))
+            body = outer["body"]
+            ok = outer.get("format") == FORMAT and hashlib.sha256(body.encode()).hexdigest() == outer["checksum"]
+            inner = json.loads(body)
+        except (OSError, ValueError, KeyError, TypeError, UnicodeDecodeError):
+            raise _Corrupt("unreadable") from None
+        if not ok:
+            raise _Corrupt("checksum mismatch")
+        if inner.get("key") != canon:
+            raise _Corrupt("entry belongs to another key")
+        return inner["record"]
 
     # ----------------------------------------------------------------------------- storage
     @contextmanager
