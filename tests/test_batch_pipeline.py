@@ -82,7 +82,7 @@ def first_batch(client, sweep):
     root, _ = sweep
     out = root / "results"
     jobs = make_jobs(find_scenarios([root / "sweep"]), out)
-    settings = BatchSettings(cache_dir=str(root / "cache"), render="thumbnails", repair="never")
+    settings = BatchSettings(cache_dir=str(root / "cache"), render="thumbnails", repair="auto")
     return out, run_batch(jobs, settings, out, client=client, progress=False)
 
 
@@ -98,7 +98,15 @@ def test_batch_of_a_sweep_decomposes_the_shared_dances_once(first_batch):
     for n in good:
         r = rows[n]
         assert r["params"] == {"operations[1].gain": float(n.split("=")[1])}
-        assert r["verdict"] == r["blend_verdict"] and r["repaired"] is False  # repair = never
+        # repair = "auto": only a blend that fails its check is repaired; the row judges the
+        # delivered motion (the repaired one), and keeps the blend's own verdict and penalty
+        assert r["repaired"] is (r["blend_verdict"] == "fail")
+        blend_quality = read_json(out / r["outputs"].get("blend_quality", r["outputs"]["quality"]))
+        assert blend_quality["penalty"] == pytest.approx(r["blend_penalty"])
+        if r["repaired"]:
+            assert (out / r["outputs"]["repaired_bvh"]).is_file()
+            assert r["outputs"]["quality"].endswith("repaired_quality.json")
+            assert set(read_json(out / r["outputs"]["repair"])) >= {"before", "after"}
         assert set(r["timings_s"]) == {"load", "decompose", "blend", "check", "repair", "render", "summarise"}
         for key in ("blend_bvh", "blend_json", "quality", "thumbnail", "spectrum", "result"):
             assert (out / r["outputs"][key]).is_file(), (n, key)
@@ -106,6 +114,7 @@ def test_batch_of_a_sweep_decomposes_the_shared_dances_once(first_batch):
         assert quality["format"] == "hhtsim.quality" and quality["penalty"] == pytest.approx(r["penalty"])
         assert set(r["metrics"]) >= {"skate_ratio", "ground_penetration_max_mm", "self_penetration_max_mm"}
         assert read_bvh(out / r["outputs"]["blend_bvh"]).n_frames == demo_motion(DEMO_SECONDS, fps=DEMO_FPS).n_frames
+    assert any(rows[n]["repaired"] for n in good), "no demo blend failed its check: the repair path went untested"
     # the gain on IMFs 1-2 does change the blend
     a, b = (read_bvh(out / rows[n]["outputs"]["blend_bvh"]).values for n in ("base__gain=0.5", "base__gain=2"))
     assert np.abs(a - b).max() > 1e-3

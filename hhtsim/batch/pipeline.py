@@ -135,18 +135,18 @@ def repair(job: Job, settings: BatchSettings, scenario, blended: Blended, checke
         return Delivered(blended.motion, report, body, False, {"quality": str(out / "quality.json")})
     from ..io.bvh import write_bvh
     from ..io.jsonio import write_json
-    from ..physics.check import check_motion
     from ..physics.repair import repair as repair_motion
 
-    fixed, info = repair_motion(blended.motion, humanoid=body, report=report, progress=False)
-    fixed_report = check_motion(fixed, body, _thresholds(scenario), progress=False)
+    fixed, info = repair_motion(blended.motion, body, _thresholds(scenario), progress=False)
+    fixed_report = info["report"]  # the repaired motion's check, same humanoid and thresholds
+    info = {k: v for k, v in info.items() if k != "report"}
     write_bvh(fixed, out / "repaired.bvh")
     fixed_report.write(out / "repaired_quality.json")
     write_json(out / "repair.json", info)
     return Delivered(fixed, fixed_report, body, True,
                      {"quality": str(out / "repaired_quality.json"), "repaired_bvh": str(out / "repaired.bvh"),
                       "blend_quality": str(out / "quality.json"), "repair": str(out / "repair.json")},
-                     dict(info))
+                     info)
 
 
 def render(job: Job, settings: BatchSettings, delivered: Delivered) -> dict:
