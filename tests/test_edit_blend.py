@@ -192,3 +192,17 @@ def test_the_demo_blend_of_make_demo(tmp_path, blend_cache_dir):
     assert replace["corr_source"] > 0.95 and gain["achieved_gain"] == pytest.approx(1.3)
     assert r.fidelity["untouched_joints_max_dev_m"] < 1e-6
     assert r.report["inputs"]["arms"]["time_map"]["kind"] == "beats"
+
+
+def test_euler_signals_and_uniform_stretch(dances, blend_cache_dir):
+    path = _scenario(dances, "euler_stretch", [{"op": "replace", "from": "c50", "joints": "upper"}],
+                     inputs=("a", "c50"), align={"length": "stretch", "root": "mean"},
+                     decomposition={"representation": "euler", "seed": 0})
+    r = _run(path, blend_cache_dir)
+    assert r.report["inputs"]["c50"]["time_map"] == {"kind": "stretch", "factor": pytest.approx(4.98 / 8.0, rel=0.01)}
+    assert r.motion.n_frames == hhtsim.read_bvh(dances / "a.bvh").n_frames
+    sk = r.motion.skeleton
+    lower = [sk.index(n) for n in joint_groups(sk)["lower"]]
+    assert np.abs(FK(r.motion)[:, lower] - FK(r.sources["a"])[:, lower]).max() < 1e-6
+    assert any(n.endswith("rotation_deg") for n in r.report["decomposition"]["channels"])
+    assert r.fidelity["operations"][0]["corr_source"] > 0.999

@@ -313,23 +313,24 @@ def _check_imf_numbers(scenario: Scenario, bound: int, n_frames: int, fps: float
                            f"min_hz = {s.min_hz} is at or above the Nyquist frequency {fps / 2:g} Hz")
 
 
-def _beats_cached(scenario: Scenario, name: str, clip: Motion, start_s: float, data_root, cache):
+def _beats_cached(scenario: Scenario, name: str, performance: Motion, span: tuple[float, float],
+                  data_root, cache):
     """:func:`_beats_for`, through the cache's records when there is a cache (beat tracking
     loads librosa, which costs more than a cached decomposition)."""
     if cache is None:
-        return _beats_for(scenario, name, clip, start_s, data_root)
+        return _beats_for(scenario, name, performance, span, data_root)
     from ..beats import Beats
     from ..hht.cache import array_sha256
 
     opts = dict(scenario.inputs[name].beats)
     if "audio" in opts:
         opts["audio_sha256"] = _sha256_file(scenario.resolve_file(opts["audio"], data_root))
-        opts["start_s"] = start_s
-    key = {"what": "hhtsim beats", "hhtsim": __version__, "values": array_sha256(clip.values),
-           "fps": clip.fps, "joints": list(clip.skeleton.joint_names), "options": opts}
+    key = {"what": "hhtsim beats", "hhtsim": __version__, "values": array_sha256(performance.values),
+           "fps": performance.fps, "joints": list(performance.skeleton.joint_names), "options": opts,
+           "span_s": list(span)}
 
     def compute():
-        b = _beats_for(scenario, name, clip, start_s, data_root)
+        b = _beats_for(scenario, name, performance, span, data_root)
         return {"tempo_bpm": b.tempo_bpm, "beat_times_s": b.beat_times_s, "strong": b.strong,
                 "beats_per_bar": b.beats_per_bar, "source": b.source, "duration_s": b.duration_s,
                 "settings": dict(b.settings), "note": b.note}
@@ -339,27 +340,34 @@ def _beats_cached(scenario: Scenario, name: str, clip: Motion, start_s: float, d
                  r["beats_per_bar"], r["source"], r["duration_s"], r["settings"], r["note"])
 
 
-def _beats_for(scenario: Scenario, name: str, clip: Motion, start_s: float, data_root):
+def _beats_for(scenario: Scenario, name: str, performance: Motion, span: tuple[float, float], data_root):
+    """Beats of a dance's part ``span`` (seconds of the performance, after its rest frame).
+
+    Tracked over the whole performance (or its music), then cut to the part: a tempo from a
+    few seconds of motion is far less certain than one from the whole dance.
+    """
     from ..beats import beats_from_audio, beats_from_motion, fixed_beats
 
     spec = scenario.inputs[name]
     opts = dict(spec.beats)
     source = opts.pop("source", "motion")
     t = f"inputs.{name}.beats"
+    start, end = span
     try:
         if source == "fixed":
-            return fixed_beats(opts["bpm"], clip.duration_s, beats_per_bar=opts.get("beats_per_bar", 4))
+            return fixed_beats(opts["bpm"], end - start, beats_per_bar=opts.get("beats_per_bar", 4))
         if source == "audio":
             path = scenario.resolve_file(opts.pop("audio"), data_root, what=f"[{t}] audio")
             b = beats_from_audio(path, **opts)
-            keep = (b.beat_times_s >= start_s) & (b.beat_times_s < start_s + clip.duration_s)
-            return replace(b, beat_times_s=b.beat_times_s[keep] - start_s, strong=b.strong[keep],
-                           duration_s=clip.duration_s)
-        if "joints" in opts:
-            opts["joints"] = list(select_joints(clip.skeleton, opts["joints"]))
-        return beats_from_motion(clip, **opts)
+        else:
+            if "joints" in opts:
+                opts["joints"] = list(select_joints(performance.skeleton, opts["joints"]))
+            b = beats_from_motion(performance, **opts)
     except ParameterError as exc:
         raise _err(scenario, t, str(exc)) from None
+    keep = (b.beat_times_s >= start - _EPS_S) & (b.beat_times_s < end - _EPS_S)
+    return replace(b, beat_times_s=np.maximum(b.beat_times_s[keep] - start, 0.0), strong=b.strong[keep],
+                   duration_s=end - start)
 
 
 def _sample(clip: Motion, times_s: np.ndarray, fps: float) -> Motion:
@@ -408,7 +416,7 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
         raw[n] = read_bvh(paths[n], length_unit_m=sc.inputs[n].length_unit_m)
     from ..motion.ops import detect_rest_frame
 
-    rests, clips, spans = {}, {}, {}
+    rests, performances, clips, spans = {}, {}, {}, {}
     for n in names:
         spec = sc.inputs[n]
         auto = "auto" in (spec.rest_pose, spec.rest_frame) and raw[n].n_frames >= 4
@@ -417,6 +425,7 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
         mode = {"auto": "drop" if is_rest else "keep"}.get(spec.rest_frame, spec.rest_frame)
         m = _drop_rest(raw[n], mode)
         spans[n] = _clip_span(sc, sc.inputs[n], m)
+        performances[n] = m
         clips[n] = _cut(m, *spans[n])
     fps = float(sc.output.fps or clips[base].fps)
     al = sc.align
@@ -479,7 +488,7 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
         cache = DecompositionCache(cache_dir) if cache_dir is not None else None
         with progress("blend: beats", total=len(names), unit="dance", show=progress_on) as bar:
             for n in names:
-                beats[n] = _beats_cached(sc, n, clips[n], spans[n][0], data_root, cache)
+                beats[n] = _beats_cached(sc, n, performances[n], spans[n], data_root, cache)
                 bar.set_postfix_str(f"{n} {beats[n].tempo_bpm:.1f} BPM")
                 bar.update(1)
     timings["beats_s"] = time.perf_counter() - t0
