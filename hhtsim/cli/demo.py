@@ -47,11 +47,15 @@ def _cmd_demo(args) -> int:
         ["decompose", bvh, "-o", str(out / "demo_decomposition.npz")],
         ["analyze", bvh, "--channel", "Xrotation", "-o", str(out / "analysis")],
         ["blend", blend, "-o", str(out / "blend"), "--cache", str(out / "cache")],
+        # a small batch: a 3 x 2 sweep of the demo blend, checked, repaired, in report.html
+        ["sweep", blend, "--grid", "operations[1].gain=1,1.3,1.6", "--grid", "operations[0].joints=upper,arms",
+         "-o", str(out / "sweep")],
+        ["batch", str(out / "sweep"), "-o", str(out / "batch"), "--cache", str(out / "cache"), "--resume"],
     ]
     for argv in steps:
         print(f"\n$ hhtsim {' '.join(argv)}", flush=True)
         rc = main(argv)
-        if rc:
+        if rc and not (argv[0] == "batch" and rc == 1):  # 1: some blends over thresholds, shown
             return rc
     print(f"\ndemo finished: see {out}/")
     return 0
