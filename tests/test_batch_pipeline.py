@@ -129,7 +129,7 @@ def test_batch_of_a_sweep_decomposes_the_shared_dances_once(first_batch):
     assert html.count("data:image/png;base64,") == 6  # a thumbnail and a spectrum per blend
 
 
-def test_corrupt_cache_entry_is_detected_and_recomputed(client, sweep, first_batch):
+def test_corrupt_cache_entry_is_detected_and_recomputed_and_videos_are_linked(client, sweep, first_batch):
     root, paths = sweep
     out1, _outcome1 = first_batch
     (entry,) = [p for p in (root / "cache").rglob("*.npz")]
@@ -138,9 +138,11 @@ def test_corrupt_cache_entry_is_detected_and_recomputed(client, sweep, first_bat
     entry.write_bytes(bytes(data))
     out = root / "again"
     jobs = make_jobs([paths[1]], out)
-    settings = BatchSettings(cache_dir=str(root / "cache"), render="none", repair="never")
+    settings = BatchSettings(cache_dir=str(root / "cache"), render="video", repair="never")
     outcome = run_batch(jobs, settings, out, client=client, progress=False)
     (row,) = outcome.rows
+    assert (out / row["outputs"]["video"]).stat().st_size > 1000
+    assert f'href="{row["outputs"]["video"]}"' in (out / "report.html").read_text()
     assert row["cache"]["recomputed_corrupt"] == 1 and row["cache"]["hits"] == 0
     before = read_bvh(out1 / f"scenarios/{row['scenario']}/blend.bvh").values
     assert np.array_equal(read_bvh(out / row["outputs"]["blend_bvh"]).values, before)  # same blend
