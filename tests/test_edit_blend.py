@@ -206,3 +206,23 @@ def test_euler_signals_and_uniform_stretch(dances, blend_cache_dir):
     assert np.abs(FK(r.motion)[:, lower] - FK(r.sources["a"])[:, lower]).max() < 1e-6
     assert any(n.endswith("rotation_deg") for n in r.report["decomposition"]["channels"])
     assert r.fidelity["operations"][0]["corr_source"] > 0.999
+
+
+def test_beats_from_music_and_a_fixed_grid(dances, blend_cache_dir, tmp_path):
+    import soundfile as sf
+
+    sr = 22050
+    y = np.zeros(int(9.0 * sr))
+    for t in np.arange(0.0, 9.0, 0.6):  # 100 BPM clicks: dance b's tempo
+        i = int(t * sr)
+        y[i : i + 200] = np.hanning(200) * np.sin(2 * np.pi * 1500 * np.arange(200) / sr)
+    sf.write(tmp_path / "clicks.wav", y, sr)
+    d = {"description": "music", "inputs": {
+        "a": {"file": str(dances / "a.bvh"), "beats": {"source": "fixed", "bpm": 120.0}},
+        "b": {"file": str(dances / "b.bvh"), "beats": {"audio": "clicks.wav"}}},
+        "align": {"beats": True}, "decomposition": {"seed": 0},
+        "operations": [{"op": "replace", "from": "b", "joints": "arms"}], "output": {"skeleton": "a"}}
+    r = _run(write_scenario(d, tmp_path / "music.toml"), blend_cache_dir)
+    assert r.report["inputs"]["b"]["beats"]["source"].startswith("audio")
+    assert r.report["inputs"]["a"]["beats"]["tempo_bpm"] == 120.0
+    assert r.report["inputs"]["b"]["time_map"]["mean_speed"] == pytest.approx(1.2, rel=0.02)

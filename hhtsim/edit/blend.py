@@ -289,9 +289,9 @@ def _check_method_options(scenario: Scenario) -> dict:
 
 
 def _max_imfs_bound(n_frames: int, opts: Mapping) -> int:
-    """More IMFs than this cannot come out of ``n_frames`` samples: each IMF holds at least
-    one oscillation fewer than ... in practice NA-MEMD gives about log2(T) + 2; the bound is
-    generous (2 log2 T) so a plausible request is never refused before decomposing."""
+    """An IMF count no decomposition of ``n_frames`` samples reaches: NA-MEMD gives about
+    log2(T) + 2 IMFs here (8-12 for 400 frames); twice log2(T) leaves room, so a request the
+    data may satisfy is never refused before decomposing (the exact check follows it)."""
     bound = int(2 * np.log2(max(n_frames, 2)))
     if opts.get("max_imfs") is not None:
         bound = min(bound, int(opts["max_imfs"]))
