@@ -14,7 +14,7 @@ import batch_standins as sb
 import dask
 import pytest
 
-from hhtsim.batch.cluster import open_client
+from hhtsim.batch.cluster import client_info, open_client
 from hhtsim.batch.results import RESULTS_NAME, read_rows
 from hhtsim.batch.runner import run_batch
 from hhtsim.batch.stages import BatchSettings
@@ -28,6 +28,10 @@ SETTINGS = BatchSettings(render="none")
 def client():
     with open_client(workers=2, memory_per_worker=2 * 10**9) as (c, info):
         assert info.n_workers == 2 and info.kind == "local"
+        # the bound each worker's nanny enforces, as the scheduler reports it
+        assert client_info(c).memory_per_worker == 2 * 10**9
+        assert c.run(lambda: __import__("os").environ["NUMBA_NUM_THREADS"]) == dict.fromkeys(
+            c.scheduler_info()["workers"], "1")
         yield c
 
 
