@@ -1,7 +1,8 @@
 """Calibrate the physics gate on the unedited real clips of ../shared/data.
 
 Prints, for every BVH file (rest frame dropped, humanoid built with the clip as reference),
-the summary metrics normalised to a 1.70 m figure (lengths x 1.70 / height, PFC x its square),
+the summary metrics normalised to a 1.70 m figure at 30 fps (lengths x 1.70 / height, PFC x
+its square, skating per frame x fps / 30),
 then the largest value of each over all clips and the limit that leaves a margin above it
 (x 1.25, rounded up to two significant digits): the defaults of
 ``hhtsim.physics.thresholds.Thresholds``. Run: ``.venv/bin/python benchmarks/calibrate_physics.py``
@@ -17,7 +18,7 @@ from pathlib import Path
 
 import hhtsim
 from hhtsim.physics import build_model, check_motion
-from hhtsim.physics.thresholds import LIMIT_KEYS, SCALING, Thresholds
+from hhtsim.physics.thresholds import FPS_SCALING, LIMIT_KEYS, SCALING, Thresholds
 
 DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
 SHOW = {
@@ -52,7 +53,8 @@ def main(argv) -> int:
         rep = check_motion(motion, body, th, progress=False)
         s = rep.summary
         k = 1.70 / body.height_m
-        norm = {key: s[key] * k ** SCALING[key] for key in LIMIT_KEYS}
+        rate = motion.fps / th.reference_fps
+        norm = {key: s[key] * k ** SCALING[key] * rate ** -FPS_SCALING.get(key, 0) for key in LIMIT_KEYS}
         rows.append((path.relative_to(data).as_posix(), body, s, norm, rep, time.perf_counter() - t0))
     keys = list(LIMIT_KEYS)
     head = ["clip", "fps", "s", "height m", "mass kg"] + [SHOW[k] for k in keys] + ["penalty", "verdict"]

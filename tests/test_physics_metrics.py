@@ -203,5 +203,6 @@ def test_real_walks_skate_little():
     for walk in ("bandai/dataset-1_walk_normal_001.bvh", "cmu/007_01.bvh"):
         c = clip(walk)
         s = check_motion(c.motion, c.humanoid, progress=False).summary
-        assert s["skating_mm_per_contact_frame"] < Thresholds().limit("skating_mm_per_contact_frame", c.humanoid.height_m)
+        limit = Thresholds().limit("skating_mm_per_contact_frame", c.humanoid.height_m, c.motion.fps)
+        assert s["skating_mm_per_contact_frame"] < limit
         assert s["contact_ratio"] > 0.9  # a walk always has a foot down

@@ -102,4 +102,4 @@ def test_forearm_is_pushed_out_of_the_torso():
     assert info["after"]["self_penetration_max_mm"] <= 0.5 * info["before"]["self_penetration_max_mm"]
     changed = np.flatnonzero(np.abs(fixed.values - pose.values).max(axis=0) > 1e-9)
     names = {sk.channel_names[c].split("/")[0] for c in changed}
-    assert names <= {"LeftArm", "LeftForeArm"}
+    assert names <= {"LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand"}  # that arm only

@@ -71,13 +71,14 @@ def test_not_a_report_is_refused(tmp_path):
 def test_penalty_is_the_documented_weighted_sum(walk_report):
     c, rep = walk_report
     th, H = rep.thresholds, c.humanoid.height_m
-    expected = sum(DEFAULT_WEIGHTS[k] * rep.summary[k] / th.limit(k, H) for k in LIMIT_KEYS
+    fps = c.motion.fps
+    expected = sum(DEFAULT_WEIGHTS[k] * rep.summary[k] / th.limit(k, H, fps) for k in LIMIT_KEYS
                    if math.isfinite(rep.summary[k]))
     assert rep.penalty == pytest.approx(expected, rel=1e-12)
     assert rep.summary["penalty"] == rep.penalty
-    at_limits = {k: th.limit(k, H) for k in LIMIT_KEYS}
-    assert penalty(at_limits, th, H)[0] == pytest.approx(1.0)  # the weights sum to 1
-    verdict, failures, missing = judge({**at_limits, "pfc": 1.01 * at_limits["pfc"]}, th, H)
+    at_limits = {k: th.limit(k, H, fps) for k in LIMIT_KEYS}
+    assert penalty(at_limits, th, H, fps)[0] == pytest.approx(1.0)  # the weights sum to 1
+    verdict, failures, missing = judge({**at_limits, "pfc": 1.01 * at_limits["pfc"]}, th, H, fps)
     assert verdict == "fail" and [f["metric"] for f in failures] == ["pfc"] and not missing
 
 
@@ -86,6 +87,8 @@ def test_limits_scale_with_height():
     assert th.limit("skating_mm_per_contact_frame", 0.85) == pytest.approx(0.5 * th.max_skating_mm_per_contact_frame)
     assert th.limit("pfc", 0.85) == pytest.approx(0.25 * th.max_pfc)
     assert th.limit("skate_ratio", 0.85) == th.max_skate_ratio
+    assert th.limit("skating_mm_per_contact_frame", 1.7, fps=120.0) == pytest.approx(
+        0.25 * th.max_skating_mm_per_contact_frame)  # 4 x the frames for the same speed
     fixed = Thresholds(scale_with_height=False)
     assert fixed.limit("ground_penetration_max_mm", 0.85) == fixed.max_ground_penetration_max_mm
 

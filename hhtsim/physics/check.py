@@ -69,12 +69,12 @@ def check_motion(motion: Motion, humanoid: Humanoid | None = None,
     if progress:
         note("measuring contacts, skating, penetration, PFC")
     series, summary, events = measure(rep, body, th, wrench)
-    total, terms = penalty(summary, th, body.height_m)
+    total, terms = penalty(summary, th, body.height_m, motion.fps)
     summary["penalty"] = total
-    verdict, failures, missing = judge(summary, th, body.height_m)
+    verdict, failures, missing = judge(summary, th, body.height_m, motion.fps)
     return QualityReport(
         fingerprint=fingerprint(motion), series=series, self_penetration_events=events,
-        summary=summary, thresholds=th, limits=th.limits(body.height_m), verdict=verdict,
+        summary=summary, thresholds=th, limits=th.limits(body.height_m, motion.fps), verdict=verdict,
         failures=failures, penalty=total, penalty_terms=terms, missing=missing,
         humanoid={"height_m": body.height_m, "mass_kg": body.mass_kg, "sha256": body.sha256,
                   "build": dict(body.build)},

@@ -4,7 +4,7 @@ Footskate cleanup after Kovar, Schreiner & Gleicher (2002): the plants are the f
 of the quality check; in each, the point the foot stands on (the lowest of its heel, ball and
 toe spheres, so the foot may roll from heel to toe) is held where it was (the correction
 undoes its slip frame by frame, centred on the plant's mean position) and the foot's lowest
-point is put on the floor (grounding); the
+point is put on the floor (grounding), and a swinging foot below the floor is lifted out; the
 per-frame corrections are blended into the neighbouring frames with 2t^3 - 3t^2 + 1 so the
 foot eases into and out of the lock; the root is lowered (smoothly) where a leg could not
 reach; then an analytic two-bone IK per leg (hip and knee rotate, the knee in its own plane)
@@ -12,7 +12,8 @@ moves the ankle by the correction while the foot keeps its world orientation, so
 foot moves rigidly onto its target.
 
 Self-penetration removal runs first (a leg moved off the other leg moves its foot, which the
-footskate cleanup then puts back): for each frame where an arm or a leg penetrates another body part
+footskate cleanup then puts back; legs the cleanup's IK crosses again are then turned apart
+about their hip-ankle axes, which moves knees and keeps feet): for each frame where an arm or a leg penetrates another body part
 deeper than the tolerance, a small optimisation (scipy L-BFGS-B) over the Euler channels of
 the offending limb's joints (an arm: shoulder and elbow; leg against leg: both hips) minimises
 the squared penetration depth of the frame plus a cost on the change (1 cm of depth weighs as
@@ -42,6 +43,7 @@ __all__ = ["euler_near", "repair", "smoothstep_blend", "two_bone_ik", "upper_bod
 BLEND_S = 0.2          # corrections fade in and out over this many seconds
 SELF_WEIGHT_DEG = 5.0  # 1 cm of penetration costs as much as this change of a channel
 SELF_MAX_DEG = 60.0    # a channel moves at most this far
+SELF_PASSES = 3        # optimisation passes over the frames still penetrating
 
 
 def euler_near(R: np.ndarray, order: str, reference_deg: np.ndarray) -> np.ndarray:
@@ -194,7 +196,11 @@ def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep,
             lock = -np.cumsum(np.vstack([np.zeros((1, 2)), slip[a + 1:b]]), axis=0)
             corr[a:b, :2] = lock - lock.mean(axis=0)
             corr[a:b, 2] = -heights[a:b].min(axis=1)  # the lowest point on the floor
-        corrections[side] = smoothstep_blend(corr, contact, width)
+        # a swinging foot below the floor is lifted out of it
+        sole = heights.min(axis=1)
+        under = ~contact & (sole < 0)
+        corr[under, 2] = -sole[under]
+        corrections[side] = smoothstep_blend(corr, contact | under, width)
     if not corrections:
         return motion.values.copy(), 0, np.zeros(T)
 
@@ -215,15 +221,7 @@ def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep,
         from scipy.ndimage import maximum_filter1d, uniform_filter1d
 
         drop = uniform_filter1d(maximum_filter1d(drop, size=2 * width + 1), size=2 * width + 1)
-    values = motion.values.copy()
-    root = sk.moving_roots[-1]
-    if drop.any() and sk.has_position[root]:
-        par = int(sk.parents[root])
-        R_par = R_file[:, par] if par >= 0 else np.broadcast_to(np.eye(3), (T, 3, 3))
-        d_world = np.zeros((T, 3))
-        d_world[:, 2] = -drop
-        d_file = np.einsum("tba,tb->ta", R_par, (d_world @ A) / unit)  # into the parent frame
-        values[:, sk.position_columns[root]] += d_file
+    values = _raise_root(motion, -drop) if drop.any() else motion.values.copy()
     lowered = motion.with_values(values)
 
     # IK per leg, in the file frame
@@ -265,6 +263,37 @@ def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep,
     return values, plants, drop
 
 
+def _raise_root(motion: Motion, dz_m: np.ndarray) -> np.ndarray:
+    """Values with the body's moving root raised by ``dz_m`` (T,) metres (world Z)."""
+    sk = motion.skeleton
+    values = motion.values.copy()
+    root = sk.moving_roots[-1]
+    if not sk.has_position[root]:
+        return values
+    T = motion.n_frames
+    par = int(sk.parents[root])
+    R_par = global_transforms(motion)[0][:, par] if par >= 0 else np.broadcast_to(np.eye(3), (T, 3, 3))
+    d_world = np.zeros((T, 3))
+    d_world[:, 2] = dz_m
+    d_file = (d_world @ world_rotation(sk)) / sk.length_unit_m
+    values[:, sk.position_columns[root]] += np.einsum("tba,tb->ta", R_par, d_file)  # parent frame
+    return values
+
+
+def _grounding(motion: Motion, body: Humanoid, report) -> np.ndarray:
+    """Values with the root raised or lowered so the body's lowest point is on the floor where
+    the body must be supported (floating and penetration), and raised out of the floor
+    elsewhere (in flight only penetration counts); the offset is smoothed over BLEND_S."""
+    from scipy.ndimage import uniform_filter1d
+
+    lowest = np.asarray(report.series["lowest_point_mm"]) / 1000.0
+    supported = np.asarray(report.series["supported"], dtype=bool)
+    want = np.where(supported, -lowest, np.maximum(-lowest, 0.0))
+    width = max(1, round(BLEND_S * motion.fps))
+    dz = uniform_filter1d(want, size=2 * width + 1, mode="nearest")
+    return _raise_root(motion, dz)
+
+
 def _limb_joints(body: Humanoid, an, part_a: str, part_b: str) -> list[int]:
     """Joints to move for a penetrating pair of body parts (e.g. "left_arm", "torso")."""
     def side_part(p):
@@ -277,7 +306,13 @@ def _limb_joints(body: Humanoid, an, part_a: str, part_b: str) -> list[int]:
         if len(arms) == 2 and arms[0][0] != arms[1][0]:
             return sorted({an.arms[s].shoulder for s, _ in arms})
         s = arms[0][0]
-        return [an.arms[s].shoulder, an.arms[s].elbow]
+        arm = an.arms[s]
+        sk = body.skeleton
+        chain = [arm.shoulder, arm.elbow, arm.hand]
+        parent = int(sk.parents[arm.shoulder])
+        if parent >= 0 and an.parts[parent][1] == "arm":  # the collar
+            chain.insert(0, parent)
+        return [j for j in chain if sk.has_rotation[j]]
     legs = [s for s, k in ((sa, ka), (sb, kb)) if k in ("leg", "foot") and s in an.legs]
     if len(set(legs)) == 2:
         return sorted({an.legs[s].hip for s in legs})
@@ -285,7 +320,24 @@ def _limb_joints(body: Humanoid, an, part_a: str, part_b: str) -> list[int]:
 
 
 def _self_penetration(motion: Motion, body: Humanoid, th: Thresholds, progress: bool):
-    """Values with arms and legs moved out of other body parts; (values, frames treated)."""
+    """Values with arms and legs moved out of other body parts; (values, frames treated).
+
+    Passes repeat (up to SELF_PASSES) on the frames still or newly penetrating: a change
+    faded into a neighbouring frame can push a fast limb into the body there.
+    """
+    treated: set[int] = set()
+    current = motion
+    for k in range(SELF_PASSES):
+        values, frames = _self_pass(current, body, th, progress and k == 0)
+        if not frames:
+            break
+        treated |= frames
+        current = motion.with_values(values)
+    return current.values.copy(), len(treated)
+
+
+def _self_pass(motion: Motion, body: Humanoid, th: Thresholds, progress: bool):
+    """One pass of the self-penetration optimisation: (values, set of frames treated)."""
     import mujoco
     from scipy.optimize import minimize
 
@@ -309,7 +361,7 @@ def _self_penetration(motion: Motion, body: Humanoid, th: Thresholds, progress: 
             per_frame.setdefault(int(t), set()).update(joints)
     values = motion.values.copy()
     if not per_frame:
-        return values, 0
+        return values, set()
     qpos, mpos, mquat = qpos_from_motion(motion, model, body.joint_bodies)
     from .mjcf import joint_names_for
     from .replay import _addresses
@@ -357,9 +409,117 @@ def _self_penetration(motion: Motion, body: Humanoid, th: Thresholds, progress: 
             deltas[t, cols] = x
             active[t] = True
             bar.update(1)
-    width = max(1, round(BLEND_S * motion.fps))
+    width = max(1, round(0.5 * BLEND_S * motion.fps))
     values += smoothstep_blend(deltas, active, width)
-    return values, len(frames)
+    return values, set(frames)
+
+
+def _swivel_values(motion: Motion, an, psi_deg: dict, frames: np.ndarray, R_file, p_file) -> np.ndarray:
+    """Values with each leg turned by psi_deg[side] (degrees, per frame of ``frames``) about
+    its hip-ankle axis: the knee swings, the ankle stays and the foot keeps its orientation."""
+    from scipy.spatial.transform import Rotation
+
+    sk = motion.skeleton
+    values = motion.values.copy()
+    for side, psi in psi_deg.items():
+        leg = an.legs[side]
+        axis = p_file[frames, leg.ankle] - p_file[frames, leg.hip]
+        axis /= np.maximum(np.linalg.norm(axis, axis=1, keepdims=True), 1e-12)
+        rot = Rotation.from_rotvec(axis * np.deg2rad(psi)[:, None]).as_matrix()
+        hp, ap = int(sk.parents[leg.hip]), int(sk.parents[leg.ankle])
+        R_hp = R_file[frames, hp] if hp >= 0 else np.broadcast_to(np.eye(3), rot.shape)
+        hip_local = np.einsum("tba,tbc,tcd->tad", R_hp, rot, R_file[frames, leg.hip])
+        ankle_local = np.einsum("tba,tcb,tcd->tad", R_file[frames, ap], rot, R_file[frames, leg.ankle])
+        for j, local in ((leg.hip, hip_local), (leg.ankle, ankle_local)):
+            cols = sk.rotation_columns[j]
+            values[np.ix_(frames, cols)] = euler_near(local, sk.rotation_orders[j], values[np.ix_(frames, cols)])
+    return values
+
+
+def _leg_swivel(motion: Motion, body: Humanoid, th: Thresholds, contact: dict) -> tuple[np.ndarray, int]:
+    """Legs that penetrate each other, moved apart: a planted leg turns about its hip-ankle
+    axis (the knee swings, the foot stays where the footskate cleanup put it), a free leg
+    moves at the hip. (values, frames treated)."""
+    import mujoco
+    from scipy.optimize import minimize
+
+    from .replay import qpos_from_motion, replay
+
+    sk = motion.skeleton
+    an = anatomy(sk)
+    if set(an.legs) != {"left", "right"}:
+        return motion.values.copy(), 0
+    model = body.model()
+    tol = th.self_penetration_tolerance_m * th.scale(body.height_m)
+    c = replay(motion, body, progress=False).contacts
+    names = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) for g in range(model.ngeom)]
+    parts = [body.geom_parts.get(n, "") for n in names]
+    side_of = [p.split("_")[0] if p.endswith(("_leg", "_foot")) else "" for p in parts]
+    bad = (-c.dist_m > tol) & np.array([{side_of[a], side_of[b]} == {"left", "right"}
+                                        for a, b in zip(c.geom1, c.geom2)], dtype=bool)
+    frames = np.unique(c.frame[bad])
+    if not frames.size:
+        return motion.values.copy(), 0
+    R_file, p_file = global_transforms(motion)
+    data = mujoco.MjData(model)
+    lam = (0.01 / SELF_WEIGHT_DEG) ** 2
+    T = motion.n_frames
+    psi = {"left": np.zeros(T), "right": np.zeros(T)}
+    hip_cols = {s: sk.rotation_columns[an.legs[s].hip] for s in ("left", "right")}
+    delta = np.zeros_like(motion.values)
+
+    def values_for(t, x, free):
+        t_arr = np.array([t])
+        vals = _swivel_values(motion, an, {"left": x[:1], "right": x[1:2]}, t_arr, R_file, p_file)
+        k = 2
+        for s in free:
+            vals[t, hip_cols[s]] += x[k:k + 3]
+            k += 3
+        return vals
+
+    for t in frames:
+        free = [s for s in ("left", "right") if not contact[s][t]]
+
+        def cost(x, t=t, free=free):
+            vals = values_for(t, x, free)
+            q, mp, mq = qpos_from_motion(motion.with_values(vals[t:t + 1]), model, body.joint_bodies)
+            data.qpos[:] = q[0]
+            if model.nmocap:
+                data.mocap_pos[:], data.mocap_quat[:] = mp[0], mq[0]
+            mujoco.mj_kinematics(model, data)
+            mujoco.mj_collision(model, data)
+            d = data.contact.dist[: data.ncon]
+            g = data.contact.geom[: data.ncon]
+            self_c = (g[:, 0] != 0) & (g[:, 1] != 0) & (d < 0)
+            return float(np.sum(d[self_c] ** 2)) + lam * float(np.dot(x, x))
+
+        x0 = np.zeros(2 + 3 * len(free))
+        res = minimize(cost, x0, method="L-BFGS-B", bounds=[(-45.0, 45.0)] * len(x0),
+                       options={"maxiter": 40, "eps": 0.05})
+        if cost(res.x) < cost(x0):
+            psi["left"][t], psi["right"][t] = res.x[:2]
+            k = 2
+            for s in free:
+                delta[t, hip_cols[s]] = res.x[k:k + 3]
+                k += 3
+    active = np.zeros(T, dtype=bool)
+    active[frames] = True
+    width = max(1, round(0.5 * BLEND_S * motion.fps))
+    smooth = {k: smoothstep_blend(v, active, width) for k, v in psi.items()}
+    touched = np.flatnonzero((np.abs(smooth["left"]) > 1e-9) | (np.abs(smooth["right"]) > 1e-9))
+    values = motion.values.copy()
+    if touched.size:
+        values = _swivel_values(motion, an, {k: v[touched] for k, v in smooth.items()}, touched,
+                                R_file, p_file)
+    values += smoothstep_blend(delta, active, width)
+    return values, int(frames.size)
+
+
+def _with_support(report, source):
+    """``report`` with the ``supported`` series of ``source`` (same frames)."""
+    from dataclasses import replace
+
+    return replace(report, series={**report.series, "supported": source.series["supported"]})
 
 
 def upper_body_change_deg(before: Motion, after: Motion) -> float:
@@ -426,12 +586,23 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
     plants, drop = 0, np.zeros(motion.n_frames)
     if footskate:
         if progress:
-            note("footskate cleanup: plants, leg IK, root height")
-        labels = check_motion(fixed, body, th, progress=False, dynamics=False) if n_self else before
+            note("grounding and footskate cleanup: root height, plants, leg IK")
+        if n_self:
+            before_fix = check_motion(fixed, body, th, progress=False, dynamics=False)
+            before_fix = before_fix if not dynamics else _with_support(before_fix, before)
+        else:
+            before_fix = before
+        fixed = motion.with_values(_grounding(fixed, body, before_fix), repaired=True)
+        labels = check_motion(fixed, body, th, progress=False, dynamics=False)
         rep = replay(fixed, body, collisions=False, progress=False)
         feet = foot_spheres(body, rep.geom_xpos, rep.geom_xmat)
         values, plants, drop = _footskate(fixed, body, th, labels, feet, motion.fps)
         fixed = motion.with_values(values, repaired=True)
+        if self_penetration:  # legs the IK crossed: swing the knees apart, feet stay
+            contact = {s: np.asarray(labels.series[f"contact_{s}"]) for s in ("left", "right")}
+            values, n_legs = _leg_swivel(fixed, body, th, contact)
+            fixed = motion.with_values(values, repaired=True)
+            n_self += n_legs
     after = check_motion(fixed, body, th, progress=progress, dynamics=dynamics)
     info = {
         "before": dict(before.summary), "after": dict(after.summary),

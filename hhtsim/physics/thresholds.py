@@ -2,7 +2,8 @@
 
 Every length and speed here is for a ``reference_height_m`` (1.70 m) figure and is scaled by
 ``height_m / reference_height_m`` for the humanoid being checked (PFC, which grows with the
-length unit squared, by that ratio squared); ratios and body-weight units are not scaled.
+length unit squared, by that ratio squared); ratios and body-weight units are not scaled. The
+skating limit per contact frame is for ``reference_fps`` (30) and scales with 30 / fps.
 The limits were calibrated on the unedited real clips of ../shared/data (see the README): each
 is the largest value any of them reached, rounded up with a margin, so every one of them passes.
 
@@ -23,7 +24,7 @@ from types import MappingProxyType
 
 from ..errors import ParameterError
 
-__all__ = ["DEFAULT_WEIGHTS", "LIMIT_KEYS", "SCALING", "Thresholds", "read_thresholds"]
+__all__ = ["DEFAULT_WEIGHTS", "FPS_SCALING", "LIMIT_KEYS", "SCALING", "Thresholds", "read_thresholds"]
 
 #: Penalty weight of each gated metric (they sum to 1, so a motion with every metric at its
 #: limit has penalty 1).
@@ -50,6 +51,9 @@ SCALING = MappingProxyType({
     "self_penetration_frame_ratio": 0, "pfc": 2, "root_residual_bw_p95": 0,
     "support_violation_ratio": 0,
 })
+#: How each limit scales with the frame rate (exponent of fps / reference fps): skating per
+#: frame is a speed times the frame time. (PFC is always evaluated at 30 fps.)
+FPS_SCALING = MappingProxyType({"skating_mm_per_contact_frame": -1})
 
 
 @dataclass(frozen=True)
@@ -75,6 +79,8 @@ class Thresholds:
     dynamics_cutoff_hz : low-pass cutoff of the finite-difference velocities before the
         accelerations for ``mj_inverse`` (zero-phase Butterworth, 2nd order).
     reference_height_m : the height the lengths above are given for.
+    reference_fps : the frame rate the per-frame limit (skating per contact frame) is given
+        for; it scales with reference_fps / fps.
     scale_with_height : scale them with the humanoid's height (False: use them as given).
 
     Limits (verdict "fail" when any is exceeded): ``max_<summary key>``.
@@ -94,8 +100,9 @@ class Thresholds:
     support_force_bw: float = 0.5
     dynamics_cutoff_hz: float = 6.0
     reference_height_m: float = 1.70
+    reference_fps: float = 30.0
     scale_with_height: bool = True
-    max_skating_mm_per_contact_frame: float = 2.7
+    max_skating_mm_per_contact_frame: float = 8.5
     max_skate_ratio: float = 0.64
     max_ground_penetration_max_mm: float = 130.0
     max_ground_penetration_mean_mm: float = 9.8
@@ -117,7 +124,8 @@ class Thresholds:
             object.__setattr__(self, f.name, float(v))
         if not isinstance(self.scale_with_height, bool):
             raise ParameterError(f"thresholds: scale_with_height={self.scale_with_height!r} must be true or false")
-        for k in ("reference_height_m", "hysteresis", "skate_window_s", "dynamics_cutoff_hz"):
+        for k in ("reference_height_m", "reference_fps", "hysteresis", "skate_window_s",
+                  "dynamics_cutoff_hz"):
             if getattr(self, k) <= 0:
                 raise ParameterError(f"thresholds: {k}={getattr(self, k)} must be > 0")
         if self.hysteresis < 1:
@@ -138,12 +146,15 @@ class Thresholds:
         """Length factor for a figure of ``height_m``."""
         return height_m / self.reference_height_m if self.scale_with_height else 1.0
 
-    def limit(self, key: str, height_m: float) -> float:
-        """The limit of summary ``key`` for a figure of ``height_m``."""
-        return getattr(self, LIMIT_KEYS[key]) * self.scale(height_m) ** SCALING[key]
+    def limit(self, key: str, height_m: float, fps: float | None = None) -> float:
+        """The limit of summary ``key`` for a figure of ``height_m`` at ``fps`` (default: the
+        reference fps)."""
+        rate = 1.0 if fps is None else fps / self.reference_fps
+        return (getattr(self, LIMIT_KEYS[key]) * self.scale(height_m) ** SCALING[key]
+                * rate ** FPS_SCALING.get(key, 0))
 
-    def limits(self, height_m: float) -> dict[str, float]:
-        return {k: self.limit(k, height_m) for k in LIMIT_KEYS}
+    def limits(self, height_m: float, fps: float | None = None) -> dict[str, float]:
+        return {k: self.limit(k, height_m, fps) for k in LIMIT_KEYS}
 
     # -- dict / file ----------------------------------------------------------------------
     def to_dict(self) -> dict:
