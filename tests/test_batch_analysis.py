@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import json
-
 import numpy as np
 import pytest
 from conftest import real_bvh
@@ -12,6 +10,7 @@ import hhtsim
 from hhtsim import ParameterError
 from hhtsim.batch.analysis import analyze_motions, comparison_table, format_comparison, write_analysis
 from hhtsim.cli import main
+from hhtsim.io.jsonio import loads_strict
 
 
 def _load(rel):
@@ -81,14 +80,23 @@ def test_white_noise_meets_the_fibonacci_relation_as_often(perfume):
     assert 1.6 < np.median(ratios) < 2.0
 
 
-def test_write_analysis_files_and_json(perfume, tmp_path):
-    written = write_analysis(perfume, tmp_path)
+def test_write_analysis_files_and_json(perfume, tmp_path, capsys):
+    written = write_analysis(perfume, tmp_path, progress=True)
+    assert "drawing figures: 9/9 figure" in capsys.readouterr().err
     for label in ("aachan", "kashiyuka"):
         for kind in ("hilbert_spectrum", "hilbert_spectrum_zoom", "hht_vs_stft", "imfs"):
             p = written[f"{label}_{kind}"]
             assert p.exists() and p.stat().st_size > 10_000
-    payload = json.loads((tmp_path / "analysis.json").read_text())
+    # strict JSON (a browser's JSON.parse rejects the bare NaN the old writer left)
+    payload = loads_strict((tmp_path / "analysis.json").read_text())
     assert payload["format"] == "hhtsim.analysis" and payload["mode"] == "joint"
+    for d in payload["dances"]:  # one per-beat row per beat, with its segment's times
+        rows, beats = d["per_beat"]["rows"], d["beats"]["beat_times_s"]
+        assert len(rows) == len(beats) == d["beats"]["n_beats"]
+        assert [r["start_s"] for r in rows] == pytest.approx(beats)
+        assert all(r["end_s"] > r["start_s"] for r in rows)
+        assert rows[-1]["end_s"] <= d["duration_s"] + 1e-9
+        assert len(rows[0]["wafa_hz"]) == d["n_imfs"]
     d = payload["dances"][0]
     assert d["n_imfs"] == len(d["imfs"]) == perfume.dances[0].n_imfs
     assert {"wafa_hz", "energy_share", "freq_range_hz", "singular"} <= set(d["imfs"][0])
@@ -113,12 +121,52 @@ def test_analyze_command_on_the_demo(tmp_path, capsys):
     bvh = tmp_path / "demo.bvh"
     hhtsim.write_bvh(hhtsim.demo_motion(seconds=12.0, bpm=120.0), bvh)
     out = tmp_path / "out"
-    assert main(["analyze", str(bvh), "--channel", "Xrotation", "--dirs", "32", "-o", str(out)]) == 0
-    text = capsys.readouterr().out
+    assert main(["analyze", str(bvh), "--channel", "Xrotation", "--dirs", "32", "--quiet",
+                 "-o", str(out)]) == 0
+    captured = capsys.readouterr()
+    text = captured.out
+    assert "sift in" not in captured.err and "drawing figures" not in captured.err
     assert "demo" in text and "BPM" in text
-    payload = json.loads((out / "analysis.json").read_text())
+    payload = loads_strict((out / "analysis.json").read_text())
     (d,) = payload["dances"]
     assert d["beats"]["tempo_bpm"] == pytest.approx(120.0, rel=0.02)
     # the demo bounces on every beat: an IMF sits at the 2 Hz beat frequency
     assert min(abs(i["wafa_pooled_hz"] - 2.0) for i in d["imfs"]) < 0.25
     assert (out / "demo_hilbert_spectrum.png").exists()
+
+
+def test_default_channel_carries_the_rhythm_not_the_heading(perfume):
+    """The most energetic hip channel is the slow heading of a turning dancer."""
+    from hhtsim.batch.analysis import rhythm_channel
+
+    a = perfume.dances[0]
+    dec, w = a.decomposition, hhtsim.wafa(a.decomposition)
+    most_energy = dec.channel_names[int(np.argmax(np.sum(dec.imfs ** 2, axis=(0, 1))))]
+    chosen = dec.channel_names[rhythm_channel(w, a.beats.tempo_bpm / 60.0)]
+    assert most_energy == "Hips/Yrotation_deg" and chosen != most_energy
+
+
+def test_music_shorter_than_the_dance_warns_and_limits_beats(tmp_path):
+    from conftest import DATA_DIR
+
+    music = DATA_DIR / "audio" / "sorohanro_-_solo-trumpet-06.ogg"
+    if not music.is_file():
+        pytest.skip(f"{music} not found")
+    dance = hhtsim.demo_motion(seconds=9.9, bpm=90.0, fps=30.0)
+    with pytest.warns(UserWarning, match=r"music \(sorohanro.*5\.33 s\) is shorter than the dance "
+                                         r"\(9\.9\d s\)"):
+        rep = analyze_motions({"demo": dance}, audio=music, channel="Xrotation", n_dirs=16)
+    (d,) = rep.dances
+    assert d.beats.beat_times_s.max() < 5.34 and d.notes and "shorter" in d.beats.note
+    assert d.segment_bounds_s[-1, 1] <= 5.34 + 60.0 / 90.0
+
+
+def test_clip_too_short_for_a_tempo_has_none_in_the_report():
+    short = hhtsim.demo_motion(seconds=0.75, fps=40.0)
+    rep = analyze_motions({"short": short}, channel="Xrotation", n_dirs=8)
+    (d,) = rep.dances
+    assert np.isnan(d.beats.tempo_bpm) and "too short to estimate a tempo" in d.notes[0]
+    payload = loads_strict(hhtsim.io.jsonio.dumps(rep.to_json()))
+    assert payload["dances"][0]["beats"]["tempo_bpm"] is None
+    assert payload["comparison"][0]["tempo_bpm"] is None
+    assert format_comparison(rep).splitlines()[1].split()[-2] == "-"

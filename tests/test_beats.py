@@ -397,6 +397,7 @@ def test_motion_beats_from_a_joint_group(demo_120):
     from hhtsim import select_joints
 
     feet = select_joints(demo_120.skeleton, "feet")
+    assert select_joints(demo_120, "feet") == feet  # a Motion works as well as its Skeleton
     b = beats_from_motion(demo_120, joints="feet")
     assert b.settings["joints"] == feet and _within(b.tempo_bpm, 120.0, 0.02)
     env_group, _ = motion_onset_envelope(demo_120, joints="feet")

@@ -110,9 +110,10 @@ def test_decompose_writes_a_loadable_decomposition(demo_bvh, tmp_path, method, e
     np.testing.assert_allclose(dec.reconstruct(), sig.values, atol=1e-10)
     assert dec.config["provenance"]["joints"] == "lower"
     # the table lists one row per IMF, with the energy shares adding up to 100 %
-    shares = [float(line.split()[-1].rstrip("%")) for line in text.splitlines()
+    shares = [float(line.split()[-2]) for line in text.splitlines()
               if line.strip()[:1].isdigit() and line.strip().endswith("%")]
     assert len(shares) == dec.n_imfs and sum(shares) == pytest.approx(100.0, abs=0.5)
+    assert "trend  the slow rest after the last IMF (posture, drift)" in text
 
 
 def test_errors_after_reading_name_the_file(tmp_path):
@@ -120,3 +121,93 @@ def test_errors_after_reading_name_the_file(tmp_path):
     hhtsim.write_bvh(hhtsim.demo_motion(seconds=0.03), short)  # 3 frames: too short to sift
     _one_line_error(run("decompose", short, "-o", tmp_path / "x.npz"), "short_clip.bvh:", "at least 4 samples")
     _one_line_error(run("analyze", short, "--joints", "Tail", "-o", tmp_path / "o"), "short_clip.bvh:", "Tail")
+
+
+# ------------------------------------------------------------------ issue 11: checks first
+
+
+@pytest.fixture
+def no_reading(monkeypatch):
+    """Fail the test if a command reads a BVH file (the checks must come first)."""
+    import hhtsim.cli.analysis as cli_analysis
+
+    def forbidden(*args, **kwargs):
+        raise AssertionError("the input was read before the options were checked")
+
+    monkeypatch.setattr(cli_analysis, "load_for_decomposition", forbidden)
+
+
+def _error_line(capsys, argv) -> str:
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1, err
+    return err[0]
+
+
+@pytest.mark.parametrize("flags, needle", [
+    (["--noise", "-0.5"], "argument --noise: -0.5: must be > 0"),
+    (["--noise", "0"], "argument --noise: 0: must be > 0"),
+    (["--seed", "-1"], "argument --seed: -1: must be >= 0"),
+    (["--bpm", "500"], "argument --bpm: 500: must be <= 300"),
+    (["--bpm", "10"], "argument --bpm: 10: must be >= 30"),
+    (["--dirs", "0"], "argument --dirs: 0: must be >= 1"),
+    (["--trials", "5"], "--trials applies to eemd and ceemdan"),
+    (["--tempo-range", "200,100"], "--tempo-range 200,100: need"),
+])
+def test_analyze_numbers_checked_at_parse_time(demo_bvh, tmp_path, capsys, no_reading, flags, needle):
+    assert needle in _error_line(capsys, ["analyze", str(demo_bvh), *flags, "-o", str(tmp_path / "o")])
+
+
+def test_outputs_and_audio_checked_before_reading(demo_bvh, tmp_path, capsys, no_reading):
+    a_file = tmp_path / "results"
+    a_file.write_text("not a folder")
+    assert "-o " + str(a_file) + ": is a file, not a folder" in _error_line(
+        capsys, ["analyze", str(demo_bvh), "-o", str(a_file)])
+    assert "is a file, not a folder" in _error_line(
+        capsys, ["analyze", str(demo_bvh), "-o", str(a_file / "sub")])
+    assert "--audio " + str(tmp_path) + ": is a folder; give a file" in _error_line(
+        capsys, ["analyze", str(demo_bvh), "--audio", str(tmp_path), "-o", str(tmp_path / "o")])
+    assert "input " + str(tmp_path / "nope.bvh") + ": no such file" in _error_line(
+        capsys, ["analyze", str(tmp_path / "nope.bvh"), "-o", str(tmp_path / "o")])
+    assert "use a name ending in .npz" in _error_line(
+        capsys, ["decompose", str(demo_bvh), "-o", str(tmp_path / "x.txt")])
+    (tmp_path / "d.npz").mkdir()
+    assert "is a folder; give a file name" in _error_line(
+        capsys, ["decompose", str(demo_bvh), "-o", str(tmp_path / "d.npz")])
+    assert "folder" in _error_line(
+        capsys, ["decompose", str(demo_bvh), "-o", str(tmp_path / "missing" / "x.npz")])
+
+
+def test_dirs_checked_against_the_channels_before_sifting(demo_bvh, tmp_path, capsys, monkeypatch):
+    import hhtsim.batch.analysis as batch_analysis
+    import hhtsim.hht.joint as joint
+
+    def forbidden(*args, **kwargs):
+        raise AssertionError("sifting started before --dirs was checked")
+
+    monkeypatch.setattr(batch_analysis, "decompose_together", forbidden)
+    monkeypatch.setattr(joint, "decompose_together", forbidden)
+    line = _error_line(capsys, ["analyze", str(demo_bvh), "--dirs", "4", "-o", str(tmp_path / "o")])
+    assert line.endswith("--dirs 4: must be at least the number of channels, 5 (3 signal + 2 noise "
+                         "for na-memd); leave it out for the default max(64, 2 x channels) = 64")
+    line = _error_line(capsys, ["decompose", str(demo_bvh), "--method", "memd", "--joints", "lower",
+                                "--dirs", "8", "-o", str(tmp_path / "x.npz")])
+    assert "--dirs 8: must be at least the number of channels, 30;" in line
+
+
+def test_imf_table_shows_small_shares():
+    from hhtsim.cli.analysis import format_imf_table, format_share
+    from hhtsim.hht.summary import IMFSummary
+
+    assert format_share(0.459) == "45.9 %" and format_share(1.23e-5) == "0.00123 %"
+    assert format_share(2e-9) == "2.00e-07 %" and format_share(0.0) == "0 %"
+    table = format_imf_table(IMFSummary(np.array([8.0, 1.0]), np.array([1 - 3e-6, 3e-6]), 0.42))
+    assert "0.0003 %" in table and "holds 0.42 x the IMFs' energy" in table
+
+
+def test_ensemble_size_from_the_command_line(demo_bvh, tmp_path, capsys):
+    out = tmp_path / "e.npz"
+    assert main(["decompose", str(demo_bvh), "--joints", "root", "--method", "eemd",
+                 "--trials", "2", "-o", str(out)]) == 0
+    assert "EEMD channel 1/" in capsys.readouterr().err  # progress over the trials
+    assert hhtsim.Decomposition.load(out).config["trials"] == 2

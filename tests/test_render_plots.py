@@ -134,3 +134,65 @@ def test_plot_errors(tmp_path, dec, results):
     with pytest.raises(ParameterError, match=r"spectra\['a'\] must be a MarginalSpectrum"):
         plot_marginal_spectra({"a": results["hs"]}, tmp_path / "m.png")
     assert list(tmp_path.iterdir()) == []
+
+
+@pytest.fixture
+def drawn(monkeypatch):
+    """The figures the plot functions draw (captured at saving time), for their texts."""
+    import hhtsim.render.plots as plots
+
+    figs = []
+    real = plots._save
+
+    def keep(fig, path, dpi):
+        figs.append(fig)
+        return real(fig, path, dpi)
+
+    monkeypatch.setattr(plots, "_save", keep)
+    return figs
+
+
+def _texts(fig) -> list[str]:
+    out = [t.get_text() for t in fig.texts]
+    for ax in fig.axes:
+        out += [t.get_text() for t in ax.texts] + [ax.get_title()]
+        leg = ax.get_legend()
+        if leg is not None:
+            out += [t.get_text() for t in leg.get_texts()]
+    return out
+
+
+def test_spectrum_says_when_the_axis_clips_listed_imfs(tmp_path, results, drawn):
+    """IMF 1 (4.8 Hz) listed above a 3 Hz axis: marked, with the clip stated once."""
+    plot_hilbert_spectrum(results["hs"], tmp_path / "a.png", wafa=results["wafa"], channel=0,
+                          fmax=3.0, title="x: spectrum of hip_x")
+    texts = _texts(drawn[-1])
+    assert any(t.startswith("IMF 1: 4.80 Hz \u2191") for t in texts)
+    assert any("clipped at 3 Hz" in t for t in texts)
+    assert not any(t.startswith("IMF 2") and "\u2191" in t for t in texts)
+    plot_hilbert_spectrum(results["hs"], tmp_path / "b.png", wafa=results["wafa"], channel=0)
+    assert not any("clipped" in t for t in _texts(drawn[-1]))
+
+
+def test_zoom_keeps_the_clip_clock_and_smoothing_keeps_energy(tmp_path, results, drawn):
+    from hhtsim.render.plots import smooth_spectrum
+
+    plot_hilbert_spectrum(results["hs"], tmp_path / "z.png", time_offset_s=31.0, smooth=1.0,
+                          strong_beats_s=[32.0], title="a: hip_x, 31.00-39.00 s")
+    ax = [a for a in drawn[-1].axes if a.get_xlabel() == "time (s)"][0]
+    lo, hi = ax.get_xlim()
+    assert lo == pytest.approx(31.0 - 0.5 / FPS) and hi == pytest.approx(39.0, abs=0.05)
+    e = results["hs"].energy[:, :, 0]
+    s = smooth_spectrum(e, 1.5)
+    assert s.sum() == pytest.approx(e.sum()) and (s > 0).sum() > (e > 0).sum()
+    with pytest.raises(ParameterError, match="smooth"):
+        smooth_spectrum(e, -1)
+
+
+def test_marginal_legend_names_each_channel(tmp_path, results, drawn):
+    m = marginal_spectrum(results["hs"])
+    plot_marginal_spectra({"a": m, "b": m}, tmp_path / "m.png", channel="hip_y", fmax=6.0)
+    texts = _texts(drawn[-1])
+    assert "a (hip_y)" in texts and "b (hip_y)" in texts
+    plot_marginal_spectra({"a": m}, tmp_path / "n.png")
+    assert "a (sum of 2 channels)" in _texts(drawn[-1])

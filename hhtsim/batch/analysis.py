@@ -10,6 +10,7 @@ frequency range, singular and over-decomposed IMFs, the Fibonacci relation and t
 from __future__ import annotations
 
 import os
+import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Mapping
@@ -24,6 +25,7 @@ from ..hht.spectra import hilbert_spectrum, instantaneous
 from ..hht.stft import stft_spectrogram
 from ..hht.summary import imf_summary
 from ..hht.wafa import wafa
+from ..hht._repr import brief
 from ..io.jsonio import write_json
 from ..motion.motion import Motion
 from ..motion.represent import to_signals
@@ -31,6 +33,9 @@ from ..motion.represent import to_signals
 __all__ = ["DanceAnalysis", "AnalysisReport", "analyze_motions", "write_analysis", "comparison_table"]
 
 METHODS = ("na-memd", "memd", "emd", "eemd", "ceemdan")
+#: What ``per_beat`` rows of analysis.json cover (one row per beat).
+PER_BEAT_SEGMENT = ("from the beat to the next beat; the last beat one median beat interval "
+                    "long, cut at the clip's end; the time before the first beat is no beat's")
 
 
 @dataclass(frozen=True, eq=False)
@@ -53,8 +58,16 @@ class DanceAnalysis:
         Share of the IMF energy, over the dance's channels.
     freq_range_hz : np.ndarray [shape=(K, 2)]
         Energy-weighted 5th and 95th percentiles of the instantaneous frequency in ``channel``.
-    segment_wafa_hz : np.ndarray [shape=(S, K)]
-        WAFA of each IMF in ``channel`` per beat (motion primitive), Hz.
+    segment_wafa_hz : np.ndarray [shape=(B, K)]
+        WAFA of each IMF in ``channel`` per beat (motion primitive), Hz: one row per beat.
+    segment_wafa_pooled_hz : np.ndarray [shape=(B, K)]
+        The same, pooled over the dance's channels.
+    segment_bounds_s : np.ndarray [shape=(B, 2)]
+        Start and end of each beat's segment, s: from the beat to the next one, the last beat
+        one median beat interval long (cut at the clip's end); the stretch before the first
+        beat belongs to no beat (:func:`hhtsim.beats.beat_spans_s`).
+    notes : tuple of str
+        Warnings about this dance's analysis (music shorter than the dance, no tempo, ...).
     beats : hhtsim.beats.Beats
     singular, over_decomposed, fibonacci, fibonacci_pooled : reports from hhtsim.hht.modes
     """
@@ -68,15 +81,24 @@ class DanceAnalysis:
     energy_share: np.ndarray
     freq_range_hz: np.ndarray
     segment_wafa_hz: np.ndarray
+    segment_wafa_pooled_hz: np.ndarray
+    segment_bounds_s: np.ndarray
     beats: object
     singular: object
     over_decomposed: object
     fibonacci: object
     fibonacci_pooled: object
+    notes: tuple[str, ...] = ()
 
     @property
     def n_imfs(self) -> int:
         return self.decomposition.n_imfs
+
+    def __repr__(self) -> str:
+        b = self.beats
+        return (f"DanceAnalysis(label={self.label!r}, channel={self.channel!r}, "
+                f"imfs={self.n_imfs}, wafa_hz={brief(self.wafa_hz)}, "
+                f"tempo_bpm={b.tempo_bpm:.1f}, beats={b.n_beats})")
 
     def to_json(self) -> dict:
         b = self.beats
@@ -110,10 +132,26 @@ class DanceAnalysis:
                 "tempo_bpm": b.tempo_bpm,
                 "median_tempo_bpm": b.median_tempo_bpm,
                 "beats_per_bar": b.beats_per_bar,
+                "n_beats": b.n_beats,
                 "beat_times_s": list(b.beat_times_s),
                 "strong": [bool(s) for s in b.strong],
+                "note": b.note,
             },
-            "segment_wafa_hz": self.segment_wafa_hz.tolist(),
+            "per_beat": {
+                "segment": PER_BEAT_SEGMENT,
+                "rows": [
+                    {
+                        "beat": i + 1,
+                        "start_s": float(self.segment_bounds_s[i, 0]),
+                        "end_s": float(self.segment_bounds_s[i, 1]),
+                        "strong": bool(b.strong[i]),
+                        "wafa_hz": self.segment_wafa_hz[i],
+                        "wafa_pooled_hz": self.segment_wafa_pooled_hz[i],
+                    }
+                    for i in range(self.segment_bounds_s.shape[0])
+                ],
+            },
+            "notes": list(self.notes),
         }
 
 
@@ -135,6 +173,10 @@ class AnalysisReport:
     dances: tuple[DanceAnalysis, ...]
     mode: str
     config: Mapping = field(default_factory=dict)
+
+    def __repr__(self) -> str:
+        return (f"AnalysisReport(mode={self.mode!r}, dances={[d.label for d in self.dances]}, "
+                f"method={self.config.get('method')!r})")
 
     def to_json(self) -> dict:
         return {
@@ -172,28 +214,88 @@ def format_comparison(report: AnalysisReport) -> str:
     for r in comparison_table(report):
         lines.append(
             f"{r['dance'][:24]:<24} {r['n_imfs']:>4} {r['wafa_min_hz']:>7.2f} - {r['wafa_max_hz']:<7.2f}"
-            f" {r['fibonacci_score']:>9.2f} {r['tempo_bpm']:>6.1f}  {r['tempo_source']}"
+            f" {r['fibonacci_score']:>9.2f} {_num(r['tempo_bpm'], 6, 1)}  {r['tempo_source']}"
         )
     return "\n".join(lines)
 
 
-def _method_options(method: str, *, noise_ratio, seed, n_dirs) -> dict:
+def _num(v, width: int, digits: int) -> str:
+    return f"{v:>{width}.{digits}f}" if v is not None and np.isfinite(v) else f"{'-':>{width}}"
+
+
+def _method_options(method: str, *, noise_ratio, seed, n_dirs, trials, standardize) -> dict:
     """The analysis options that apply to ``method`` (keywords of decompose_together)."""
     if method == "na-memd":
-        return dict(noise_ratio=noise_ratio, seed=seed, n_dirs=n_dirs)
+        return {"noise_ratio": noise_ratio, "seed": seed, "n_dirs": n_dirs,
+                "standardize": standardize}
     if method == "memd":
-        return dict(n_dirs=n_dirs)
-    return dict(seed=seed)
+        return {"n_dirs": n_dirs, "standardize": standardize}
+    out = {"seed": seed}
+    if trials is not None:
+        out["trials"] = trials
+    return out
 
 
-def _pick_channel(names, want: str | None, imfs: np.ndarray) -> int:
-    if want:
-        hits = [i for i, n in enumerate(names) if want.lower() in n.lower()]
-        if not hits:
-            raise ParameterError(f"channel={want!r} matches none of {', '.join(names)}")
-        return hits[0]
-    # the paper plots "the most significant angle": the channel whose IMFs carry most energy
-    return int(np.argmax(np.sum(imfs**2, axis=(0, 1))))
+def n_decomposed_channels(method: str, n_channels: int, noise_channels: int = 2) -> int:
+    """Channels the directions of (NA-)MEMD must span: the signals plus NA-MEMD's noise."""
+    return n_channels + (noise_channels if method == "na-memd" else 0)
+
+
+def _pick_channel(names, want: str) -> int:
+    hits = [i for i, n in enumerate(names) if want.lower() in n.lower()]
+    if not hits:
+        raise ParameterError(f"channel={want!r} matches none of {', '.join(names)}")
+    return hits[0]
+
+
+#: The rhythm band of :func:`rhythm_channel`, in multiples of the beat frequency: from one bar
+#: of four beats to half a beat.
+RHYTHM_BAND = (0.25, 2.0)
+
+
+def rhythm_scores(w, beat_hz: float | None = None) -> np.ndarray:
+    """Per channel, the share of its IMF energy in IMFs whose WAFA lies in the rhythm band
+    (``RHYTHM_BAND`` x the beat frequency, 2 Hz when the tempo is unknown); -1 for channels
+    whose band energy is below 1 % of the largest among channels of the same unit (so a tiny
+    but regular channel does not win). [shape=(C,)]
+
+    The paper plots "the most significant angle"; the channel with the most IMF energy is
+    usually the slow heading of a turning dancer (Perfume aachan: 0.5 % of the heading's IMF
+    energy is in the rhythm band, 56 % of the sideways tilt's), whose spectrum shows little
+    but drift.
+
+    Parameters
+    ----------
+    w : WAFA
+        Of the decomposition (``freq_hz`` and ``weight`` [shape=(K, C)]).
+    beat_hz : float, optional
+        Beat frequency, Hz (tempo / 60).
+    """
+    from ..hht.memd import channel_units
+
+    f_beat = beat_hz if beat_hz is not None and np.isfinite(beat_hz) and beat_hz > 0 else 2.0
+    lo, hi = RHYTHM_BAND[0] * f_beat, RHYTHM_BAND[1] * f_beat
+    e = np.asarray(w.weight, dtype=np.float64)
+    f = np.asarray(w.freq_hz, dtype=np.float64)
+    inside = np.isfinite(f) & (f >= lo) & (f <= hi)
+    band = np.where(inside, e, 0.0).sum(axis=0)
+    total = e.sum(axis=0)
+    share = np.where(total > 0, band / np.where(total > 0, total, 1.0), 0.0)
+    units = channel_units(w.channel_names)
+    ok = np.zeros(band.size, dtype=bool)
+    for u in set(units):
+        same = np.array([x == u for x in units])
+        ok |= same & (band >= 0.01 * band[same].max()) & (band > 0)
+    return np.where(ok, share, -1.0)
+
+
+def rhythm_channel(w, beat_hz: float | None = None) -> int:
+    """The channel that carries the dance's rhythm: the best :func:`rhythm_scores`, or the
+    channel with the most IMF energy when no channel has energy in the band."""
+    scores = rhythm_scores(w, beat_hz)
+    if np.all(scores < 0):
+        return int(np.argmax(np.asarray(w.weight).sum(axis=0)))
+    return int(np.argmax(scores))
 
 
 def _freq_ranges(inst, channel: int, trim: float = 0.05, q=(0.05, 0.95)) -> np.ndarray:
@@ -214,26 +316,66 @@ def _freq_ranges(inst, channel: int, trim: float = 0.05, q=(0.05, 0.95)) -> np.n
     return out
 
 
-def _beats_for(motion: Motion | None, *, audio, bpm, beats_per_bar):
-    from ..beats import beats_from_audio, beats_from_motion
+def _rhythm_channels(decs: dict, ws: dict, beats: dict) -> dict:
+    """The rhythm channel of each dance; dances with the same channels (a joint analysis of
+    one rig) get the same one, chosen by their summed scores, so their figures compare."""
+    names = {d.channel_names for d in decs.values()}
+    if len(names) == 1 and len(decs) > 1:
+        total = sum(np.maximum(rhythm_scores(ws[k], beats[k].tempo_bpm / 60.0), 0.0)
+                    for k in decs)
+        if np.any(total > 0):
+            c = int(np.argmax(total))
+            return {k: c for k in decs}
+    return {k: rhythm_channel(ws[k], beats[k].tempo_bpm / 60.0) for k in decs}
 
-    if audio is not None:
-        return beats_from_audio(audio, bpm=bpm, beats_per_bar=beats_per_bar)
-    return beats_from_motion(motion, bpm=bpm, beats_per_bar=beats_per_bar)
+
+def _music_beats(audio, durations_s: dict, *, bpm, beats_per_bar) -> tuple[dict, dict]:
+    """Beats of the music for each dance, tracked over the part the dance covers.
+
+    Returns (label -> Beats, label -> notes). The music is decoded once; music shorter than a
+    dance warns (both durations) and leaves the rest of the dance without beats.
+    """
+    from dataclasses import replace
+
+    from ..beats import beats_from_audio, load_audio
+
+    y, sr = load_audio(audio)
+    music_s = y.size / sr
+    out, notes, by_length = {}, {}, {}
+    for label, dur in durations_s.items():
+        key = round(min(dur, music_s), 6)
+        if key not in by_length:
+            b = beats_from_audio(y, sr=sr, bpm=bpm, beats_per_bar=beats_per_bar,
+                                 max_duration_s=key)
+            by_length[key] = replace(b, source=f"audio:{audio}")
+        b = by_length[key]
+        notes[label] = []
+        if music_s < dur - 0.5 / sr:
+            msg = (f"{label}: the music ({Path(str(audio)).name}, {music_s:.2f} s) is shorter "
+                   f"than the dance ({dur:.2f} s): beats, tempo and per-beat WAFA cover only "
+                   f"its first {music_s:.2f} s")
+            warnings.warn(msg, UserWarning, stacklevel=3)
+            notes[label].append(msg)
+            b = replace(b, note=msg if b.note is None else f"{b.note}; {msg}")
+        out[label] = b
+    return out, notes
 
 
-def _analyse_dance(label, motion, dec, *, channel, beats) -> DanceAnalysis:
-    from ..beats import segment_bounds_s
+def _analyse_dance(label, motion, dec, inst, w, ch, *, beats, notes=()) -> DanceAnalysis:
+    from ..beats import beat_spans_s
 
-    ch = _pick_channel(dec.channel_names, channel, dec.imfs)
-    inst = instantaneous(dec)
-    w = wafa(inst)
-    bounds = segment_bounds_s(beats, "beat", duration_s=dec.n_samples / dec.fps)
-    segs = np.column_stack([bounds[:-1], bounds[1:]]) if bounds.size > 1 else np.zeros((0, 2))
-    w_seg = wafa(inst, segments=segs) if len(segs) else None
-    seg_wafa = w_seg.segment_freq_hz[:, :, ch] if w_seg is not None else np.zeros((0, dec.n_imfs))
+    spans = beat_spans_s(beats, "beat", duration_s=dec.n_samples / dec.fps)
+    K = dec.n_imfs
+    if len(spans):
+        w_seg = wafa(inst, segments=spans)
+        seg_wafa, seg_pooled = w_seg.segment_freq_hz[:, :, ch], w_seg.segment_pooled_hz
+    else:
+        seg_wafa, seg_pooled = np.zeros((0, K)), np.zeros((0, K))
     summary = imf_summary(dec.imfs, dec.trend, dec.fps)
     wafa_ch = w.freq_hz[:, ch]
+    notes = tuple(notes)
+    if beats.note and not any(beats.note in n for n in notes):
+        notes += (f"{label}: {beats.note}",)
     return DanceAnalysis(
         label=label,
         source=motion.meta.get("source"),
@@ -244,11 +386,14 @@ def _analyse_dance(label, motion, dec, *, channel, beats) -> DanceAnalysis:
         energy_share=summary.energy_share,
         freq_range_hz=_freq_ranges(inst, ch),
         segment_wafa_hz=seg_wafa,
+        segment_wafa_pooled_hz=seg_pooled,
+        segment_bounds_s=spans,
         beats=beats,
         singular=singular_imfs(wafa_ch),
         over_decomposed=detect_over_decomposition(dec, wafa_result=w),
         fibonacci=fibonacci_relation(wafa_ch),
         fibonacci_pooled=fibonacci_relation(w.pooled_hz),
+        notes=notes,
     )
 
 
@@ -267,6 +412,9 @@ def analyze_motions(
     audio=None,
     bpm: float | None = None,
     beats_per_bar: int = 4,
+    trials: int | None = None,
+    standardize: bool | None = None,
+    beat_options: Mapping | None = None,
     progress: bool = False,
 ) -> AnalysisReport:
     """Decompose dances and analyse their IMFs as in Dong, Cai & Asai (2017).
@@ -292,14 +440,23 @@ def analyze_motions(
         One decomposition over every dance's channels, or one per dance.
     channel : str, optional
         Substring of the channel to plot and to test for the Fibonacci relation (e.g.
-        "Xrotation"); default the channel whose IMFs carry the most energy.
+        "Xrotation"); default the channel that carries the rhythm (:func:`rhythm_channel`).
     audio : path or None
-        Music for the beat tracker (used for every dance); without it beats come from motion.
+        Music for the beat tracker (used for every dance), tracked over the part each dance
+        covers; music shorter than a dance warns. Without it beats come from the motion.
     bpm : float, optional
         Fixed tempo for the tracker.
     beats_per_bar : int
+    trials : int, optional
+        Ensemble size of "eemd" and "ceemdan" (default 100).
+    standardize : bool or None
+        (NA-)MEMD channel standardisation; None: on when the channels mix units (see
+        :class:`hhtsim.hht.MEMDConfig`).
+    beat_options : mapping, optional
+        Keywords of :func:`hhtsim.beats.beats_from_motion` for motion beats, e.g.
+        ``{"joints": "feet", "tempo_range_bpm": (120, 240)}`` for salsa.
     progress : bool
-        Progress bars while sifting.
+        Progress while sifting.
 
     Returns
     -------
@@ -314,12 +471,15 @@ def analyze_motions(
     labels = list(motions)
     sigs = {k: to_signals(m, representation, joints=joints, include_positions=include_positions)
             for k, m in motions.items()}
-    cfg = dict(joints=joints, representation=representation, include_positions=include_positions,
-               method=method, noise_ratio=noise_ratio, seed=seed, n_dirs=n_dirs, mode=mode,
-               channel=channel, audio=None if audio is None else str(audio), bpm=bpm,
-               beats_per_bar=beats_per_bar)
-    kw = dict(method=method, progress=progress,
-              **_method_options(method, noise_ratio=noise_ratio, seed=seed, n_dirs=n_dirs))
+    cfg = {"joints": joints, "representation": representation,
+           "include_positions": include_positions, "method": method, "noise_ratio": noise_ratio,
+           "seed": seed, "n_dirs": n_dirs, "mode": mode, "channel": channel,
+           "audio": None if audio is None else str(audio), "bpm": bpm,
+           "beats_per_bar": beats_per_bar, "trials": trials, "standardize": standardize,
+           "beat_options": dict(beat_options or {})}
+    kw = {"method": method, "progress": progress,
+          **_method_options(method, noise_ratio=noise_ratio, seed=seed, n_dirs=n_dirs,
+                            trials=trials, standardize=standardize)}
     if mode == "joint":
         fps = {round(s.fps, 6) for s in sigs.values()}
         if len(fps) > 1:
@@ -327,16 +487,23 @@ def analyze_motions(
                 f"joint analysis needs one frame rate, got {sorted(fps)} fps; "
                 "use mode='separate' (--separate) or resample the motions"
             )
-    # beats first: a bad music file fails before minutes of sifting
-    if audio is not None:
-        shared = _beats_for(None, audio=audio, bpm=bpm, beats_per_bar=beats_per_bar)
-        beats = {k: shared for k in labels}
-    else:
-        beats = {k: _beats_for(m, audio=None, bpm=bpm, beats_per_bar=beats_per_bar)
-                 for k, m in motions.items()}
+    # the frames each dance keeps: a joint analysis crops to the shortest dance
+    n_used = {k: (min(s.n_frames for s in sigs.values()) if mode == "joint" else s.n_frames)
+              for k, s in sigs.items()}
     if channel:
         for k in labels:
-            _pick_channel(sigs[k].channel_names, channel, None)
+            _pick_channel(sigs[k].channel_names, channel)  # fails before the sifting
+    # beats first: a bad music file fails before minutes of sifting
+    notes: dict = {k: [] for k in labels}
+    if audio is not None:
+        beats, notes = _music_beats(audio, {k: n_used[k] / sigs[k].fps for k in labels},
+                                    bpm=bpm, beats_per_bar=beats_per_bar)
+    else:
+        from ..beats import beats_from_motion
+
+        beats = {k: beats_from_motion(m.with_values(m.values[: n_used[k]]), bpm=bpm,
+                                      beats_per_bar=beats_per_bar, **dict(beat_options or {}))
+                 for k, m in motions.items()}
     if mode == "joint":
         # synchronised takes (the Perfume trio): one NA-MEMD, IMF k the same band in every dance
         joint = decompose_together([sigs[k] for k in labels], labels=labels, on_length="crop", **kw)
@@ -344,7 +511,14 @@ def analyze_motions(
         cfg["n_frames_used"] = joint[0].n_samples
     else:
         decs = {k: decompose_together([sigs[k]], labels=[k], **kw)[0] for k in labels}
-    dances = [_analyse_dance(k, motions[k], decs[k], channel=channel, beats=beats[k]) for k in labels]
+    insts = {k: instantaneous(decs[k]) for k in labels}
+    ws = {k: wafa(insts[k]) for k in labels}
+    if channel:
+        chs = {k: _pick_channel(decs[k].channel_names, channel) for k in labels}
+    else:
+        chs = _rhythm_channels(decs, ws, beats)
+    dances = [_analyse_dance(k, motions[k], decs[k], insts[k], ws[k], chs[k], beats=beats[k],
+                             notes=notes[k]) for k in labels]
     return AnalysisReport(tuple(dances), mode, cfg)
 
 
@@ -375,21 +549,67 @@ def _zoom_span(dec: Decomposition, beats, zoom_s: float) -> tuple[float, float]:
     return start, start + zoom_s
 
 
+#: The frequency axis reaches 1.25 x the WAFA of the fastest IMF holding at least this share
+#: of the plotted channel's IMF energy (the paper's Figs. 6-8 show 0.1-4.8 Hz; the 40 fps
+#: Perfume capture has jitter IMFs up to 12 Hz with a few per mille of the energy). Faster
+#: IMFs stay listed, marked "above the axis", and the title says the axis is clipped.
+AXIS_MIN_SHARE = 0.01
+#: The whole-clip spectrum is drawn on about this many time bins (a screen's width), the
+#: energy smoothed by ``SMOOTH_BINS`` bins (Gaussian sigma) so IMF lines read at a glance.
+WHOLE_CLIP_TIME_BINS = 600
+SMOOTH_BINS = 1.0
+
+
+def _top_hz(dec: Decomposition, ch: int, wafa_hz: np.ndarray, fmax_hz: float | None) -> float:
+    """Frequency axis top (see ``AXIS_MIN_SHARE``), at most Nyquist."""
+    if fmax_hz is not None:
+        return float(fmax_hz)
+    e = np.sum(dec.imfs[:, :, ch] ** 2, axis=1)
+    share = e / e.sum() if e.sum() > 0 else np.ones_like(e)
+    f = wafa_hz[(share >= AXIS_MIN_SHARE) & np.isfinite(wafa_hz)]
+    top = 1.25 * float(f.max()) if f.size else dec.fps / 2.0
+    return float(min(dec.fps / 2.0, max(top, 1.0)))
+
+
+def _unit(channel: str) -> str:
+    return channel.rsplit("_", 1)[-1] if "_" in channel else "a.u."
+
+
 def write_analysis(report: AnalysisReport, out_dir: str | os.PathLike, *,
-                   fmax_hz: float | None = None, zoom_s: float = 8.0) -> dict:
+                   fmax_hz: float | None = None, zoom_s: float = 8.0,
+                   smooth_bins: float = SMOOTH_BINS, progress: bool = False) -> dict:
     """Write the figures and ``analysis.json`` of a report into ``out_dir``.
 
     Per dance: ``<label>_hilbert_spectrum.png`` (the whole clip with each IMF's WAFA, as the
-    paper's Figs. 6-8, beats left out as there), ``<label>_hilbert_spectrum_zoom.png`` (``zoom_s``
-    seconds from the beat nearest the middle, weak beats white and strong beats red, as Fig. 1b),
+    paper's Figs. 6-8, beats left out as there), the
+    ``<label>_hilbert_spectrum_zoom.png`` (``zoom_s`` seconds from the beat nearest the middle,
+    on the clip's clock, weak beats white and strong beats red, as Fig. 1b),
     ``<label>_hht_vs_stft.png`` (the same window, Fig. 4), ``<label>_imfs.png``; for all dances
-    ``marginal_spectra.png``. Every file is written atomically.
+    ``marginal_spectra.png`` (legend: dance and channel). The frequency axis reaches 1.25 x the
+    fastest IMF with ``AXIS_MIN_SHARE`` of the energy (at most Nyquist); IMFs above it stay
+    listed, marked, and the title says the axis is clipped. Every file is written atomically; ``analysis.json`` is strict JSON
+    (missing numbers are ``null``).
+
+    Parameters
+    ----------
+    report : AnalysisReport
+    out_dir : str or os.PathLike
+        Created when missing.
+    fmax_hz : float, optional
+        Top of the frequency axes, Hz (default: see above).
+    zoom_s : float
+        Length of the zoomed window, s.
+    smooth_bins : float
+        Gaussian smoothing of the Hilbert spectra's energy, sigma in bins (0: none).
+    progress : bool
+        One progress line (or bar) over the figures.
 
     Returns
     -------
     dict
         Name -> Path of everything written.
     """
+    from .. import _progress
     from ..render.plots import (
         plot_hht_vs_stft,
         plot_hilbert_spectrum,
@@ -400,40 +620,62 @@ def write_analysis(report: AnalysisReport, out_dir: str | os.PathLike, *,
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     written: dict[str, Path] = {}
-    marginals = {}
-    for d in report.dances:
-        dec = d.decomposition
-        top = fmax_hz or min(dec.fps / 2.0, 8.0)
-        ch = dec.channel_names.index(d.channel)
-        unit = d.channel.rsplit("_", 1)[-1] if "_" in d.channel else "a.u."
-        name = _safe(d.label)
-        inst = instantaneous(dec)
-        spec = hilbert_spectrum(_window(inst, 0.0, dec.n_samples / dec.fps, ch), fmax=top, n_freqs=160)
-        written[f"{name}_hilbert_spectrum"] = plot_hilbert_spectrum(
-            spec, out / f"{name}_hilbert_spectrum.png", wafa=d.wafa_hz, signal_unit=unit,
-            title=f"{d.label}: {dec.method.upper()} Hilbert spectrum of {d.channel}",
-        )
-        t0, t1 = _zoom_span(dec, d.beats, zoom_s)
-        zoom = hilbert_spectrum(_window(inst, t0, t1, ch), fmax=top, n_freqs=160)
-        b = d.beats
-        inside = (b.beat_times_s >= t0) & (b.beat_times_s < t1)
-        written[f"{name}_hilbert_spectrum_zoom"] = plot_hilbert_spectrum(
-            zoom, out / f"{name}_hilbert_spectrum_zoom.png", wafa=d.wafa_hz, signal_unit=unit,
-            weak_beats_s=b.beat_times_s[inside & ~b.strong] - t0,
-            strong_beats_s=b.beat_times_s[inside & b.strong] - t0,
-            title=f"{d.label}: {d.channel}, t = {t0:.2f}-{t1:.2f} s (time axis from {t0:.2f} s)",
-        )
-        a, z = int(round(t0 * dec.fps)), int(round(t1 * dec.fps))
-        stft = stft_spectrogram(dec.imfs[:, a:z, ch : ch + 1].sum(axis=0), dec.fps, window_s=min(2.0, (t1 - t0) / 4))
-        written[f"{name}_hht_vs_stft"] = plot_hht_vs_stft(
-            zoom, stft, out / f"{name}_hht_vs_stft.png", signal_unit=unit, fmax=top,
-            title=f"{d.label}: HHT vs STFT, {d.channel}, t = {t0:.2f}-{t1:.2f} s",
-        )
-        written[f"{name}_imfs"] = plot_imf_stack(
-            dec, out / f"{name}_imfs.png", channel=d.channel, wafa=d.wafa_hz, signal_unit=unit,
-        )
-        marginals[d.label] = spec.marginal()
-    written["marginal_spectra"] = plot_marginal_spectra(marginals, out / "marginal_spectra.png")
+    marginals, tops = {}, []
+    n_figures = 4 * len(report.dances) + 1
+    with _progress.progress("drawing figures", total=n_figures, unit="figure",
+                            show=progress) as bar:
+        for d in report.dances:
+            dec = d.decomposition
+            ch = dec.channel_names.index(d.channel)
+            unit = _unit(d.channel)
+            name = _safe(d.label)
+            dur = dec.n_samples / dec.fps
+            top = _top_hz(dec, ch, d.wafa_hz, fmax_hz)
+            inst = instantaneous(dec)
+            bin_s = max(1.0 / dec.fps, dur / WHOLE_CLIP_TIME_BINS)
+            whole = _window(inst, 0.0, dur, ch)
+            spec = hilbert_spectrum(whole, fmax=top, n_freqs=160, time_bin_s=bin_s)
+            method = dec.method.upper()
+            bar.set_postfix_str(d.label)
+            written[f"{name}_hilbert_spectrum"] = plot_hilbert_spectrum(
+                spec, out / f"{name}_hilbert_spectrum.png", wafa=d.wafa_hz, signal_unit=unit,
+                fmax=top, smooth=smooth_bins,
+                title=f"{d.label}: {method} Hilbert spectrum of {d.channel} "
+                      f"({dec.fps:.4g} fps, {dur:.1f} s)",
+            )
+            bar.update(1)
+            t0, t1 = _zoom_span(dec, d.beats, zoom_s)
+            zoom = hilbert_spectrum(_window(inst, t0, t1, ch), fmax=top, n_freqs=160)
+            b = d.beats
+            inside = (b.beat_times_s >= t0) & (b.beat_times_s < t1)
+            written[f"{name}_hilbert_spectrum_zoom"] = plot_hilbert_spectrum(
+                zoom, out / f"{name}_hilbert_spectrum_zoom.png", wafa=d.wafa_hz,
+                signal_unit=unit, fmax=top, smooth=smooth_bins, time_offset_s=t0,
+                weak_beats_s=b.beat_times_s[inside & ~b.strong],
+                strong_beats_s=b.beat_times_s[inside & b.strong],
+                title=f"{d.label}: {d.channel}, {t0:.2f}-{t1:.2f} s",
+            )
+            bar.update(1)
+            a, z = int(round(t0 * dec.fps)), int(round(t1 * dec.fps))
+            stft = stft_spectrogram(dec.imfs[:, a:z, ch : ch + 1].sum(axis=0), dec.fps,
+                                    window_s=min(2.0, (t1 - t0) / 4))
+            written[f"{name}_hht_vs_stft"] = plot_hht_vs_stft(
+                zoom, stft, out / f"{name}_hht_vs_stft.png", signal_unit=unit, fmax=top,
+                smooth=smooth_bins, time_offset_s=t0,
+                title=f"{d.label}: HHT vs STFT, {d.channel}, {t0:.2f}-{t1:.2f} s",
+            )
+            bar.update(1)
+            written[f"{name}_imfs"] = plot_imf_stack(
+                dec, out / f"{name}_imfs.png", channel=d.channel, wafa=d.wafa_hz,
+                signal_unit=unit, title=f"{d.label}: {method} IMFs of {d.channel} "
+                f"({dec.n_imfs} IMFs + trend, {dec.fps:.4g} fps; values in {unit})",
+            )
+            bar.update(1)
+            marginals[d.label] = hilbert_spectrum(whole, fmax=dec.fps / 2.0, n_freqs=320).marginal()
+            tops.append(top)
+        written["marginal_spectra"] = plot_marginal_spectra(
+            marginals, out / "marginal_spectra.png", fmax=max(tops))
+        bar.update(1)
     payload = report.to_json()
     payload["figures"] = {k: p.name for k, p in written.items()}
     path = out / "analysis.json"

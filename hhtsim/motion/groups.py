@@ -212,7 +212,9 @@ def select_joints(skeleton: Skeleton, spec, **group_options) -> tuple[str, ...]:
 
     ``"upper"``, ``"Hips,Chest"``, ``["left_leg", "Head"]`` all work; the result is in
     skeleton order without repeats. Unknown names raise a ParameterError listing the groups.
+    ``skeleton`` may also be a Motion (its skeleton is used).
     """
+    skeleton = getattr(skeleton, "skeleton", skeleton)
     if spec is None:
         return tuple(skeleton.joint_names)
     items = [s.strip() for s in spec.split(",")] if isinstance(spec, str) else [str(s) for s in spec]

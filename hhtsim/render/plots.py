@@ -29,6 +29,8 @@ from ..hht.wafa import WAFA
 from ..io.atomic import atomic_path
 
 __all__ = [
+    "fmt_hz",
+    "smooth_spectrum",
     "plot_hilbert_spectrum",
     "plot_hht_vs_stft",
     "plot_imf_stack",
@@ -123,6 +125,28 @@ def _cmap(name):
     return cm.with_extremes(bad=cm(0.0), under=cm(0.0))
 
 
+def smooth_spectrum(values: np.ndarray, sigma_bins: float) -> np.ndarray:
+    """Gaussian smoothing of a (n_times, n_freqs) energy image, ``sigma_bins`` bins in both
+    directions (as the ``emd`` package's Hilbert-Huang plots do): the instantaneous frequency
+    of an IMF is a thin wandering line, and on a screen a few pixels wide it reads as noise.
+    The total energy is kept (edges reflect, so nothing leaks out of the image)."""
+    sigma = float(sigma_bins)
+    if not (np.isfinite(sigma) and sigma >= 0):
+        raise ParameterError(f"smooth={sigma_bins!r} must be a number of bins >= 0")
+    if sigma == 0 or values.size == 0:
+        return values
+    from scipy.ndimage import gaussian_filter
+
+    return gaussian_filter(values, sigma, mode="reflect")
+
+
+def fmt_hz(f: float) -> str:
+    """A frequency for a label: 2 decimals, 3 significant digits below 0.1 Hz."""
+    if not np.isfinite(f):
+        return "n/a"
+    return f"{f:.2f} Hz" if abs(f) >= 0.1 else f"{f:.2g} Hz"
+
+
 def _draw_spectrum(ax, times_edges, freq_edges, values, norm, cmap, log_freq):
     """values (n_times, n_freqs) as colour; zeros masked."""
     img = np.ma.masked_less_equal(values.T, 0.0)
@@ -184,12 +208,15 @@ def plot_hilbert_spectrum(spectrum: HilbertSpectrum, path: str | os.PathLike, *,
                           strong_beats_s=None, channel: int | str | None = None,
                           fmax: float | None = None, title: str | None = None,
                           signal_unit: str = "a.u.", dynamic_range: float = 1e4,
-                          cmap: str = "viridis", figsize=(9.0, 4.5), dpi: float = 100) -> Path:
+                          cmap: str = "viridis", smooth: float = 0.0,
+                          time_offset_s: float = 0.0, note: str | None = None,
+                          figsize=(9.0, 4.5), dpi: float = 100) -> Path:
     """Hilbert spectrum as in the paper's Figs. 1b and 6-8.
 
     Time on x, frequency on y, energy as colour on a log scale; each IMF's WAFA frequency is
     listed in a column on the left (red, "IMF 1" at the top); weak beats are white and strong
-    beats red vertical lines.
+    beats red vertical lines. An IMF whose WAFA lies above the frequency axis is marked with
+    an arrow in the column, under which a line says where the axis is clipped.
 
     Parameters
     ----------
@@ -213,6 +240,14 @@ def plot_hilbert_spectrum(spectrum: HilbertSpectrum, path: str | os.PathLike, *,
         Ratio of the highest to the lowest energy given a colour (default 1e4, 40 dB).
     cmap : str
         Matplotlib colormap; empty bins take its lowest colour.
+    smooth : float
+        Gaussian smoothing of the energy image, sigma in bins (0: none), see
+        :func:`smooth_spectrum`.
+    time_offset_s : float
+        Added to the spectrum's times on the axis (a window cut from a clip keeps the clip's
+        clock); beat times are on that clock too.
+    note : str, optional
+        A line under the WAFA column (e.g. which IMFs are not listed and why).
     figsize : (float, float)
         Inches; with ``dpi`` the image is ``figsize * dpi`` pixels.
     dpi : float
@@ -227,12 +262,16 @@ def plot_hilbert_spectrum(spectrum: HilbertSpectrum, path: str | os.PathLike, *,
     p = _check_png(path)
     weak, strong = _beats(weak_beats_s, "weak_beats_s"), _beats(strong_beats_s, "strong_beats_s")
     values, chan_label = _pick(spectrum.energy, spectrum.channel_names, channel)
+    values = smooth_spectrum(values, smooth)
     column = _wafa_values(wafa, channel, spectrum)
+    top = spectrum.freq_edges_hz[-1] if fmax is None else float(fmax)
+    t_edges = spectrum.time_edges_s + float(time_offset_s)
+    above = [] if column is None else [lab for lab, v in zip(*column) if np.isfinite(v) and v > top]
 
     fig = _figure(figsize, dpi)
     if column is not None:
         # column, gap for the frequency axis labels, spectrum, colour bar
-        gs = fig.add_gridspec(1, 4, width_ratios=[1.4, 0.55, 8, 0.25], wspace=0.05,
+        gs = fig.add_gridspec(1, 4, width_ratios=[1.9, 0.6, 8, 0.25], wspace=0.05,
                               left=0.01, right=0.9, bottom=0.13, top=0.9)
         ax_col = fig.add_subplot(gs[0, 0])
         ax = fig.add_subplot(gs[0, 2])
@@ -243,10 +282,16 @@ def plot_hilbert_spectrum(spectrum: HilbertSpectrum, path: str | os.PathLike, *,
                     transform=ax_col.transAxes)
         n = len(labels)
         for i, (lab, v) in enumerate(zip(labels, vals)):
-            y = 0.92 - 0.9 * (i + 0.5) / max(n, 1)
-            txt = "n/a" if not np.isfinite(v) else f"{v:.2f} Hz"
+            y = 0.92 - 0.84 * (i + 0.5) / max(n, 1)
+            txt = fmt_hz(v) + (" \u2191" if lab in above else "")
             ax_col.text(0.98, y, f"{lab}: {txt}", ha="right", va="center", fontsize=8,
                         color=_WAFA_COLOUR, transform=ax_col.transAxes)
+        foot = [note] if note else []
+        if above:
+            foot.insert(0, f"\u2191 above the axis,\nclipped at {top:.3g} Hz")
+        if foot:
+            ax_col.text(0.98, 0.0, "\n".join(foot), ha="right", va="bottom", fontsize=7,
+                        color="0.3", transform=ax_col.transAxes)
     else:
         gs = fig.add_gridspec(1, 2, width_ratios=[8, 0.25], wspace=0.05,
                               left=0.08, right=0.9, bottom=0.13, top=0.9)
@@ -254,11 +299,10 @@ def plot_hilbert_spectrum(spectrum: HilbertSpectrum, path: str | os.PathLike, *,
         cax = fig.add_subplot(gs[0, 1])
 
     norm = _log_norm(values, dynamic_range)
-    mesh = _draw_spectrum(ax, spectrum.time_edges_s, spectrum.freq_edges_hz, values, norm,
+    mesh = _draw_spectrum(ax, t_edges, spectrum.freq_edges_hz, values, norm,
                           _cmap(cmap), spectrum.scale == "log")
     _draw_beats(ax, weak, strong)
-    ax.set_xlim(spectrum.time_edges_s[0], spectrum.time_edges_s[-1])
-    top = spectrum.freq_edges_hz[-1] if fmax is None else float(fmax)
+    ax.set_xlim(t_edges[0], t_edges[-1])
     ax.set_ylim(spectrum.freq_edges_hz[0], top)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("frequency (Hz)")
@@ -274,7 +318,8 @@ def plot_hht_vs_stft(spectrum: HilbertSpectrum, stft: STFTSpectrogram,
                      path: str | os.PathLike, *, channel: int | str | None = None,
                      fmax: float | None = None, title: str | None = None,
                      signal_unit: str = "a.u.", dynamic_range: float = 1e4,
-                     cmap: str = "viridis", figsize=(9.0, 6.5), dpi: float = 100) -> Path:
+                     cmap: str = "viridis", smooth: float = 0.0, time_offset_s: float = 0.0,
+                     figsize=(9.0, 6.5), dpi: float = 100) -> Path:
     """The Hilbert spectrum above the STFT spectrogram of the same signal (paper's Fig. 4).
 
     Parameters
@@ -293,6 +338,10 @@ def plot_hht_vs_stft(spectrum: HilbertSpectrum, stft: STFTSpectrogram,
     dynamic_range : float
         Colour range of each panel (max / min).
     cmap : str
+    smooth : float
+        Gaussian smoothing of the Hilbert spectrum, sigma in bins.
+    time_offset_s : float
+        Added to both panels' times (a window keeps the clip's clock).
     figsize : (float, float)
     dpi : float
 
@@ -306,7 +355,9 @@ def plot_hht_vs_stft(spectrum: HilbertSpectrum, stft: STFTSpectrogram,
         raise ParameterError(f"stft must be an STFTSpectrogram; got {type(stft).__name__}")
     p = _check_png(path)
     hv, label = _pick(spectrum.energy, spectrum.channel_names, channel)
+    hv = smooth_spectrum(hv, smooth)
     sv, _ = _pick(stft.power, stft.channel_names, channel)
+    off = float(time_offset_s)
     fig = _figure(figsize, dpi)
     gs = fig.add_gridspec(2, 2, width_ratios=[30, 1], hspace=0.3, wspace=0.04,
                           left=0.09, right=0.9, bottom=0.09, top=0.92)
@@ -314,22 +365,22 @@ def plot_hht_vs_stft(spectrum: HilbertSpectrum, stft: STFTSpectrogram,
     ax2 = fig.add_subplot(gs[1, 0], sharex=ax1)
     cm = _cmap(cmap)
 
-    m1 = _draw_spectrum(ax1, spectrum.time_edges_s, spectrum.freq_edges_hz, hv,
+    m1 = _draw_spectrum(ax1, spectrum.time_edges_s + off, spectrum.freq_edges_hz, hv,
                         _log_norm(hv, dynamic_range), cm, spectrum.scale == "log")
     df = stft.freqs_hz[1] - stft.freqs_hz[0] if stft.freqs_hz.size > 1 else 1.0
     dt = stft.hop_s
     f_edges = np.concatenate([stft.freqs_hz - df / 2, [stft.freqs_hz[-1] + df / 2]])
     f_edges = np.clip(f_edges, 0.0, None)
-    t_edges = np.concatenate([stft.times_s - dt / 2, [stft.times_s[-1] + dt / 2]])
+    t_edges = np.concatenate([stft.times_s - dt / 2, [stft.times_s[-1] + dt / 2]]) + off
     m2 = ax2.pcolormesh(t_edges, f_edges, np.ma.masked_less_equal(sv.T, 0.0),
                         norm=_log_norm(sv, dynamic_range), cmap=cm, shading="flat",
                         rasterized=True)
     top = min(spectrum.freq_edges_hz[-1], f_edges[-1]) if fmax is None else float(fmax)
     ax1.set_ylim(spectrum.freq_edges_hz[0], top)
     ax2.set_ylim(0.0, top)
-    ax1.set_xlim(spectrum.time_edges_s[0], spectrum.time_edges_s[-1])
+    ax1.set_xlim(spectrum.time_edges_s[0] + off, spectrum.time_edges_s[-1] + off)
     ax1.set_title(f"HHT: Hilbert spectrum ({label})", fontsize=10)
-    ax2.set_title(f"STFT: {stft.window} window {stft.window_s:g} s, "
+    ax2.set_title(f"STFT: {stft.window} window {stft.window_s:.3g} s, "
                   f"resolution {1 / stft.window_s:.2g} Hz", fontsize=10)
     for ax in (ax1, ax2):
         ax.set_ylabel("frequency (Hz)")
@@ -405,8 +456,7 @@ def plot_imf_stack(decomposition: Decomposition, path: str | os.PathLike, *,
         ax.yaxis.set_major_locator(_max_n_locator(2))
         if f is not None and name.startswith("IMF"):
             k = int(name.split()[1]) - 1
-            txt = "n/a" if not np.isfinite(f[k]) else f"{f[k]:.2f} Hz"
-            ax.text(1.01, 0.5, txt, transform=ax.transAxes, va="center", fontsize=8,
+            ax.text(1.01, 0.5, fmt_hz(f[k]), transform=ax.transAxes, va="center", fontsize=8,
                     color=_WAFA_COLOUR)
         if i < len(rows) - 1:
             ax.tick_params(labelbottom=False)
@@ -416,7 +466,7 @@ def plot_imf_stack(decomposition: Decomposition, path: str | os.PathLike, *,
     name = decomposition.channel_names[c]
     # the unit goes in the title: a shared y label would collide with the row names
     fig.suptitle(title or f"{decomposition.method} IMFs of {name} "
-                 f"({K} IMFs + trend, {decomposition.fps:g} fps; values in {signal_unit})",
+                 f"({K} IMFs + trend, {decomposition.fps:.4g} fps; values in {signal_unit})",
                  fontsize=10)
     return _save(fig, p, dpi)
 
@@ -438,6 +488,8 @@ def plot_marginal_spectra(spectra: Mapping[str, MarginalSpectrum], path: str | o
     Each curve is the energy per Hz (energy / bin width), so spectra with different bins can
     be compared; with ``normalise`` it is divided by the clip's total energy (then the area
     under each curve is 1 and clips of different length and amplitude compare directly).
+    The legend names each curve's channel ("aachan (Hips/Xrotation_deg)", or "sum of N
+    channels").
 
     Parameters
     ----------
@@ -473,20 +525,33 @@ def plot_marginal_spectra(spectra: Mapping[str, MarginalSpectrum], path: str | o
     ax = fig.add_subplot(1, 1, 1)
     fig.subplots_adjust(left=0.12, right=0.97, bottom=0.13, top=0.9)
     for i, (label, s) in enumerate(spectra.items()):
-        e, _ = _pick(s.energy, s.channel_names, channel)
+        e, chan = _pick(s.energy, s.channel_names, channel)
         width = np.diff(s.freq_edges_hz)
         density = e / width
         if normalise:
             total = e.sum()
             density = density / total if total > 0 else density * np.nan
         y = np.where(density > 0, density, np.nan) if log_energy else density
-        ax.plot(s.freqs_hz, y, lw=1.4, color=f"C{i % 10}", label=str(label))
+        ax.plot(s.freqs_hz, y, lw=1.4, color=f"C{i % 10}", label=f"{label} ({chan})")
     if log_freq:
         ax.set_xscale("log")
     if log_energy:
         ax.set_yscale("log")
+    visible = []
+    for line in ax.get_lines():
+        x, y = line.get_xdata(), line.get_ydata()
+        keep = np.isfinite(y) & (x <= (np.inf if fmax is None else float(fmax)))
+        visible.append(y[keep & ((y > 0) if log_energy else True)])
+    visible = np.concatenate(visible) if visible else np.zeros(0)
     if fmax is not None:
-        ax.set_xlim(right=float(fmax))
+        ax.set_xlim(0.0 if not log_freq else None, float(fmax))
+    if visible.size:  # the y range of what is on screen, not of the clipped-off tail
+        lo, hi = float(visible.min()), float(visible.max())
+        if log_energy:
+            ax.set_ylim(lo / 1.5, hi * 1.5)
+        elif hi > lo:
+            pad = 0.05 * (hi - lo)
+            ax.set_ylim(lo - pad, hi + pad)
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("energy share per Hz (1/Hz)" if normalise
                   else f"energy per Hz ({signal_unit}²/Hz)")
