@@ -170,3 +170,13 @@ def test_clip_too_short_for_a_tempo_has_none_in_the_report():
     assert payload["dances"][0]["beats"]["tempo_bpm"] is None
     assert payload["comparison"][0]["tempo_bpm"] is None
     assert format_comparison(rep).splitlines()[1].split()[-2] == "-"
+
+
+def test_joint_analysis_that_crops_says_so():
+    a = hhtsim.demo_motion(seconds=6.0, fps=30.0)
+    b = hhtsim.demo_motion(seconds=4.0, fps=30.0)
+    with pytest.warns(UserWarning, match=r"cropped to the shortest input \(b, 4\.0\d s .*a cut from "
+                                         r"6\.0\d s"):
+        rep = analyze_motions({"a": a, "b": b}, channel="Xrotation", n_dirs=16)
+    assert rep.config["n_frames_used"] == b.n_frames
+    assert rep.dances[0].decomposition.n_samples == b.n_frames

@@ -103,3 +103,20 @@ def test_as_signal_array():
         as_signal_array(np.zeros((8, 2)), fps=0)
     with pytest.raises(ParameterError, match="time first"):
         as_signal_array(np.zeros((2, 3, 4)))
+
+
+def test_saved_header_is_strict_json(tmp_path):
+    """Missing numbers in config/stats are written as null, not a bare NaN."""
+    import zipfile
+
+    from hhtsim.io.jsonio import loads_strict
+
+    d = Decomposition(imfs=np.zeros((1, 8, 1)), trend=np.zeros((8, 1)), fps=10.0,
+                      channel_names=["a"], method="memd", stats={"noise_std": float("nan")},
+                      config={"limit": float("inf")})
+    p = d.save(tmp_path / "s.npz")
+    with zipfile.ZipFile(p) as z, z.open("header.npy") as f:
+        raw = np.lib.format.read_array(f)
+    header = loads_strict(str(raw))
+    assert header["stats"]["noise_std"] is None and header["config"]["limit"] is None
+    assert Decomposition.load(p).stats["noise_std"] is None
