@@ -53,15 +53,27 @@ def register(sub) -> None:
 
 def _add_post_step_arguments(b) -> None:
     """Flags of the steps that run after the blend (``--check --repair``, ``--render``)."""
+    from .physics import add_blend_arguments
+
+    add_blend_arguments(b)
 
 
 def _validate_post_steps(args) -> None:
     """Checks of the post steps' flags, run before any heavy work."""
+    from .physics import check_blend_arguments
+
+    check_blend_arguments(args)
 
 
 def post_steps(args) -> list[PostStep]:
     """The steps to run after ``blend.bvh`` and ``blend.json`` are written, in order."""
-    return []
+    steps: list[PostStep] = []
+    if getattr(args, "check", False) or getattr(args, "repair", False):
+        from .physics import blend_check_step, blend_gate_step
+
+        steps.append(blend_check_step)
+        steps.append(blend_gate_step)  # the exit status; later steps go between these two
+    return steps
 
 
 def _validate(args):

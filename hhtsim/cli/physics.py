@@ -149,3 +149,76 @@ def _cmd_model_build(args) -> int:
           f"{body.build['rest_pose']['pose']}")
     print(f"wrote {out}")
     return 0
+
+
+# --- ``hhtsim blend --check --repair`` (hooked into cli/blend.py's post steps) ---------------
+
+BLEND_MODEL = "humanoid.xml"
+BLEND_QUALITY = "quality.json"
+BLEND_REPAIRED = "repaired.bvh"
+BLEND_REPAIRED_QUALITY = "repaired_quality.json"
+
+
+def add_blend_arguments(b) -> None:
+    """``--check`` and ``--repair`` for ``hhtsim blend``."""
+    b.add_argument("--check", action="store_true",
+                   help="replay the blend on a humanoid fitted to the base dance and judge it with "
+                        "the scenario's [check] table: OUTDIR/quality.json, OUTDIR/humanoid.xml; "
+                        "exit 1 when it fails")
+    b.add_argument("--repair", action="store_true",
+                   help="also repair it (implies --check): OUTDIR/repaired.bvh and "
+                        "OUTDIR/repaired_quality.json; the gate is then the repaired motion's")
+
+
+def check_blend_arguments(args) -> None:
+    """Before the blend runs: the scenario's [check] table must be valid thresholds."""
+    if not (getattr(args, "check", False) or getattr(args, "repair", False)):
+        return
+    from ..io.scenario import load_scenario
+    from ..physics.thresholds import Thresholds
+
+    scenario = load_scenario(args.scenario)
+    args.physics_thresholds = Thresholds.from_dict(scenario.check, source=f"{args.scenario} [check]")
+
+
+def blend_check_step(args, result, written) -> None:
+    """Check (and with --repair, repair) the blend; records the gate in ``written``.
+
+    Writes OUTDIR/humanoid.xml (``written["model"]``, fitted to the base dance's unedited
+    clip), OUTDIR/quality.json, and with --repair OUTDIR/repaired.bvh and
+    OUTDIR/repaired_quality.json (``written["repaired_bvh"]``); ``written["quality"]`` is the
+    report of the delivered motion, ``written["gate"]`` 0 (pass) or 1 (fail).
+    """
+    from ..io.bvh import write_bvh
+    from ..physics.check import check_motion
+    from ..physics.mjcf import build_model, save_model
+    from ..physics.repair import repair
+
+    progress = not getattr(args, "quiet", False)
+    out = Path(written["bvh"]).parent
+    th = args.physics_thresholds
+    base = result.sources[result.base]
+    body = build_model(result.motion.skeleton, reference=base, name=f"{result.base}_humanoid")
+    written["model"] = save_model(body, out / BLEND_MODEL)
+    report = check_motion(result.motion, body, th, progress=progress)
+    written["quality"] = report.write(out / BLEND_QUALITY)
+    print(f"\ncheck of the blend on a {body.height_m:.2f} m, {body.mass_kg:.0f} kg humanoid fitted to "
+          f"{result.base}:")
+    print(report.format_summary())
+    delivered = report
+    if getattr(args, "repair", False):
+        fixed, info = repair(result.motion, body, th, progress=progress)
+        written["repaired_bvh"] = write_bvh(fixed, out / BLEND_REPAIRED)
+        delivered = info["report"]
+        written["quality"] = delivered.write(out / BLEND_REPAIRED_QUALITY)
+        print("\n" + _format_repair(info))
+        print(delivered.format_summary())
+        print(f"wrote {written['repaired_bvh']} and {written['quality']}")
+    else:
+        print(f"wrote {written['quality']}")
+    written["gate"] = 0 if delivered.passed else 1
+
+
+def blend_gate_step(args, result, written) -> int:
+    """Last post step: the exit status of --check (1 when the delivered motion fails)."""
+    return int(written.get("gate", 0))
