@@ -15,7 +15,8 @@ Figures (the cluster is started, and warmed up on 2 scenarios, before the clock 
     the cache's speed-up is (c) / (d) in scenarios per minute;
 and the peak memory (max RSS) of the workers.
 
-Usage: ``python benchmarks/bench_batch.py`` (needs ../shared/data; ~10 minutes on 2 cores).
+Usage: ``python benchmarks/bench_batch.py [--quick]`` (needs ../shared/data; ~10 minutes on 2
+cores; ``--quick``: 2 dances x 2 gains, to check the script itself).
 """
 
 from __future__ import annotations
@@ -51,10 +52,15 @@ def _run(client, jobs, settings, out: Path):
     c = outcome.counts
     assert c["error"] == 0, [r["error"] for r in outcome.rows if r["error"]]
     misses = sum((r.get("cache") or {}).get("misses") or 0 for r in outcome.rows)
+    stages = {k: sum(r["timings_s"].get(k, 0.0) for r in outcome.rows) / len(outcome.rows)
+              for k in outcome.rows[0]["timings_s"]}
+    print("    mean seconds per scenario by stage: " + ", ".join(f"{k} {v:.2f}" for k, v in stages.items()))
     return seconds, 60.0 * len(jobs) / seconds, c, misses
 
 
-def main() -> int:
+def main(argv) -> int:
+    quick = "--quick" in argv
+    dances, gains, n_nocache = (DANCES[:2], GAINS[:2], 2) if quick else (DANCES, GAINS, 6)
     if not DATA.is_dir():
         print(f"skipped: {DATA} not found (set HHTSIM_SHARED_DATA)")
         return 0
@@ -67,12 +73,12 @@ def main() -> int:
     try:
         sweep = tmp / "sweep"
         sweep.mkdir()
-        axes = [parse_grid("inputs.dance.file=" + ",".join(DANCES)),
-                parse_grid("operations[0].gain=" + ",".join(map(str, GAINS)))]
+        axes = [parse_grid("inputs.dance.file=" + ",".join(dances)),
+                parse_grid("operations[0].gain=" + ",".join(map(str, gains)))]
         write_sweep(BASE, axes, sweep, data_root=DATA)
         files = find_scenarios([sweep])
         jobs = make_jobs(files, tmp / "out")
-        print(f"sweep: {len(jobs)} scenarios ({len(DANCES)} dances x {len(GAINS)} gains) of {BASE.name}; "
+        print(f"sweep: {len(jobs)} scenarios ({len(dances)} dances x {len(gains)} gains) of {BASE.name}; "
               f"load average {os.getloadavg()[0]:.2f} at start")
         cache = tmp / "cache"
         warm_cache = BatchSettings(data_root=str(DATA), cache_dir=str(cache))
@@ -89,9 +95,9 @@ def main() -> int:
                     s, rate, c, misses = _run(client, jobs, warm_cache, tmp / "cold")
                     print(f"(a) cold cache, 2 workers: {len(jobs)} scenarios in {s:.1f} s = {rate:.1f} "
                           f"scenarios/min ({c['pass']} pass, {c['fail']} fail; {misses} decompositions)")
-                    s, rate, c, misses = _run(client, jobs[:6], no_cache, tmp / "nocache")
+                    s, rate, c, misses = _run(client, jobs[:n_nocache], no_cache, tmp / "nocache")
                     figures["nocache"] = rate
-                    print(f"(d) no cache, 2 workers: 6 scenarios in {s:.1f} s = {rate:.1f} scenarios/min")
+                    print(f"(d) no cache, 2 workers: {n_nocache} scenarios in {s:.1f} s = {rate:.1f} scenarios/min")
                 s, rate, c, misses = _run(client, jobs, warm_cache, tmp / f"warm{n}")
                 figures[n] = rate
                 label = "(c)" if n == 2 else "(b)"
@@ -109,4 +115,4 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))
