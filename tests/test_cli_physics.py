@@ -81,3 +81,28 @@ def test_repair_writes_the_same_channels(walk, tmp_path, capsys):
     assert read_bvh(out).skeleton.channels == read_bvh(walk).skeleton.channels
     assert loads_strict(rep.read_text())["format"] == "hhtsim.quality"
     _one_line(capsys, main(["repair", str(walk), "-o", str(walk)]), "-o", "input file")
+
+
+def test_blend_check_repair_uses_the_scenario_check_table(blend_dances, blend_cache_dir, tmp_path, capsys):
+    from hhtsim.io.bvh import read_bvh
+    from hhtsim.io.scenario import write_scenario
+
+    d = {"description": "check", "inputs": {"a": {"file": "a.bvh"}, "b": {"file": "b.bvh"}},
+         "decomposition": {"seed": 0}, "operations": [{"op": "replace", "from": "b", "joints": "upper"}],
+         "output": {"skeleton": "a"}, "check": {"max_pfc": 100.0}}
+    scen = write_scenario(d, blend_dances / "check_ok.toml")
+    out = tmp_path / "out"
+    argv = ["blend", str(scen), "-o", str(out), "--cache", str(blend_cache_dir), "-q"]
+    rc = main(argv + ["--check", "--repair"])
+    text = capsys.readouterr().out
+    report = loads_strict((out / "repaired_quality.json").read_text())
+    assert rc == (0 if report["verdict"] == "pass" else 1)
+    assert report["thresholds"]["max_pfc"] == 100.0
+    assert "plants locked" in text and (out / "humanoid.xml").is_file()
+    assert read_bvh(out / "repaired.bvh").skeleton.channels == read_bvh(out / "blend.bvh").skeleton.channels
+    assert loads_strict((out / "quality.json").read_text())["format"] == "hhtsim.quality"
+    d["check"] = {"max_pfc": 100.0, "speed": 1}
+    bad = write_scenario(d, blend_dances / "check_bad.toml")
+    _one_line(capsys, main(["blend", str(bad), "-o", str(tmp_path / "bad"), "--check"]),
+              "[check]", "unknown key 'speed'")
+    assert not (tmp_path / "bad" / "blend.bvh").exists()  # refused before blending
