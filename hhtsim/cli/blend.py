@@ -56,6 +56,9 @@ def _add_post_step_arguments(b) -> None:
     from .physics import add_blend_arguments
 
     add_blend_arguments(b)
+    b.add_argument("--render", action="store_true",
+                   help="also write OUTDIR/preview.mp4 and OUTDIR/contact_sheet.png of the result "
+                        "(checked and repaired when --check/--repair ran), the base dance as a ghost")
 
 
 def _validate_post_steps(args) -> None:
@@ -63,16 +66,27 @@ def _validate_post_steps(args) -> None:
     from .physics import check_blend_arguments
 
     check_blend_arguments(args)
+    if getattr(args, "render", False):
+        from .render import check_blend_render
+
+        check_blend_render(args)
 
 
 def post_steps(args) -> list[PostStep]:
     """The steps to run after ``blend.bvh`` and ``blend.json`` are written, in order."""
     steps: list[PostStep] = []
     if getattr(args, "check", False) or getattr(args, "repair", False):
-        from .physics import blend_check_step, blend_gate_step
+        from .physics import blend_check_step
 
         steps.append(blend_check_step)
-        steps.append(blend_gate_step)  # the exit status; later steps go between these two
+    if getattr(args, "render", False):  # last: it shows what the steps before delivered
+        from .render import blend_render_step
+
+        steps.append(blend_render_step)
+    if getattr(args, "check", False) or getattr(args, "repair", False):
+        from .physics import blend_gate_step  # the exit status, after the preview is written
+
+        steps.append(blend_gate_step)
     return steps
 
 
@@ -101,17 +115,21 @@ def _cmd_blend(args) -> int:
     from .. import _progress
     from ..edit.blend import run_blend, write_blend
 
+    before = _progress._ENABLED  # -q for this command only (main() may run several in-process)
     if args.quiet:
         _progress.set_enabled(False)
-    scenario, data, out, cache = _validate(args)
-    result = run_blend(scenario, data_root=data, cache_dir=cache, progress=not args.quiet)
-    written = write_blend(result, out)
-    _summary(result, written)
-    for step in post_steps(args):
-        rc = step(args, result, written)
-        if rc:
-            return int(rc)
-    return 0
+    try:
+        scenario, data, out, cache = _validate(args)
+        result = run_blend(scenario, data_root=data, cache_dir=cache, progress=not args.quiet)
+        written = write_blend(result, out)
+        _summary(result, written)
+        for step in post_steps(args):
+            rc = step(args, result, written)
+            if rc:
+                return int(rc)
+        return 0
+    finally:
+        _progress.set_enabled(before)
 
 
 def _summary(result, written) -> None:
