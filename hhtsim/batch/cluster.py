@@ -88,10 +88,9 @@ def check_scheduler_address(address: str, flag: str = "--scheduler") -> str:
 
 
 def _worker_check(data_root):
-    """Run on each worker: hhtsim's version, and whether the data root is there."""
-    import hhtsim
-
-    return {"version": hhtsim.__version__, "pid": os.getpid(),
+    """Run on each worker (imported there by reference, so ``__version__`` is the worker's):
+    hhtsim's version, and whether the data root is there."""
+    return {"version": __version__, "pid": os.getpid(),
             "data_root_ok": data_root is None or os.path.isdir(data_root)}
 
 
