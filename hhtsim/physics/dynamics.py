@@ -20,9 +20,8 @@ import numpy as np
 from .._arrays import readonly
 from .._progress import progress as _progress
 from ..errors import ParameterError
-from ..motion.kinematics import local_rotations
 from ..motion.motion import Motion
-from .mjcf import _MODELS, Humanoid, _quat_wxyz, joint_plan
+from .mjcf import _MODELS, Humanoid, joint_plan
 
 __all__ = ["RootWrench", "ball_twin_xml", "finite_velocities", "root_wrench"]
 
@@ -95,15 +94,36 @@ def _ball_qpos(motion: Motion, humanoid: Humanoid, model):
         kind = int(m0.jnt_type[jid])
         n = 7 if kind == int(mujoco.mjtJoint.mjJNT_FREE) else 4 if kind == int(mujoco.mjtJoint.mjJNT_BALL) else 1
         q[:, a1: a1 + n] = q_hinge[:, a0: a0 + n]
-    R = local_rotations(motion)
     for j in plan.hinges:
         name = f"{humanoid.joint_bodies[j]}:ball"
         jid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, name)
         adr = int(model.jnt_qposadr[jid])
-        wxyz = _quat_wxyz(R[:, j])
+        wxyz = euler_quat_wxyz(motion.values[:, sk.rotation_columns[j]], sk.rotation_orders[j])
         xyzw = quat_continuous(np.concatenate([wxyz[:, 1:], wxyz[:, :1]], axis=1))
         q[:, adr: adr + 4] = np.concatenate([xyzw[:, 3:], xyzw[:, :3]], axis=1)
     return q, mpos, mquat
+
+
+def euler_quat_wxyz(euler_deg: np.ndarray, order: str) -> np.ndarray:
+    """(T, 4) w-first quaternions of intrinsic Euler angles (degrees, channel order): the
+    product of the three axis rotations in channel order (what MuJoCo's hinges compose to).
+    Pure numpy, so a long clip costs microseconds per joint."""
+    half = np.deg2rad(euler_deg) * 0.5
+    q = np.zeros((len(half), 4))
+    q[:, 0] = 1.0
+    for k, axis in enumerate(order):
+        c, s = np.cos(half[:, k]), np.sin(half[:, k])
+        a = "XYZ".index(axis) + 1
+        w, v = q[:, 0].copy(), q[:, 1:].copy()
+        # q * (c, s e_a): w' = w c - s v_a ; v' = c v + s w e_a + s (v x e_a)
+        q[:, 0] = w * c - s * v[:, a - 1]
+        nv = c[:, None] * v
+        nv[:, a - 1] += s * w
+        e = np.zeros(3)
+        e[a - 1] = 1.0
+        nv += s[:, None] * np.cross(v, e)
+        q[:, 1:] = nv
+    return q
 
 
 def _quat_delta_rotvec(q0: np.ndarray, q1: np.ndarray) -> np.ndarray:

@@ -15,7 +15,7 @@ import numpy as np
 from .._arrays import readonly
 from .._progress import progress as _progress
 from ..errors import ParameterError
-from ..motion.kinematics import local_rotations, local_translations
+from ..motion.kinematics import local_translations
 from ..motion.motion import Motion
 from .mjcf import (
     Humanoid,
@@ -144,14 +144,15 @@ def qpos_from_motion(motion: Motion, model, bodies: tuple[str, ...], plan: Joint
         for j in plan.slides:
             slides, _ = joint_names_for(sk, bodies, j)
             qpos[:, _addresses(model, slides)] = (t_local[:, j] - sk.offsets[j]) * unit
-        if plan.free or plan.mocap:
-            R_local = local_rotations(motion)
+        needed = set(plan.free) | set(plan.mocap)
+        needed |= {int(sk.parents[j]) for j in plan.free if sk.parents[j] >= 0}
+        R_local = {j: joint_rotation(motion, j) for j in needed}
         for j in plan.free:
-            R, p = R_local[:, j], t_local[:, j]
+            R, p = R_local[j], t_local[:, j]
             par = int(sk.parents[j])
             if par >= 0:  # moving root under a placeholder: compose to the world
-                R = R_local[:, par] @ R
-                p = t_local[:, par] + np.einsum("tab,tb->ta", R_local[:, par], p)
+                R = R_local[par] @ R
+                p = t_local[:, par] + np.einsum("tab,tb->ta", R_local[par], p)
             adr = int(model.jnt_qposadr[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT,
                                                           f"{bodies[j]}:free")])
             qpos[:, adr: adr + 3] = (p @ A.T) * unit
@@ -163,8 +164,19 @@ def qpos_from_motion(motion: Motion, model, bodies: tuple[str, ...], plan: Joint
         bid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, bodies[j])
         k = int(model.body_mocapid[bid])
         mocap_pos[:, k] = (t_local[:, j] @ A.T) * unit
-        mocap_quat[:, k] = _quat_wxyz(np.einsum("ab,tbc->tac", A, R_local[:, j]))
+        mocap_quat[:, k] = _quat_wxyz(np.einsum("ab,tbc->tac", A, R_local[j]))
     return qpos, mocap_pos, mocap_quat
+
+
+def joint_rotation(motion: Motion, j: int) -> np.ndarray:
+    """(T, 3, 3) local rotation of joint ``j`` (identity without rotation channels)."""
+    from ..motion.rotations import euler_to_matrix
+
+    sk = motion.skeleton
+    order = sk.rotation_orders[j]
+    if order is None:
+        return np.broadcast_to(np.eye(3), (motion.n_frames, 3, 3))
+    return euler_to_matrix(motion.values[:, sk.rotation_columns[j]], order)
 
 
 def _check_input(motion: Motion, humanoid: Humanoid) -> None:
