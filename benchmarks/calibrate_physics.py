@@ -1,6 +1,7 @@
 """Calibrate the physics gate on the unedited real clips of ../shared/data.
 
-Prints, for every BVH file (rest frame dropped, humanoid built with the clip as reference),
+Prints, for every BVH file (rest frame dropped; humanoid as ``hhtsim check FILE`` picks it: the
+shipped ``models/`` humanoid of that skeleton, else one fitted to the clip),
 the summary metrics normalised to a 1.70 m figure at 30 fps (lengths x 1.70 / height, PFC x
 its square, skating per frame x fps / 30),
 then the largest value of each over all clips and the limit that leaves a margin above it
@@ -17,7 +18,8 @@ import time
 from pathlib import Path
 
 import hhtsim
-from hhtsim.physics import build_model, check_motion
+from hhtsim.physics import check_motion
+from hhtsim.physics.check import humanoid_for
 from hhtsim.physics.thresholds import FPS_SCALING, LIMIT_KEYS, SCALING, Thresholds
 
 DATA = Path(__file__).resolve().parents[1].parent / "shared" / "data"
@@ -28,6 +30,13 @@ SHOW = {
     "self_penetration_frame_ratio": "self frames", "pfc": "PFC",
     "root_residual_bw_p95": "resid p95 BW", "support_violation_ratio": "cone viol.",
 }
+
+
+def _model_name(body) -> str:
+    from hhtsim.physics.mjcf import find_model
+
+    path = find_model(body.skeleton)
+    return path.stem if path is not None else "fitted"
 
 
 def round_up(x: float) -> float:
@@ -49,7 +58,7 @@ def main(argv) -> int:
     for path in files:
         t0 = time.perf_counter()
         motion = hhtsim.drop_rest_frame(hhtsim.read_bvh(path))
-        body = build_model(motion.skeleton, reference=motion)
+        body = humanoid_for(motion)
         rep = check_motion(motion, body, th, progress=False)
         s = rep.summary
         k = 1.70 / body.height_m
@@ -57,7 +66,7 @@ def main(argv) -> int:
         norm = {key: s[key] * k ** SCALING[key] * rate ** -FPS_SCALING.get(key, 0) for key in LIMIT_KEYS}
         rows.append((path.relative_to(data).as_posix(), body, s, norm, rep, time.perf_counter() - t0))
     keys = list(LIMIT_KEYS)
-    head = ["clip", "fps", "s", "height m", "mass kg"] + [SHOW[k] for k in keys] + ["penalty", "verdict"]
+    head = ["clip", "fps", "s", "height m", "mass kg", "model"] + [SHOW[k] for k in keys] + ["penalty", "verdict"]
     sep = " | " if md else "  "
     if md:
         print("| " + " | ".join(head) + " |")
@@ -65,15 +74,15 @@ def main(argv) -> int:
     else:
         print(sep.join(head))
     for name, body, s, norm, rep, dt in rows:
-        cells = [name, f"{s['n_frames'] / s['duration_s']:g}", f"{s['duration_s']:.1f}",
-                 f"{body.height_m:.2f}", f"{body.mass_kg:.0f}"]
+        cells = [name, f"{s['n_frames'] / s['duration_s']:.0f}", f"{s['duration_s']:.1f}",
+                 f"{body.height_m:.2f}", f"{body.mass_kg:.0f}", _model_name(body)]
         cells += [f"{norm[k]:.3g}" for k in keys] + [f"{rep.penalty:.2f}", rep.verdict]
         print(("| " + " | ".join(cells) + " |") if md else sep.join(cells))
     maxima = {k: max(r[3][k] for r in rows) for k in keys}
     limits = {k: round_up(1.25 * v) for k, v in maxima.items()}
-    cells = ["**max**" if md else "max", "", "", "", ""] + [f"{maxima[k]:.3g}" for k in keys] + ["", ""]
+    cells = ["**max**" if md else "max", "", "", "", "", ""] + [f"{maxima[k]:.3g}" for k in keys] + ["", ""]
     print(("| " + " | ".join(cells) + " |") if md else sep.join(cells))
-    cells = ["**limit**" if md else "limit", "", "", "", ""] + [f"{limits[k]:g}" for k in keys] + ["", ""]
+    cells = ["**limit**" if md else "limit", "", "", "", "", ""] + [f"{limits[k]:g}" for k in keys] + ["", ""]
     print(("| " + " | ".join(cells) + " |") if md else sep.join(cells))
     print()
     print("suggested defaults (1.70 m figure):")

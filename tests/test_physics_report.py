@@ -115,7 +115,7 @@ def test_default_thresholds_pass_every_unedited_real_clip():
 
     if not REAL_BVH:
         pytest.skip("no shared data")
-    for path in REAL_BVH:
+    for path in REAL_BVH:  # with the humanoid ``hhtsim check FILE`` uses (models/ or fitted)
         c = clip(relative(path))
-        rep = check_motion(c.motion, c.humanoid, progress=False)
+        rep = check_motion(c.motion, progress=False)
         assert rep.verdict == "pass", (path.name, rep.failures)

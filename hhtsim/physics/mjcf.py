@@ -731,6 +731,15 @@ def _rest_contacts(xml: str, sk: Skeleton, bodies, plan: JointPlan, reference: M
 # public
 
 
+def _short_source(motion: Motion) -> str:
+    """"folder/file.bvh" of a motion's source (no machine-specific path in a model)."""
+    src = motion.meta.get("source")
+    if not src:
+        return "motion"
+    p = Path(str(src))
+    return f"{p.parent.name}/{p.name}" if p.parent.name else p.name
+
+
 def build_model(
     skeleton: Skeleton,
     *,
@@ -802,7 +811,7 @@ def build_model(
     pairs -= parent_child  # MuJoCo filters those itself
     excludes = [(bodies[a], bodies[b]) for a, b in sorted(pairs)]
     build = {
-        "reference": None if reference is None else str(reference.meta.get("source", "motion")),
+        "reference": None if reference is None else _short_source(reference),
         "reference_frames": None if reference is None else int(reference.n_frames),
         "rest_pose": rest_pose, "zero_pose_upright": upright,
         "feet_fitted": {s: bool(f["fitted"]) for s, f in feet.items()},

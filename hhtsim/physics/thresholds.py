@@ -105,7 +105,7 @@ class Thresholds:
     max_skating_mm_per_contact_frame: float = 8.5
     max_skate_ratio: float = 0.64
     max_ground_penetration_max_mm: float = 130.0
-    max_ground_penetration_mean_mm: float = 9.8
+    max_ground_penetration_mean_mm: float = 15.0
     max_floating_mean_mm: float = 15.0
     max_self_penetration_max_mm: float = 140.0
     max_self_penetration_frame_ratio: float = 0.76

@@ -1,0 +1,178 @@
+<mujoco model="demo">
+  <compiler angle="radian" boundmass="1e-5" boundinertia="1e-9" autolimits="true" />
+  <option timestep="0.005" gravity="0 0 -9.81" />
+  <size memory="8M" />
+  <custom>
+    <text name="hhtsim.humanoid" data="{&quot;format&quot;:&quot;hhtsim.humanoid&quot;,&quot;version&quot;:1,&quot;skeleton&quot;:{&quot;joint_names&quot;:[&quot;Hips&quot;,&quot;Spine&quot;,&quot;Chest&quot;,&quot;Neck&quot;,&quot;Head&quot;,&quot;LeftShoulder&quot;,&quot;LeftArm&quot;,&quot;LeftForeArm&quot;,&quot;LeftHand&quot;,&quot;RightShoulder&quot;,&quot;RightArm&quot;,&quot;RightForeArm&quot;,&quot;RightHand&quot;,&quot;LeftUpLeg&quot;,&quot;LeftLeg&quot;,&quot;LeftFoot&quot;,&quot;LeftToe&quot;,&quot;RightUpLeg&quot;,&quot;RightLeg&quot;,&quot;RightFoot&quot;,&quot;RightToe&quot;],&quot;parents&quot;:[-1,0,1,2,3,2,5,6,7,2,9,10,11,0,13,14,15,0,17,18,19],&quot;offsets&quot;:[[0.0,0.0,0.0],[0.0,10.0,0.0],[0.0,15.0,0.0],[0.0,22.0,0.0],[0.0,9.0,1.0],[4.0,18.0,0.0],[13.0,0.0,0.0],[28.0,0.0,0.0],[25.0,0.0,0.0],[-4.0,18.0,0.0],[-13.0,0.0,0.0],[-28.0,0.0,0.0],[-25.0,0.0,0.0],[9.0,-4.0,0.0],[0.0,-42.0,0.0],[0.0,-41.0,0.0],[0.0,-6.0,12.0],[-9.0,-4.0,0.0],[0.0,-42.0,0.0],[0.0,-41.0,0.0],[0.0,-6.0,12.0]],&quot;channels&quot;:[[&quot;Xposition&quot;,&quot;Yposition&quot;,&quot;Zposition&quot;,&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;],[&quot;Zrotation&quot;,&quot;Xrotation&quot;,&quot;Yrotation&quot;]],&quot;end_site_parents&quot;:[4,8,12,16,20],&quot;end_site_offsets&quot;:[[0.0,18.0,0.0],[15.0,0.0,0.0],[-15.0,0.0,0.0],[0.0,0.0,6.0],[0.0,0.0,6.0]],&quot;position_replaces_offset&quot;:[false,false,false,false,false,false,false,false,false,false,false,false,false,false,false,false,false,false,false,false,false],&quot;length_unit_m&quot;:0.01,&quot;up_axis&quot;:&quot;Y&quot;},&quot;joint_bodies&quot;:[&quot;Hips&quot;,&quot;Spine&quot;,&quot;Chest&quot;,&quot;Neck&quot;,&quot;Head&quot;,&quot;LeftShoulder&quot;,&quot;LeftArm&quot;,&quot;LeftForeArm&quot;,&quot;LeftHand&quot;,&quot;RightShoulder&quot;,&quot;RightArm&quot;,&quot;RightForeArm&quot;,&quot;RightHand&quot;,&quot;LeftUpLeg&quot;,&quot;LeftLeg&quot;,&quot;LeftFoot&quot;,&quot;LeftToe&quot;,&quot;RightUpLeg&quot;,&quot;RightLeg&quot;,&quot;RightFoot&quot;,&quot;RightToe&quot;],&quot;foot_geoms&quot;:{&quot;left&quot;:[&quot;LeftFoot:heel&quot;,&quot;LeftToe:toe&quot;],&quot;right&quot;:[&quot;RightFoot:heel&quot;,&quot;RightToe:toe&quot;]},&quot;geom_parts&quot;:{&quot;floor&quot;:&quot;floor&quot;,&quot;Hips&gt;Spine&quot;:&quot;torso&quot;,&quot;Hips&gt;LeftUpLeg&quot;:&quot;torso&quot;,&quot;Hips&gt;RightUpLeg&quot;:&quot;torso&quot;,&quot;Spine&gt;Chest&quot;:&quot;torso&quot;,&quot;Chest&gt;Neck&quot;:&quot;torso&quot;,&quot;Chest&gt;LeftShoulder&quot;:&quot;torso&quot;,&quot;Chest&gt;RightShoulder&quot;:&quot;torso&quot;,&quot;Neck&gt;Head&quot;:&quot;head&quot;,&quot;LeftShoulder&gt;LeftArm&quot;:&quot;left_arm&quot;,&quot;LeftArm&gt;LeftForeArm&quot;:&quot;left_arm&quot;,&quot;LeftForeArm&gt;LeftHand&quot;:&quot;left_arm&quot;,&quot;RightShoulder&gt;RightArm&quot;:&quot;right_arm&quot;,&quot;RightArm&gt;RightForeArm&quot;:&quot;right_arm&quot;,&quot;RightForeArm&gt;RightHand&quot;:&quot;right_arm&quot;,&quot;LeftUpLeg&gt;LeftLeg&quot;:&quot;left_leg&quot;,&quot;LeftLeg&gt;LeftFoot&quot;:&quot;left_leg&quot;,&quot;RightUpLeg&gt;RightLeg&quot;:&quot;right_leg&quot;,&quot;RightLeg&gt;RightFoot&quot;:&quot;right_leg&quot;,&quot;Head:head&quot;:&quot;head&quot;,&quot;LeftHand:hand&quot;:&quot;left_hand&quot;,&quot;RightHand:hand&quot;:&quot;right_hand&quot;,&quot;LeftFoot:heel&quot;:&quot;left_foot&quot;,&quot;LeftToe:toe&quot;:&quot;left_foot&quot;,&quot;RightFoot:heel&quot;:&quot;right_foot&quot;,&quot;RightToe:toe&quot;:&quot;right_foot&quot;},&quot;height_m&quot;:1.6737500224202422,&quot;build&quot;:{&quot;reference&quot;:&quot;demo_out/demo_dance.bvh&quot;,&quot;reference_frames&quot;:1201,&quot;rest_pose&quot;:{&quot;pose&quot;:&quot;zero pose (BVH OFFSETs)&quot;},&quot;zero_pose_upright&quot;:true,&quot;feet_fitted&quot;:{&quot;left&quot;:true,&quot;right&quot;:true},&quot;foot_planted_frames&quot;:{&quot;left&quot;:{&quot;heel&quot;:47,&quot;ball&quot;:47,&quot;toe&quot;:47,&quot;tip&quot;:37},&quot;right&quot;:{&quot;heel&quot;:50,&quot;ball&quot;:46,&quot;toe&quot;:46,&quot;tip&quot;:40}},&quot;density_kg_m3&quot;:1000.0,&quot;n_excludes&quot;:23,&quot;n_rest_touching&quot;:3},&quot;mass_kg&quot;:54.36449853017045}" />
+  </custom>
+  <default>
+    <geom density="1000.0" contype="1" conaffinity="1" condim="3" friction="0.8 0.005 0.0001" rgba="0.75 0.72 0.68 1" />
+    <joint damping="0" armature="0" limited="false" />
+  </default>
+  <asset>
+    <texture name="grid" type="2d" builtin="checker" width="256" height="256" rgb1="0.32 0.34 0.38" rgb2="0.42 0.44 0.48" />
+    <material name="grid" texture="grid" texrepeat="8 8" reflectance="0" />
+  </asset>
+  <worldbody>
+    <light name="sun" pos="0 0 6" dir="0 0 -1" directional="true" />
+    <geom name="floor" type="plane" size="0 0 0.05" material="grid" rgba="1 1 1 1" />
+    <body name="Hips" pos="0 0 0" quat="0.7071067811865475 0.7071067811865475 0 0">
+      <freejoint name="Hips:free" />
+      <geom name="Hips&gt;Spine" type="capsule" size="0.08034000107617163" fromto="0 0 0 0 0.1 0" />
+      <geom name="Hips&gt;LeftUpLeg" type="capsule" size="0.07531875100891089" fromto="0 0 0 0.09 -0.04 0" />
+      <geom name="Hips&gt;RightUpLeg" type="capsule" size="0.07531875100891089" fromto="0 0 0 -0.09 -0.04 0" />
+      <body name="Spine" pos="0 0.1 0">
+        <joint name="Spine:Zrotation" type="hinge" axis="0 0 1.0" />
+        <joint name="Spine:Xrotation" type="hinge" axis="1.0 0 0" />
+        <joint name="Spine:Yrotation" type="hinge" axis="0 1.0 0" />
+        <geom name="Spine&gt;Chest" type="capsule" size="0.08034000107617163" fromto="0 0 0 0 0.15 0" />
+        <body name="Chest" pos="0 0.15 0">
+          <joint name="Chest:Zrotation" type="hinge" axis="0 0 1.0" />
+          <joint name="Chest:Xrotation" type="hinge" axis="1.0 0 0" />
+          <joint name="Chest:Yrotation" type="hinge" axis="0 1.0 0" />
+          <geom name="Chest&gt;Neck" type="capsule" size="0.08034000107617163" fromto="0 0 0 0 0.22 0" />
+          <geom name="Chest&gt;LeftShoulder" type="capsule" size="0.04686500062776678" fromto="0.005083223020926528 0.022874503594169378 0 0.03491677697907347 0.15712549640583062 0" />
+          <geom name="Chest&gt;RightShoulder" type="capsule" size="0.04686500062776678" fromto="-0.005083223020926528 0.022874503594169378 0 -0.03491677697907347 0.15712549640583062 0" />
+          <body name="Neck" pos="0 0.22 0">
+            <joint name="Neck:Zrotation" type="hinge" axis="0 0 1.0" />
+            <joint name="Neck:Xrotation" type="hinge" axis="1.0 0 0" />
+            <joint name="Neck:Yrotation" type="hinge" axis="0 1.0 0" />
+            <geom name="Neck&gt;Head" type="capsule" size="0.04351750058292629" fromto="0 0.021625668001510084 0.0024028520001677877 0 0.06837433199848991 0.007597147999832212" />
+            <body name="Head" pos="0 0.09 0.01">
+              <joint name="Head:Zrotation" type="hinge" axis="0 0 1.0" />
+              <joint name="Head:Xrotation" type="hinge" axis="1.0 0 0" />
+              <joint name="Head:Yrotation" type="hinge" axis="0 1.0 0" />
+              <geom name="Head:head" type="sphere" size="0.09624062628916392" pos="0 0.09624062628916392 0" />
+              <site name="Head:Head_End" pos="0 0.18 0" size="0.005" />
+            </body>
+          </body>
+          <body name="LeftShoulder" pos="0.04 0.18 0">
+            <joint name="LeftShoulder:Zrotation" type="hinge" axis="0 0 1.0" />
+            <joint name="LeftShoulder:Xrotation" type="hinge" axis="1.0 0 0" />
+            <joint name="LeftShoulder:Yrotation" type="hinge" axis="0 1.0 0" />
+            <geom name="LeftShoulder&gt;LeftArm" type="capsule" size="0.04686500062776678" fromto="0.02343250031388339 0 0 0.10656749968611662 0 0" />
+            <body name="LeftArm" pos="0.13 0 0">
+              <joint name="LeftArm:Zrotation" type="hinge" axis="0 0 1.0" />
+              <joint name="LeftArm:Xrotation" type="hinge" axis="1.0 0 0" />
+              <joint name="LeftArm:Yrotation" type="hinge" axis="0 1.0 0" />
+              <geom name="LeftArm&gt;LeftForeArm" type="capsule" size="0.040170000538085816" fromto="0.020085000269042908 0 0 0.2599149997309571 0 0" />
+              <body name="LeftForeArm" pos="0.28 0 0">
+                <joint name="LeftForeArm:Zrotation" type="hinge" axis="0 0 1.0" />
+                <joint name="LeftForeArm:Xrotation" type="hinge" axis="1.0 0 0" />
+                <joint name="LeftForeArm:Yrotation" type="hinge" axis="0 1.0 0" />
+                <geom name="LeftForeArm&gt;LeftHand" type="capsule" size="0.0318012504259846" fromto="0.0159006252129923 0 0 0.2340993747870077 0 0" />
+                <body name="LeftHand" pos="0.25 0 0">
+                  <joint name="LeftHand:Zrotation" type="hinge" axis="0 0 1.0" />
+                  <joint name="LeftHand:Xrotation" type="hinge" axis="1.0 0 0" />
+                  <joint name="LeftHand:Yrotation" type="hinge" axis="0 1.0 0" />
+                  <geom name="LeftHand:hand" type="capsule" size="0.030127500403564357" fromto="0.015063750201782179 0 0 0.09737249959643565 0 0" />
+                  <site name="LeftHand:LeftHand_End" pos="0.15 0 0" size="0.005" />
+                </body>
+              </body>
+            </body>
+          </body>
+          <body name="RightShoulder" pos="-0.04 0.18 0">
+            <joint name="RightShoulder:Zrotation" type="hinge" axis="0 0 1.0" />
+            <joint name="RightShoulder:Xrotation" type="hinge" axis="1.0 0 0" />
+            <joint name="RightShoulder:Yrotation" type="hinge" axis="0 1.0 0" />
+            <geom name="RightShoulder&gt;RightArm" type="capsule" size="0.04686500062776678" fromto="-0.02343250031388339 0 0 -0.10656749968611662 0 0" />
+            <body name="RightArm" pos="-0.13 0 0">
+              <joint name="RightArm:Zrotation" type="hinge" axis="0 0 1.0" />
+              <joint name="RightArm:Xrotation" type="hinge" axis="1.0 0 0" />
+              <joint name="RightArm:Yrotation" type="hinge" axis="0 1.0 0" />
+              <geom name="RightArm&gt;RightForeArm" type="capsule" size="0.040170000538085816" fromto="-0.020085000269042908 0 0 -0.2599149997309571 0 0" />
+              <body name="RightForeArm" pos="-0.28 0 0">
+                <joint name="RightForeArm:Zrotation" type="hinge" axis="0 0 1.0" />
+                <joint name="RightForeArm:Xrotation" type="hinge" axis="1.0 0 0" />
+                <joint name="RightForeArm:Yrotation" type="hinge" axis="0 1.0 0" />
+                <geom name="RightForeArm&gt;RightHand" type="capsule" size="0.0318012504259846" fromto="-0.0159006252129923 0 0 -0.2340993747870077 0 0" />
+                <body name="RightHand" pos="-0.25 0 0">
+                  <joint name="RightHand:Zrotation" type="hinge" axis="0 0 1.0" />
+                  <joint name="RightHand:Xrotation" type="hinge" axis="1.0 0 0" />
+                  <joint name="RightHand:Yrotation" type="hinge" axis="0 1.0 0" />
+                  <geom name="RightHand:hand" type="capsule" size="0.030127500403564357" fromto="-0.015063750201782179 0 0 -0.09737249959643565 0 0" />
+                  <site name="RightHand:RightHand_End" pos="-0.15 0 0" size="0.005" />
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+      <body name="LeftUpLeg" pos="0.09 -0.04 0">
+        <joint name="LeftUpLeg:Zrotation" type="hinge" axis="0 0 1.0" />
+        <joint name="LeftUpLeg:Xrotation" type="hinge" axis="1.0 0 0" />
+        <joint name="LeftUpLeg:Yrotation" type="hinge" axis="0 1.0 0" />
+        <geom name="LeftUpLeg&gt;LeftLeg" type="capsule" size="0.060255000807128714" fromto="0 -0.030127500403564357 0 0 -0.3898724995964356 0" />
+        <body name="LeftLeg" pos="0 -0.42 0">
+          <joint name="LeftLeg:Zrotation" type="hinge" axis="0 0 1.0" />
+          <joint name="LeftLeg:Xrotation" type="hinge" axis="1.0 0 0" />
+          <joint name="LeftLeg:Yrotation" type="hinge" axis="0 1.0 0" />
+          <geom name="LeftLeg&gt;LeftFoot" type="capsule" size="0.04686500062776678" fromto="0 -0.02343250031388339 0 0 -0.38656749968611664 0" />
+          <body name="LeftFoot" pos="0 -0.41000000000000003 0">
+            <joint name="LeftFoot:Zrotation" type="hinge" axis="0 0 1.0" />
+            <joint name="LeftFoot:Xrotation" type="hinge" axis="1.0 0 0" />
+            <joint name="LeftFoot:Yrotation" type="hinge" axis="0 1.0 0" />
+            <geom name="LeftFoot:heel" type="capsule" size="0.02343250031388339" fromto="-0.0015970389123442657 -0.05464993215227003 -0.02856523571591477 -0.0030069581712737514 -0.048334944504191624 0.11592688422086057" rgba="0.55 0.6 0.7 1" />
+            <body name="LeftToe" pos="0 -0.06 0.12">
+              <joint name="LeftToe:Zrotation" type="hinge" axis="0 0 1.0" />
+              <joint name="LeftToe:Xrotation" type="hinge" axis="1.0 0 0" />
+              <joint name="LeftToe:Yrotation" type="hinge" axis="0 1.0 0" />
+              <geom name="LeftToe:toe" type="capsule" size="0.021089250282495052" fromto="-0.003065680174448584 0.01166561513643889 -0.004022330893231718 -0.0025362400409843864 0.017728559788604183 0.054442006626768985" rgba="0.55 0.6 0.7 1" />
+              <site name="LeftToe:LeftToe_End" pos="0 0 0.06" size="0.005" />
+            </body>
+          </body>
+        </body>
+      </body>
+      <body name="RightUpLeg" pos="-0.09 -0.04 0">
+        <joint name="RightUpLeg:Zrotation" type="hinge" axis="0 0 1.0" />
+        <joint name="RightUpLeg:Xrotation" type="hinge" axis="1.0 0 0" />
+        <joint name="RightUpLeg:Yrotation" type="hinge" axis="0 1.0 0" />
+        <geom name="RightUpLeg&gt;RightLeg" type="capsule" size="0.060255000807128714" fromto="0 -0.030127500403564357 0 0 -0.3898724995964356 0" />
+        <body name="RightLeg" pos="0 -0.42 0">
+          <joint name="RightLeg:Zrotation" type="hinge" axis="0 0 1.0" />
+          <joint name="RightLeg:Xrotation" type="hinge" axis="1.0 0 0" />
+          <joint name="RightLeg:Yrotation" type="hinge" axis="0 1.0 0" />
+          <geom name="RightLeg&gt;RightFoot" type="capsule" size="0.04686500062776678" fromto="0 -0.02343250031388339 0 0 -0.38656749968611664 0" />
+          <body name="RightFoot" pos="0 -0.41000000000000003 0">
+            <joint name="RightFoot:Zrotation" type="hinge" axis="0 0 1.0" />
+            <joint name="RightFoot:Xrotation" type="hinge" axis="1.0 0 0" />
+            <joint name="RightFoot:Yrotation" type="hinge" axis="0 1.0 0" />
+            <geom name="RightFoot:heel" type="capsule" size="0.02343250031388339" fromto="0.001822695444033544 -0.052141569236853244 -0.02990808204183786 0.0032103279910383436 -0.04710912793615162 0.11797633338900385" rgba="0.55 0.6 0.7 1" />
+            <body name="RightToe" pos="0 -0.06 0.12">
+              <joint name="RightToe:Zrotation" type="hinge" axis="0 0 1.0" />
+              <joint name="RightToe:Xrotation" type="hinge" axis="1.0 0 0" />
+              <joint name="RightToe:Yrotation" type="hinge" axis="0 1.0 0" />
+              <geom name="RightToe:toe" type="capsule" size="0.021089250282495052" fromto="0.0031465157652782304 0.012893666889522249 -0.002016889276955689 0.0037696065452688214 0.01566390514643884 0.05792185920718071" rgba="0.55 0.6 0.7 1" />
+              <site name="RightToe:RightToe_End" pos="0 0 0.06" size="0.005" />
+            </body>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <contact>
+    <exclude body1="Hips" body2="Chest" />
+    <exclude body1="Hips" body2="LeftLeg" />
+    <exclude body1="Hips" body2="RightLeg" />
+    <exclude body1="Spine" body2="Neck" />
+    <exclude body1="Spine" body2="LeftShoulder" />
+    <exclude body1="Spine" body2="RightShoulder" />
+    <exclude body1="Spine" body2="LeftUpLeg" />
+    <exclude body1="Spine" body2="RightUpLeg" />
+    <exclude body1="Chest" body2="Head" />
+    <exclude body1="Chest" body2="LeftArm" />
+    <exclude body1="Chest" body2="RightArm" />
+    <exclude body1="Neck" body2="LeftShoulder" />
+    <exclude body1="Neck" body2="RightShoulder" />
+    <exclude body1="LeftShoulder" body2="LeftForeArm" />
+    <exclude body1="LeftShoulder" body2="RightShoulder" />
+    <exclude body1="LeftArm" body2="LeftHand" />
+    <exclude body1="RightShoulder" body2="RightForeArm" />
+    <exclude body1="RightArm" body2="RightHand" />
+    <exclude body1="LeftUpLeg" body2="LeftFoot" />
+    <exclude body1="LeftUpLeg" body2="RightUpLeg" />
+    <exclude body1="LeftLeg" body2="LeftToe" />
+    <exclude body1="RightUpLeg" body2="RightFoot" />
+    <exclude body1="RightLeg" body2="RightToe" />
+  </contact>
+</mujoco>
