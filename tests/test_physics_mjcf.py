@@ -12,8 +12,14 @@ from physics_clips import clip, relative
 
 import hhtsim
 from hhtsim.errors import ParameterError
-from hhtsim.physics.mjcf import MODELS_DIR, build_model, find_model, humanoid_from_xml, load_model
-from hhtsim.physics.replay import replay
+from hhtsim.physics.mjcf import (
+    MODELS_DIR,
+    build_model,
+    find_model,
+    humanoid_from_xml,
+    load_model,
+)
+from hhtsim.physics.replay import qpos_from_motion, replay
 
 MODELS = sorted(MODELS_DIR.glob("*.xml"))
 SHIPPED = {  # model -> the clip it was built from (models/README.md)
@@ -84,9 +90,8 @@ def test_rest_pose_has_no_self_contacts_and_parents_are_not_excluded():
     body = build_model(hhtsim.demo_skeleton())
     m = body.model()
     d = mujoco.MjData(m)
-    q, mp, mq = __import__("hhtsim.physics.replay", fromlist=["x"]).qpos_from_motion(
-        hhtsim.Motion(body.skeleton, np.zeros((1, body.skeleton.n_channels)), 30.0), m, body.joint_bodies)
-    d.qpos[:] = q[0]
+    zero = hhtsim.Motion(body.skeleton, np.zeros((1, body.skeleton.n_channels)), 30.0)
+    d.qpos[:] = qpos_from_motion(zero, m, body.joint_bodies)[0][0]
     mujoco.mj_kinematics(m, d)
     mujoco.mj_collision(m, d)
     self_contacts = [i for i in range(d.ncon) if 0 not in d.contact.geom[i]]
