@@ -46,7 +46,7 @@ def _cmd_demo(args) -> int:
         ["info", bvh],
         ["decompose", bvh, "-o", str(out / "demo_decomposition.npz")],
         ["analyze", bvh, "--channel", "Xrotation", "-o", str(out / "analysis")],
-        ["blend", blend, "-o", str(out / "blend"), "--cache", str(out / "cache")],
+        ["blend", blend, "-o", str(out / "blend"), "--cache", str(out / "cache"), "--check", "--repair"],
         # a small batch: a 3 x 2 sweep of the demo blend, checked, repaired, in report.html
         ["sweep", blend, "--grid", "operations[1].gain=1,1.3,1.6", "--grid", "operations[0].joints=upper,arms",
          "-o", str(out / "sweep")],
@@ -55,7 +55,7 @@ def _cmd_demo(args) -> int:
     for argv in steps:
         print(f"\n$ hhtsim {' '.join(argv)}", flush=True)
         rc = main(argv)
-        if rc and not (argv[0] == "batch" and rc == 1):  # 1: some blends over thresholds, shown
+        if rc and not (argv[0] in ("batch", "blend") and rc == 1):  # 1: over thresholds, shown
             return rc
     print(f"\ndemo finished: see {out}/")
     return 0
