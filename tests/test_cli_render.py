@@ -95,3 +95,31 @@ def test_bad_paths_give_one_line_and_exit_2(files, capsys):
     bad = d / "broken.bvh"
     bad.write_text("HIERARCHY\nROOT Hips\n{\n")
     assert "broken.bvh" in _error(capsys, ["render", str(bad), "-o", str(d / "a.mp4")])
+
+
+def test_blend_render_previews_the_checked_blend(blend_dances, blend_cache_dir, tmp_path, capsys):
+    from hhtsim.io.scenario import write_scenario
+    from hhtsim.physics.report import read_report
+
+    scen = write_scenario({
+        "description": "render step", "decomposition": {"seed": 0},
+        "inputs": {n: {"file": f"{n}.bvh", "duration_s": 5.0} for n in ("a", "b")},
+        "operations": [{"op": "replace", "from": "b", "joints": "upper"}],
+        "output": {"skeleton": "a"},
+    }, tmp_path / "render_step.toml")
+    out = tmp_path / "out"
+    rc = main(["blend", str(scen), "--data", str(blend_dances), "--cache", str(blend_cache_dir),
+               "-o", str(out), "--check", "--render", "--render-size", "96x72", "-q"])
+    assert rc in (0, 1)  # 1: the blend failed the check, the preview is written all the same
+    import imageio_ffmpeg
+
+    reader = imageio_ffmpeg.read_frames(str(out / "preview.mp4"))
+    meta = next(reader)
+    report = read_report(out / "quality.json")
+    assert tuple(meta["size"]) == (96, 72)
+    assert sum(1 for _ in reader) == report.fingerprint["n_frames"]
+    assert Image.open(out / "contact_sheet.png").size == (6 * 240 + 5 * 4, 320)
+    assert "preview.mp4" in capsys.readouterr().out
+    err = _error(capsys, ["blend", str(scen), "--data", str(blend_dances), "-o", str(out),
+                          "--render", "--render-size", "95x72"])
+    assert "--render-size 95x72" in err

@@ -56,9 +56,9 @@ def _add_post_step_arguments(b) -> None:
     from .physics import add_blend_arguments
 
     add_blend_arguments(b)
-    b.add_argument("--render", action="store_true",
-                   help="also write OUTDIR/preview.mp4 and OUTDIR/contact_sheet.png of the result "
-                        "(checked and repaired when --check/--repair ran), the base dance as a ghost")
+    from .render import add_blend_render_arguments
+
+    add_blend_render_arguments(b)
 
 
 def _validate_post_steps(args) -> None:

@@ -20,7 +20,15 @@ from ._common import (
     number,
 )
 
-__all__ = ["add_render_arguments", "parse_size", "register", "render_outputs"]
+__all__ = [
+    "add_blend_render_arguments",
+    "add_render_arguments",
+    "blend_render_step",
+    "check_blend_render",
+    "parse_size",
+    "register",
+    "render_outputs",
+]
 
 _VIEWS = ("follow", "fixed", "front", "side", "top")  # hhtsim.render.camera.VIEWS (no GL import)
 _BACKENDS = ("pyrender", "mujoco")
@@ -76,6 +84,8 @@ def register(sub) -> None:
     r.add_argument("--shots", type=number(int, lo=1, hi=64), default=6,
                    help="time shots in a PNG contact sheet (default 6; 1 = a still)")
     r.add_argument("--no-caption", action="store_true", help="no time/findings caption on video frames")
+    r.add_argument("--no-antialias", action="store_true",
+                   help="no 4x multisampling (pyrender): about twice as fast in software GL")
     r.add_argument("--keep-rest-frame", action="store_true", help="do not drop a detected rest-pose frame 0")
     r.add_argument("-q", "--quiet", action="store_true", help="no progress output")
     r.set_defaults(func=_cmd_render)
@@ -153,6 +163,7 @@ def render_outputs(motion, out: Path, args, *, report=None, humanoid=None, ghost
                                       ghost=ghost, humanoid=humanoid, size=args.size or (240, 320),
                                       progress=progress, **common)
     captions = not getattr(args, "no_caption", False)
+    common["antialias"] = not getattr(args, "no_antialias", False)
     if compare:
         n = 1 + len(compare)
         size = args.size or (min(640 * n, 1920), 480)
@@ -163,3 +174,71 @@ def render_outputs(motion, out: Path, args, *, report=None, humanoid=None, ghost
     return v.render_video(motion, out, report=report, ghost=ghost, humanoid=humanoid,
                           size=args.size or (640, 480), fps=getattr(args, "fps", None),
                           captions=captions, progress=progress, **common)
+
+
+# --------------------------------------------------------------------------- blend --render
+
+#: What ``hhtsim blend --render`` writes into the blend's output folder.
+BLEND_PREVIEW = "preview.mp4"
+BLEND_SHEET = "contact_sheet.png"
+
+
+def add_blend_render_arguments(b) -> None:
+    """``hhtsim blend``'s ``--render`` flags."""
+    b.add_argument("--render", action="store_true",
+                   help=f"also write OUTDIR/{BLEND_PREVIEW} and OUTDIR/{BLEND_SHEET} of the result "
+                        "(checked and repaired when those steps ran), the base dance as a ghost")
+    b.add_argument("--render-size", type=parse_size, default=None, metavar="WxH",
+                   help="preview video size (default 640x480; the sheet's shots are 240x320)")
+
+
+def check_blend_render(args) -> None:
+    """``blend --render``'s checks before the blend runs: a GL platform library is present,
+    the size suits an MP4."""
+    from ..render.offscreen import check_platform_libraries
+
+    size = getattr(args, "render_size", None)
+    if size is not None and (size[0] % 2 or size[1] % 2):
+        raise HHTSimError(f"--render-size {size[0]}x{size[1]}: an MP4 needs an even width and height")
+    check_platform_libraries()
+
+
+def blend_render_step(args, result, written) -> None:
+    """The ``blend --render`` post step: a preview video and contact sheet of the delivered
+    motion, with the base dance as a ghost.
+
+    The delivered motion is ``written["delivered_motion"]`` (a Motion) when an earlier step
+    put it there, else the repaired BVH (``written["repaired_bvh"]``), else the blend;
+    ``written["quality"]`` (its quality report) adds the overlays and ``written["model"]`` (an
+    MJCF humanoid) is the model it was checked on. A report of the unrounded motion does not
+    fit the BVH as read back (values are written to 10 digits): the file is then checked again
+    on the same model for the overlays, and a note says so. Adds ``written["preview"]`` and
+    ``written["contact_sheet"]``.
+    """
+    from .._progress import note
+    from ..io.bvh import read_bvh
+    from ..physics.check import check_motion
+    from ..physics.mjcf import load_model
+    from ..physics.report import read_report
+    from ..render import video as v
+
+    progress = not getattr(args, "quiet", False)
+    out_dir = Path(written["bvh"]).parent
+    motion = written.get("delivered_motion")
+    if motion is None:
+        motion = read_bvh(written["repaired_bvh"]) if written.get("repaired_bvh") else result.motion
+    humanoid = load_model(written["model"]) if written.get("model") else None
+    report = None
+    if written.get("quality"):
+        report = read_report(written["quality"])
+        if not report.matches(motion):
+            note(f"{Path(written['quality']).name} is of the motion before it was written to BVH: "
+                 "overlays from a check of the file itself (without inverse dynamics)")
+            report = check_motion(motion, humanoid, report.thresholds, progress=False, dynamics=False)
+    clip = v.prepare_clip(motion, humanoid=humanoid, report=report, progress=progress)
+    base = result.sources.get(result.base) if getattr(result, "sources", None) else None
+    ghost = v.prepare_clip(base, humanoid=clip.humanoid, progress=progress) if base is not None else None
+    written["preview"] = v.render_video(clip, out_dir / BLEND_PREVIEW, ghost=ghost, progress=progress,
+                                        size=getattr(args, "render_size", None) or (640, 480))
+    written["contact_sheet"] = v.render_contact_sheet(clip, out_dir / BLEND_SHEET, progress=progress)
+    print(f"wrote {written['preview']} and {written['contact_sheet']}")

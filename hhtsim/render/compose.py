@@ -37,7 +37,7 @@ def caption(frame: np.ndarray, lines, *, alpha: float = 0.6) -> np.ndarray:
     frame : np.ndarray [shape=(height, width, 3), dtype=uint8]
         Not changed.
     lines : sequence of str
-        Empty strings are skipped; text wider than the frame is cut.
+        Empty strings are skipped; lines wider than the frame are broken at ", ".
 
     Returns
     -------
@@ -46,23 +46,37 @@ def caption(frame: np.ndarray, lines, *, alpha: float = 0.6) -> np.ndarray:
     """
     from PIL import Image, ImageDraw
 
-    lines = [s for s in lines if s]
     out = np.array(frame, dtype=np.uint8, order="C", copy=True)
+    h, w = out.shape[:2]
+    px = _text_px(h)
+    font = _font(px)
+    pad = max(2, px // 4)
+    lines = [piece for text in lines if text for piece in _wrap(text, font, w - 2 * pad)]
     if not lines:
         return out
-    h, _w = out.shape[:2]
-    px = _text_px(h)
-    pad = max(2, px // 4)
     band_h = min(h, pad + len(lines) * (px + pad))
     band = out[:band_h]
     band[:] = (band * (1 - alpha) + np.array(_BAND) * alpha).astype(np.uint8)
     img = Image.fromarray(band)
     draw = ImageDraw.Draw(img)
-    font = _font(px)
     for i, text in enumerate(lines):
         draw.text((pad + 1, pad + i * (px + pad)), text, fill=_TEXT, font=font)
     out[:band_h] = np.asarray(img)
     return out
+
+
+def _wrap(text: str, font, width_px: int) -> list[str]:
+    """``text`` broken at ", " (findings) so each line fits ``width_px`` where it can."""
+    parts = text.split(", ")
+    lines, cur = [], ""
+    for part in parts:
+        cand = f"{cur}, {part}" if cur else part
+        if cur and font.getlength(cand) > width_px:
+            lines.append(cur)
+            cur = part
+        else:
+            cur = cand
+    return [*lines, cur]
 
 
 def side_by_side(panels, labels=None) -> np.ndarray:

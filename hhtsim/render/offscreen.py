@@ -32,6 +32,7 @@ import atexit
 import ctypes
 import re
 import sys
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -49,12 +50,15 @@ __all__ = [
     "Marker",
     "MujocoBackend",
     "PyrenderBackend",
+    "check_platform_libraries",
     "close",
     "gl_platform",
     "open_backend",
 ]
 
 BACKENDS = ("pyrender", "mujoco")
+#: pyrender's multisample count: 4x, as pyrender itself.
+DEFAULT_SAMPLES = 4
 _MARKER_SLOTS = 8
 
 
@@ -107,6 +111,18 @@ class FrameSpec:
     target: np.ndarray
     yfov_deg: float = 45.0
     markers: tuple[Marker, ...] = field(default_factory=tuple)
+
+
+def check_platform_libraries() -> None:
+    """Raise a DependencyError naming the Debian packages when the chosen platform's library
+    is missing (cheap: no GL is loaded), so commands can fail before any heavy work."""
+    import ctypes.util
+
+    lib = {"egl": "EGL", "osmesa": "OSMesa"}.get(gl_platform())
+    if lib and not ctypes.util.find_library(lib):
+        pkgs = "libegl1 libgl1 libegl-mesa0" if lib == "EGL" else "libosmesa6"
+        raise DependencyError(f"rendering needs lib{lib} ({gl_platform()}); install the Debian "
+                              f"packages {pkgs}, or set HHTSIM_GL=osmesa / HHTSIM_GL=egl")
 
 
 def _check_pyopengl() -> None:
@@ -253,10 +269,13 @@ def _pyrender_classes():
         transparent meshes back to front last.
         """
 
-        samples = 4
+        samples = DEFAULT_SAMPLES
         background: frozenset = frozenset()
+        uploads: dict | None = None
+        timings: dict | None = None
 
         def _forward_pass(self, scene, flags, seg_node_map=None):
+            t0 = time.perf_counter()
             self._configure_forward_pass_viewport(flags)
             GL.glClearColor(*scene.bg_color)
             GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
@@ -309,6 +328,10 @@ def _pyrender_classes():
                         else:
                             GL.glBlendFunc(GL.GL_ONE, GL.GL_ZERO)
                     prim._bind()
+                    data = self.uploads.get(prim) if self.uploads else None
+                    if data is not None:  # this frame's vertices (see PyrenderBackend)
+                        GL.glBindBuffer(GL.GL_ARRAY_BUFFER, prim._buffers[0])
+                        GL.glBufferSubData(GL.GL_ARRAY_BUFFER, 0, data.nbytes, data)
                     n = 1 if prim.poses is None else len(prim.poses)
                     if prim.indices is not None:
                         GL.glDrawElementsInstanced(prim.mode, prim.indices.size, GL.GL_UNSIGNED_INT,
@@ -318,8 +341,18 @@ def _pyrender_classes():
             GL.glBindVertexArray(0)
             GL.glUseProgram(0)
             GL.glFlush()
+            if self.timings is not None:
+                t1 = time.perf_counter()
+                GL.glFinish()
+                t2 = time.perf_counter()
+                self.timings["draw"] += t1 - t0
+                self.timings["raster"] += t2 - t1
             if flags & pyrender.RenderFlags.OFFSCREEN:
-                return self._read_main_framebuffer(scene, flags)
+                t3 = time.perf_counter()
+                out = self._read_main_framebuffer(scene, flags)
+                if self.timings is not None:
+                    self.timings["read"] += time.perf_counter() - t3
+                return out
             return None
 
         def _configure_main_framebuffer(self):
@@ -370,20 +403,28 @@ def _pyrender_classes():
             self._renderer = ColourRenderer(self.viewport_width, self.viewport_height)
             self._renderer._program_cache = ProgramCache()
 
-        def render_colour(self, scene, samples: int, background=frozenset()) -> np.ndarray:
-            """(H, W, 3) uint8 picture of ``scene`` (a view: flipped rows, not a copy);
-            ``background`` nodes are drawn after the other opaque ones."""
+        def render_colour(self, scene, samples: int, background=frozenset(), uploads=None,
+                          timings=None) -> np.ndarray:
+            """(H, W, 3) uint8 picture of ``scene`` (a view: flipped rows, not a copy).
+
+            ``background`` nodes are drawn after the other opaque ones; ``uploads`` maps
+            primitives to new interleaved vertex data for this frame; with ``timings`` (a
+            dict) the phases are timed, waiting for the rasteriser before the read-back.
+            """
             self._platform.make_current()
             r = self._renderer
             r.viewport_width, r.viewport_height = self.viewport_width, self.viewport_height
             r.samples = samples
             r.background = background
+            r.uploads = uploads
+            r.timings = timings
             try:
                 if self._platform.supports_framebuffers():
                     return r.render(scene, pyrender.RenderFlags.OFFSCREEN)
                 r.render(scene, pyrender.RenderFlags.NONE)
                 return r.read_colour_default()
             finally:
+                r.uploads = None
                 self._platform.make_uncurrent()
 
     _PR = Offscreen
@@ -422,6 +463,42 @@ def _disc_mesh():
     return trimesh.creation.cylinder(radius=1.0, height=1.0, sections=24)
 
 
+class _MergedGeometry:
+    """All geoms of one actor as one vertex array, posed on the CPU each frame.
+
+    One draw per actor instead of one per geom: in software GL the per-draw work (Python in
+    pyrender, state changes in Mesa) cost more than moving ~10^4 vertices with numpy.
+    ``local`` and ``normals`` are each vertex in its geom's frame; ``owner`` the geom index.
+    """
+
+    def __init__(self, geometry):
+        verts, normals, faces, owner = [], [], [], []
+        n = 0
+        for i, g in enumerate(geometry.geoms):
+            m = g.mesh
+            if g.smooth:
+                v, vn, f = np.asarray(m.vertices), np.asarray(m.vertex_normals), np.asarray(m.faces)
+            else:  # flat faces: one vertex per face corner, the face's normal
+                v = np.asarray(m.vertices)[m.faces].reshape(-1, 3)
+                vn = np.repeat(np.asarray(m.face_normals), 3, axis=0)
+                f = np.arange(len(v)).reshape(-1, 3)
+            verts.append(v)
+            normals.append(vn)
+            faces.append(f + n)
+            owner.append(np.full(len(v), i))
+            n += len(v)
+        self.local = np.concatenate(verts)
+        self.normals = np.concatenate(normals)
+        self.faces = np.concatenate(faces).astype(np.uint32)
+        self.owner = np.concatenate(owner)
+
+    def world(self, poses: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(positions, normals) in the world for (n_geoms, 4, 4) rigid poses."""
+        R = poses[self.owner, :3, :3]
+        pos = np.einsum("nij,nj->ni", R, self.local) + poses[self.owner, :3, 3]
+        return pos, np.einsum("nij,nj->ni", R, self.normals)
+
+
 class PyrenderBackend:
     """Draws :class:`FrameSpec` pictures of one or more geometries with pyrender.
 
@@ -436,32 +513,44 @@ class PyrenderBackend:
     shadows : bool
         Projected shadows of the actors on the floor.
     samples : int
-        Multisample count for anti-aliasing (0 = off; 4 is pyrender's own).
+        Multisample count for anti-aliasing (0 = off).
+    profile : bool
+        Wait for the rasteriser before the read-back and keep the time of each phase in
+        :attr:`timings` (seconds, summed over frames): "pose" (numpy), "draw" (pyrender and
+        GL calls), "raster" (llvmpipe finishing the frame), "read" (resolve and read-back).
     """
 
     name = "pyrender"
 
-    def __init__(self, actors, size, *, floor=None, shadows: bool = True, samples: int = 4):
+    def __init__(self, actors, size, *, floor=None, shadows: bool = True, samples: int = DEFAULT_SAMPLES,
+                 profile: bool = False):
         pyrender = _pyrender()
         self.size = _check_size(size)
         if samples not in (0, 2, 4, 8):
             raise ParameterError(f"samples={samples} must be 0, 2, 4 or 8")
         self.samples = samples
+        self.profile = profile
+        self.timings = {"pose": 0.0, "draw": 0.0, "raster": 0.0, "read": 0.0, "frames": 0}
         self._renderer = _shared_offscreen(*self.size)
         self._scene = pyrender.Scene(bg_color=_scene.BACKGROUND, ambient_light=_scene.AMBIENT)
         self._materials = {}
-        self._actors = []
-        key = _scene.LIGHTS[0].direction
         floor_z = 0.0 if floor is None else float(floor[2])
-        self._shadow_m = _scene.shadow_matrix(key, floor_z) if (shadows and floor is not None) else None
-        shadow_mat = self._material(_scene.SHADOW_TONE, CHECKER)
+        self._shadow_m = _scene.shadow_matrix(_scene.LIGHTS[0].direction, floor_z) \
+            if (shadows and floor is not None) else None
+        self._actors = []
         for geometry in actors:
-            nodes, shadow_nodes = [], []
-            for g in geometry.geoms:
-                nodes.append(self._scene.add(self._mesh(g.mesh, self._material(g.rgba), g.smooth)))
-                if self._shadow_m is not None:
-                    shadow_nodes.append(self._scene.add(self._mesh(g.mesh, shadow_mat, False)))
-            self._actors.append((nodes, shadow_nodes))
+            merged = _MergedGeometry(geometry)
+            nv = len(merged.local)
+            body = pyrender.Primitive(positions=merged.local, normals=merged.normals,
+                                      color_0=np.ones((nv, 4)), indices=merged.faces,
+                                      material=self._material((1, 1, 1, 1)))
+            node = self._scene.add(pyrender.Mesh([body]))
+            shadow = None
+            if self._shadow_m is not None:
+                sp = pyrender.Primitive(positions=merged.local, indices=merged.faces,
+                                        material=self._material(_scene.SHADOW_TONE, CHECKER))
+                shadow = (self._scene.add(pyrender.Mesh([sp])), sp)
+            self._actors.append((merged, node, body, shadow))
         self._background = frozenset()
         if floor is not None:
             centre, half, z = floor
@@ -478,7 +567,6 @@ class PyrenderBackend:
             pose = np.eye(4)
             pose[:3, 2] = -np.asarray(light.direction)  # pyrender lights shine down their -Z
             self._scene.add(pyrender.DirectionalLight(intensity=light.intensity), pose=pose)
-        self._hide_all()
 
     @staticmethod
     def _mesh(tm, material, smooth: bool):
@@ -499,26 +587,29 @@ class PyrenderBackend:
                 alphaMode="BLEND" if rgba[3] < 1.0 else "OPAQUE")
         return m
 
-    def _hide_all(self):
-        for nodes, shadows in self._actors:
-            for n in nodes + shadows:
-                n.mesh.is_visible = False
-        for n in self._markers:
-            n.mesh.is_visible = False
-
     def render(self, spec: FrameSpec) -> np.ndarray:
         """The picture of one frame: (height, width, 3) uint8 RGB."""
-        self._hide_all()
+        t0 = time.perf_counter()
         sc = self._scene
+        uploads = {}
+        shown = {a.actor for a in spec.actors}
+        for k, (_, node, _, shadow) in enumerate(self._actors):
+            node.mesh.is_visible = k in shown
+            if shadow is not None:
+                shadow[0].mesh.is_visible = False
         for a in spec.actors:
-            nodes, shadows = self._actors[a.actor]
-            for i, node in enumerate(nodes):
-                node.mesh.is_visible = True
-                sc.set_pose(node, a.poses[i])  # (Node.matrix= would decompose the matrix)
-                node.mesh.primitives[0].material = self._material(a.rgba[i])
-                if shadows and a.shadow:
-                    shadows[i].mesh.is_visible = True
-                    sc.set_pose(shadows[i], self._shadow_m @ a.poses[i])
+            merged, node, body, shadow = self._actors[a.actor]
+            pos, nrm = merged.world(np.asarray(a.poses, float))
+            rgba = np.asarray(a.rgba, float)[merged.owner]
+            transparent = bool(np.any(rgba[:, 3] < 1.0))
+            body.material = self._material((1, 1, 1, 0.999 if transparent else 1.0))
+            uploads[body] = np.ascontiguousarray(np.hstack([pos, nrm, rgba]), dtype=np.float32)
+            if shadow is not None and a.shadow:
+                shadow[0].mesh.is_visible = True
+                S = self._shadow_m
+                uploads[shadow[1]] = np.ascontiguousarray(pos @ S[:3, :3].T + S[:3, 3], dtype=np.float32)
+        for node in self._markers:
+            node.mesh.is_visible = False
         for node, m in zip(self._markers, spec.markers[:_MARKER_SLOTS]):
             pose = np.diag([m.radius_m, m.radius_m, 0.001, 1.0])
             pose[:3, 3] = (m.pos[0], m.pos[1], self._floor_z + 0.004)  # above the shadows
@@ -527,7 +618,10 @@ class PyrenderBackend:
             node.mesh.is_visible = True
         self._camera.yfov = np.radians(spec.yfov_deg)
         sc.set_pose(self._camera_node, look_at(spec.eye, spec.target))
-        return self._renderer.render_colour(sc, self.samples, self._background)
+        self.timings["pose"] += time.perf_counter() - t0
+        self.timings["frames"] += 1
+        return self._renderer.render_colour(sc, self.samples, self._background, uploads,
+                                            self.timings if self.profile else None)
 
     def close(self) -> None:
         """Forget the scene (the process's GL context stays open for the next clip)."""
@@ -585,15 +679,18 @@ class MujocoBackend:
         The geoms each actor shows (built from the same models).
     size : (int, int)
         Width and height in pixels.
+    samples : int
+        Multisample count (MuJoCo's ``offsamples``; 0 = off).
     """
 
     name = "mujoco"
 
-    def __init__(self, models, geometries, size):
+    def __init__(self, models, geometries, size, *, samples: int = DEFAULT_SAMPLES):
         import mujoco
 
         self._mj = mujoco
         self.size = _check_size(size)
+        self.samples = int(samples)
         self._geometries = list(geometries)
         self._models = [self._render_model(m) for m in models]
         for m, g in zip(self._models, self._geometries):
@@ -616,6 +713,7 @@ class MujocoBackend:
         w, h = self.size
         m.vis.global_.offwidth = max(w, int(m.vis.global_.offwidth))
         m.vis.global_.offheight = max(h, int(m.vis.global_.offheight))
+        m.vis.quality.offsamples = self.samples
         return m
 
     def _renderer(self, actor: int):
@@ -695,12 +793,13 @@ def _azimuth_elevation(eye, target) -> tuple[float, float, float]:
 
 
 def open_backend(name: str, *, models, geometries, size, floor=None, shadows: bool = True,
-                 samples: int = 4):
+                 samples: int = DEFAULT_SAMPLES, profile: bool = False):
     """A backend by name ("pyrender" or "mujoco") for the given actors."""
     if name == "pyrender":
-        return PyrenderBackend(geometries, size, floor=floor, shadows=shadows, samples=samples)
+        return PyrenderBackend(geometries, size, floor=floor, shadows=shadows, samples=samples,
+                               profile=profile)
     if name == "mujoco":
-        return MujocoBackend(models, geometries, size)
+        return MujocoBackend(models, geometries, size, samples=samples)
     raise ParameterError(f"unknown backend {name!r}; use one of {', '.join(BACKENDS)}")
 
 

@@ -9,6 +9,7 @@ a temporary file next to it and renamed when complete.
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -213,10 +214,12 @@ def _caption_lines(clip: Clip, frame: int, t_s: float) -> list[str]:
     return [top, tr.findings[frame]]
 
 
-def _open(backend: str, clips, size, shadows: bool = True):
+def _open(backend: str, clips, size, antialias: bool = True, profile: bool = False):
     return offscreen.open_backend(backend, models=[c.humanoid.xml for c in clips],
                                   geometries=[c.geometry for c in clips], size=size,
-                                  floor=_floor(clips), shadows=shadows)
+                                  floor=_floor(clips),
+                                  samples=offscreen.DEFAULT_SAMPLES if antialias else 0,
+                                  profile=profile)
 
 
 def _spec(clip: Clip, frame: int, t_s: float, cam, k: int, ghost: Clip | None = None,
@@ -234,25 +237,32 @@ def _spec(clip: Clip, frame: int, t_s: float, cam, k: int, ghost: Clip | None = 
 
 def render_frames(clip: Clip, *, ghost: Clip | None = None, size=(640, 480), fps=None,
                   start_s=None, end_s=None, view: str = "follow", backend: str = "pyrender",
-                  captions: bool = True):
+                  captions: bool = True, antialias: bool = True, timings: dict | None = None):
     """Yield the pictures of a clip, one (height, width, 3) uint8 array per output frame.
 
     A generator: one frame is in memory at a time. The backend is released when it ends or is
-    closed. Parameters as in :func:`render_video`.
+    closed. Parameters as in :func:`render_video`; ``timings`` (a dict, pyrender only) gets
+    the backend's phase times and "caption" (seconds, summed).
     """
     size = check_size(size)
     _check_options(view, backend)
     times, fps_out = _schedule(clip, fps, start_s, end_s)
     clips = [clip] + ([ghost] if ghost is not None else [])
     cam = _camera(view, clips, size, times, fps_out)
-    be = _open(backend, clips, size)
+    be = _open(backend, clips, size, antialias, profile=timings is not None)
+    spent = 0.0
     try:
         for k, t in enumerate(times):
             f = _frame_at(clip, t)
             img = be.render(_spec(clip, f, t, cam, k, ghost))
-            yield compose.caption(img, _caption_lines(clip, f, t)) if captions else np.ascontiguousarray(img)
+            t0 = time.perf_counter()
+            img = compose.caption(img, _caption_lines(clip, f, t)) if captions else np.ascontiguousarray(img)
+            spent += time.perf_counter() - t0
+            yield img
     finally:
         be.close()
+        if timings is not None:
+            timings.update(getattr(be, "timings", {}), caption=spent)
 
 
 def _write_mp4(frames, out_path: Path, size, fps: float, n_frames: int, show: bool) -> Path:
@@ -297,7 +307,8 @@ def _ghost_clip(ghost, humanoid, progress: bool):
 
 def render_video(motion, out_path, *, report=None, ghost=None, humanoid=None, size=(640, 480),
                  fps=None, start_s=None, end_s=None, view: str = "follow",
-                 backend: str = "pyrender", captions: bool = True, progress: bool = True) -> Path:
+                 backend: str = "pyrender", captions: bool = True, antialias: bool = True,
+                 progress: bool = True) -> Path:
     """Render a motion to an MP4 (H.264) file.
 
     Parameters
@@ -324,6 +335,8 @@ def render_video(motion, out_path, *, report=None, ghost=None, humanoid=None, si
         "pyrender" (trimesh meshes, shadows) or "mujoco" (``mujoco.Renderer``, faster).
     captions : bool
         Time, frame, penalty and findings at the top of each frame.
+    antialias : bool
+        4x multisampling (pyrender); off is about twice as fast in software GL.
     progress : bool
         Progress of the replay and of the frames.
 
@@ -339,7 +352,8 @@ def render_video(motion, out_path, *, report=None, ghost=None, humanoid=None, si
     ghost_clip = _ghost_clip(ghost, clip.humanoid, progress)
     times, fps_out = _schedule(clip, fps, start_s, end_s)
     frames = render_frames(clip, ghost=ghost_clip, size=size, fps=fps_out, start_s=start_s,
-                           end_s=end_s, view=view, backend=backend, captions=captions)
+                           end_s=end_s, view=view, backend=backend, captions=captions,
+                           antialias=antialias)
     return _write_mp4(frames, out, size, fps_out, len(times), progress)
 
 
@@ -430,7 +444,7 @@ def render_thumbnail(motion, out_png, *, size=(320, 240), report=None, humanoid=
 
 def render_comparison(motions, labels, out_mp4, *, reports=None, humanoids=None,
                       size=(1280, 480), fps=None, start_s=None, end_s=None, view: str = "follow",
-                      backend: str = "pyrender", captions: bool = True,
+                      backend: str = "pyrender", captions: bool = True, antialias: bool = True,
                       progress: bool = True) -> Path:
     """Motions side by side in one MP4 (e.g. original | blend | repaired).
 
@@ -459,7 +473,7 @@ def render_comparison(motions, labels, out_mp4, *, reports=None, humanoids=None,
     total = (pw * len(clips), h)
 
     def frames():
-        be = _open(backend, clips, panel)
+        be = _open(backend, clips, panel, antialias)
         try:
             for k, t in enumerate(times):
                 pics = []
