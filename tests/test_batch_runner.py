@@ -30,8 +30,8 @@ def client():
         assert info.n_workers == 2 and info.kind == "local"
         # the bound each worker's nanny enforces, as the scheduler reports it
         assert client_info(c).memory_per_worker == 2 * 10**9
-        assert c.run(lambda: __import__("os").environ["NUMBA_NUM_THREADS"]) == dict.fromkeys(
-            c.scheduler_info()["workers"], "1")
+        threads = c.run(lambda: [__import__("os").environ.get(k) for k in ("NUMBA_NUM_THREADS", "LP_NUM_THREADS")])
+        assert list(threads.values()) == [["1", "1"], ["1", "1"]]
         yield c
 
 

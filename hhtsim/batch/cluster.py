@@ -1,9 +1,10 @@
 """Where a batch runs: a LocalCluster of worker processes (the default), or a running cluster.
 
-Local workers are separate processes (one thread each: the stages are numpy/numba/MuJoCo
-bound and hold the GIL much of the time), started with dask's ``spawn`` method (the default;
-``forkserver`` is also kept, ``fork`` is replaced by ``spawn``) because numba's OpenMP layer
-dies in forked children. Each worker's memory is bounded by ``memory_limit``: dask's nanny
+Local workers are separate processes with one thread each (the stages are numpy, numba and
+MuJoCo bound and hold the GIL much of the time); numba's and Mesa llvmpipe's thread pools get
+one thread too, as dask does for OpenMP and BLAS, so N workers use N cores. They start with
+dask's ``spawn`` method (the default; ``forkserver`` is also kept, ``fork`` is replaced by
+``spawn``) because numba's OpenMP layer dies in forked children. Each worker's memory is bounded by ``memory_limit``: dask's nanny
 pauses a worker at 80 % of it and restarts it at 95 %; the task it was running goes to another
 worker, and a task that kills ``distributed.scheduler.allowed-failures + 1`` workers (default
 4) becomes that scenario's error row instead of sinking the batch.
@@ -139,6 +140,15 @@ def client_info(client, kind: str = "remote", address: str | None = None) -> Clu
                        limits.pop() if len(limits) == 1 else None)
 
 
+#: Thread pools of the libraries the stages use; dask already sets OMP, MKL and OpenBLAS to 1.
+_THREAD_VARS = ("NUMBA_NUM_THREADS", "LP_NUM_THREADS")
+
+
+def _one_thread_env() -> dict:
+    """One thread per worker process (more workers, not more threads), unless set already."""
+    return {k: os.environ.get(k, "1") for k in _THREAD_VARS}
+
+
 def _start_method() -> str:
     import dask
 
@@ -194,7 +204,7 @@ def open_client(*, workers: int | None = None, scheduler: str | None = None,
                                memory_limit=mem, dashboard_address=None, silence_logs=logging.ERROR,
                                # no dashboard; its HTTP routes on a free loopback port (not 8787)
                                scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
-                               env={"NUMBA_NUM_THREADS": "1"})
+                               env=_one_thread_env())
     try:
         client = Client(cluster)
         try:
