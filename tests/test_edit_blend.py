@@ -26,9 +26,9 @@ def dances(blend_dances) -> Path:
 
 
 def _scenario(folder: Path, name: str, ops=(), *, inputs=("a", "b"), base="a", **tables) -> Path:
-    d = {"description": name, "inputs": {n: {"file": f"{n}.bvh"} for n in inputs}, **tables,
-         "operations": list(ops), "output": {"skeleton": base, **tables.pop("output", {})}}
-    d.setdefault("decomposition", {"seed": 0})
+    output = {"skeleton": base, **tables.pop("output", {})}
+    d = {"description": name, "inputs": {n: {"file": f"{n}.bvh"} for n in inputs},
+         "decomposition": {"seed": 0}, **tables, "operations": list(ops), "output": output}
     return write_scenario(d, folder / f"{name}.toml")
 
 
@@ -45,7 +45,7 @@ def test_identity_reproduces_the_input_pose(dances, blend_cache_dir):
 
 
 def test_all_gains_zero_give_the_trends_motion(dances, blend_cache_dir):
-    path = _scenario(dances, "trend_only", [{"op": "gain", "gain": 0.0}])
+    path = _scenario(dances, "trend_only", [{"op": "gain", "gain": 0.0}], output={"floor": "keep"})
     r = _run(path, blend_cache_dir)
     prep = prepare_blend(path, progress_on=False)
     sig = prep.signals["a"]
@@ -98,6 +98,11 @@ def test_trend_swap_gives_the_other_dances_slow_posture(dances, blend_cache_dir)
     assert op["posture_rms_to_base_trend_m"] > 0.05 and op["root_path_rms_to_base_trend_m"] > 0.1  # they differ
     assert op["posture_rms_to_intended_trend_m"] < 0.5 * op["posture_rms_to_base_trend_m"]
     assert op["root_path_rms_to_intended_trend_m"] < 0.5 * op["root_path_rms_to_base_trend_m"]
+    # a trend under another dance's IMFs is lifted to stand where the base dance stands
+    from hhtsim.edit.retarget import floor_height_m
+
+    assert r.report["output"]["floor"]["lift_m"] != 0.0
+    assert floor_height_m(r.motion) == pytest.approx(floor_height_m(r.sources["a"]), abs=1e-9)
 
 
 def test_mixed_rates_separate_decompositions_loop_and_paste(dances, blend_cache_dir):

@@ -178,8 +178,9 @@ def _root_position_m(motion: Motion, joint: int) -> np.ndarray:
     return p[:, joint] @ _axes(motion.skeleton).T * motion.skeleton.length_unit_m
 
 
-def ground_transform(motion: Motion, yaw_rad, pivot_m, shift_m) -> Motion:
-    """Turn the whole motion about the vertical through ``pivot_m`` and shift it on the floor.
+def ground_transform(motion: Motion, yaw_rad, pivot_m, shift_m, lift_m=0.0) -> Motion:
+    """Turn the whole motion about the vertical through ``pivot_m``, shift it on the floor and
+    lift it by ``lift_m``.
 
     Parameters
     ----------
@@ -189,6 +190,8 @@ def ground_transform(motion: Motion, yaw_rad, pivot_m, shift_m) -> Motion:
         World (x, y) of the vertical axis turned about, metres.
     shift_m : array-like [shape=(2,) or (T, 2)]
         World (x, y) shift applied after the turn, metres.
+    lift_m : float or np.ndarray [shape=(T,)]
+        Vertical shift, metres (default 0).
 
     Returns
     -------
@@ -202,6 +205,7 @@ def ground_transform(motion: Motion, yaw_rad, pivot_m, shift_m) -> Motion:
     pivot[:, :2] = np.broadcast_to(np.asarray(pivot_m, dtype=np.float64), (T, 2))
     shift = np.zeros((T, 3))
     shift[:, :2] = np.broadcast_to(np.asarray(shift_m, dtype=np.float64), (T, 2))
+    shift[:, 2] = np.broadcast_to(np.asarray(lift_m, dtype=np.float64), (T,))
     c, s = np.cos(yaw), np.sin(yaw)
     Rz = np.zeros((T, 3, 3))
     Rz[:, 0, 0], Rz[:, 0, 1], Rz[:, 1, 0], Rz[:, 1, 1], Rz[:, 2, 2] = c, -s, s, c, 1.0

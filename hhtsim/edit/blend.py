@@ -51,10 +51,11 @@ from ..motion.groups import select_joints
 from ..motion.motion import Motion
 from ..motion.represent import Signals, from_signals, to_signals
 from . import ops as _ops
-from .align import beat_time_map, loop, place_root, stretch_time_map
+from .align import beat_time_map, ground_transform, loop, place_root, stretch_time_map
 from .retarget import (
     RestPose,
     bone_agreement,
+    floor_height_m,
     joint_map,
     missing_core_roles,
     rest_pose,
@@ -539,6 +540,7 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
     # retarget and place
     t0 = time.perf_counter()
     aligned = {base: sampled[base]}
+    floor_base = floor_height_m(clips[base]) if maps else None  # the base rig's feet on the floor
     with progress("blend: retarget and place", total=len(names) - 1, unit="dance", show=progress_on and len(names) > 1) as bar:
         for n in names:
             if n == base:
@@ -546,7 +548,8 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
             m = sampled[n]
             if n in maps:
                 spec = sc.inputs[n]
-                m = retarget(m, target, maps[n], source_rest=rests[n], target_rest=rests[base], scale=spec.scale)
+                m = retarget(m, target, maps[n], source_rest=rests[n], target_rest=rests[base], scale=spec.scale,
+                             floor_m=floor_base)
                 agree = bone_agreement(sampled[n], m, maps[n])
                 infos[n]["retarget"] = {**m.meta["retarget"], "bone_agreement": agree}
                 bar.set_postfix_str(f"{n}: median cos {agree['median_cos']:.4f}")
@@ -771,6 +774,9 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
     t0 = time.perf_counter()
     result, records = _apply(prep, decs)
     motion = _motion_of(prep, result.reconstruct())
+    floor_info = None
+    if sc.output.floor == "base":
+        motion, floor_info = _onto_the_floor(prep, motion, records)
     motion = Motion(motion.skeleton, motion.values, motion.fps, {
         "source": None, "blend": sc.name, "base": prep.base,
         "length_unit_m": motion.skeleton.length_unit_m,
@@ -787,8 +793,22 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
     timings = {**dict(prep.timings_s), "decompose_s": t_dec, "operations_s": t_ops, "fidelity_s": t_fid,
                "total_s": time.perf_counter() - t_all}
     report = _report(prep, decs, dec_info, result, records, motion, fid, timings)
+    report["output"]["floor"] = floor_info
     return BlendResult(motion, MappingProxyType(sources), prep.base, MappingProxyType(dict(decs)), result,
                        MappingProxyType(fid), MappingProxyType(report), MappingProxyType(timings))
+
+
+def _onto_the_floor(prep: PreparedBlend, motion: Motion, records) -> tuple[Motion, dict | None]:
+    """Lift (or lower) a blend whose operations touch the root or the legs so its lowest point
+    (median over frames) is where the base dance's is; others are left exactly as they are."""
+    sk = motion.skeleton
+    legs = set(select_joints(sk, "lower"))
+    touched = {prep.channel_names[c].split("/", 1)[0] for r in records if r.get("_mask") is not None
+               for c in np.flatnonzero(r["_mask"])}
+    if not touched & legs:
+        return motion, None
+    lift = floor_height_m(prep.dances[prep.base].aligned) - floor_height_m(motion)
+    return ground_transform(motion, 0.0, (0.0, 0.0), (0.0, 0.0), lift), {"lift_m": float(lift)}
 
 
 def _motion_of(prep: PreparedBlend, decomposed: np.ndarray) -> Motion:

@@ -18,8 +18,10 @@ its parent's X axis and the iClone zero pose along Y (no T-pose frame at all). S
 rest is *re-aimed* before the transfer: top-down, each mapped target joint is turned so that the
 bones from it to its nearest mapped descendants point where the source rest's corresponding
 bones point (the minimal rotation for one bone, the best-fit (Kabsch) rotation for joints with
-several, such as the pelvis and the chest; a joint with no mapped descendant is aimed by the
-mean of its children and End Sites). Then every mapped bone of the result points exactly where
+several, such as the pelvis and the chest). A joint with no mapped descendant (a hand without
+mapped fingers, a foot without mapped toes) keeps its rest relation to its parent when both
+rests are captured postures (T-pose frames: feet flat on the floor in both), and is aimed by the
+mean of its children and End Sites when either rest is a zero pose. Then every mapped bone of the result points exactly where
 the source's does, in every frame, whatever the rigs' zero poses are; only the roll of a bone
 about its own axis (which moves no mapped joint) still comes from the target's own rest. Each
 rest is :func:`rest_pose`: the file's first frame when it is a detected calibration pose,
@@ -92,11 +94,15 @@ class RestPose:
         One frame of channel values (file units, degrees) in that posture.
     label : str
         Where it came from: ``"first frame"`` or ``"zero pose"``.
+    captured : bool
+        True for a posture a performer took (a calibration frame), False for a rig's zero pose,
+        which may be no posture at all (every bone along its parent's X or Y axis).
     """
 
     skeleton: Skeleton
     values: np.ndarray
     label: str
+    captured: bool = False
 
     def __post_init__(self):
         v = readonly(self.values)
@@ -132,7 +138,7 @@ def rest_pose(motion: Motion, which: str = "auto") -> RestPose:
     if which not in ("auto", "zero", "first"):
         raise ParameterError(f"rest pose {which!r} must be 'auto', 'zero' or 'first'")
     if which == "first" or (which == "auto" and motion.n_frames >= 4 and detect_rest_frame(motion)):
-        return RestPose(motion.skeleton, motion.values[0], "first frame")
+        return RestPose(motion.skeleton, motion.values[0], "first frame", captured=True)
     return RestPose.zero(motion.skeleton)
 
 
@@ -356,6 +362,11 @@ def _aligned_target_rest(src_rest: RestPose, tgt_rest: RestPose, pairs: dict[int
     As, At = _axes(ss), _axes(st)
     Lt = local_rotations(tgt_rest.motion())[0]
     mapped = set(pairs)
+    # Two captured rests (T-pose frames) mean the same posture where no mapped bone says
+    # otherwise: a hand, a head or a foot without mapped toes keeps its own rest relation to its
+    # parent (the two rigs' feet are flat on the floor in both, though their "foot bones" run
+    # between points that do not correspond). A zero pose has no such meaning: aim those too.
+    both_captured = src_rest.captured and tgt_rest.captured
     W = np.empty((st.n_joints, 3, 3))
     for j in range(st.n_joints):
         p = st.parents[j]
@@ -371,7 +382,7 @@ def _aligned_target_rest(src_rest: RestPose, tgt_rest: RestPose, pairs: dict[int
             if a is not None and b is not None and pairs[c] in below and pairs[c] != s:
                 va.append(a)
                 vb.append(b)
-        if not va:  # no mapped bone below: aim by the mean of the children and End Sites
+        if not va and not both_captured:  # no mapped bone below: aim by the children and End Sites
             lt = _child_mean(st, Pt_file, Rt_file, j)
             ls = _child_mean(ss, Ps_file, Rs_file, s)
             if lt is not None and ls is not None:
@@ -390,6 +401,7 @@ def retarget(
     target_rest: RestPose | None = None,
     scale: float | None = None,
     keep_floor: bool = True,
+    floor_m: float | None = None,
 ) -> Motion:
     """Move a motion onto another skeleton (module notes).
 
@@ -413,9 +425,12 @@ def retarget(
         (:func:`leg_length_m`), 1 when either skeleton has no legs.
     keep_floor : bool
         Shift the result vertically so its lowest body point (median over frames of each
-        frame's lowest joint or End Site) is where the source's is, scaled: rigs differ in
-        pelvis depth and foot height, which the leg ratio alone would turn into floating or
-        sinking feet.
+        frame's lowest joint or End Site) is at ``floor_m``: rigs differ in pelvis depth and
+        foot height, which the leg ratio alone would turn into floating or sinking feet.
+    floor_m : float, optional
+        Where the target rig's lowest point is when its feet are on the floor, metres (e.g.
+        :func:`floor_height_m` of a motion captured on it: markers sit above the sole by a
+        rig-dependent height); default the source's, scaled.
 
     Returns
     -------
@@ -476,7 +491,7 @@ def retarget(
             want = Ps[:, pairs[pelvis_t]] * scale
             values = _place_pelvis(target, values, motion.fps, mover, pelvis_t, want)
             if keep_floor:
-                floor_s = _floor_m(motion, pairs[pelvis_t]) * scale
+                floor_s = _floor_m(motion, pairs[pelvis_t]) * scale if floor_m is None else float(floor_m)
                 floor_t = _floor_m(Motion(target, values, motion.fps), pelvis_t)
                 floor_shift = floor_s - floor_t
                 want = want + np.array([0.0, 0.0, floor_shift])
@@ -519,6 +534,14 @@ def _floor_m(motion: Motion, pelvis: int) -> float:
     ends = np.flatnonzero(np.isin(sk.end_site_parents, below))
     P = forward_kinematics(motion, end_sites=True)[:, np.concatenate([below, sk.n_joints + ends])]
     return float(np.median(P[:, :, 2].min(axis=1)))
+
+
+def floor_height_m(motion: Motion) -> float:
+    """Median over frames of the lowest point (joint or End Site) of the body from the pelvis
+    down, metres above z = 0: where this rig's points sit when the dancer stands on the floor."""
+    sk = motion.skeleton
+    p = _pelvis(sk, skeleton_roles(sk), {j: j for j in range(sk.n_joints)})
+    return _floor_m(motion, p if p is not None else sk.moving_roots[-1])
 
 
 def _pelvis(sk: Skeleton, roles: Mapping[str, str], pairs: Mapping[int, int]) -> int | None:

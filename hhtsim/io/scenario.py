@@ -87,7 +87,8 @@ DECOMPOSITION_KEYS = (
     "method", "representation", "mode", "joints", "include_positions", "n_dirs",
     "noise_ratio", "seed", "max_imfs", "options",
 )
-OUTPUT_KEYS = ("skeleton", "fps")
+OUTPUT_KEYS = ("skeleton", "fps", "floor")
+FLOOR_MODES = ("base", "keep")
 REST_FRAME = ("auto", "drop", "keep")
 REST_POSE = ("auto", "zero", "first")
 BEAT_SOURCES = ("motion", "audio", "fixed")
@@ -419,10 +420,14 @@ class DecompositionSpec:
 
 @dataclass(frozen=True)
 class OutputSpec:
-    """``[output]``: the base dance (whose skeleton, timing and place the blend takes) and fps."""
+    """``[output]``: the base dance (whose skeleton, timing and place the blend takes), fps, and
+    ``floor``: "base" shifts a blend whose operations touch the root or the legs vertically so it
+    stands on the floor where the base dance does (a trend of one dance under the IMFs of another
+    need not); "keep" leaves it."""
 
     skeleton: str
     fps: float | None = None
+    floor: str = "base"
 
 
 @dataclass(frozen=True)
@@ -779,7 +784,8 @@ def _output(w: _Where, o, inputs: Mapping[str, InputSpec]) -> OutputSpec:
     fps = None
     if "fps" in o:
         fps = _number(w, t, "fps", o["fps"], lo=0.0, lo_open=True)
-    return OutputSpec(skeleton=base, fps=fps)
+    floor = _choice(w, t, "floor", o["floor"], FLOOR_MODES) if "floor" in o else "base"
+    return OutputSpec(skeleton=base, fps=fps, floor=floor)
 
 
 def _operation(w: _Where, i: int, op, inputs: Mapping[str, InputSpec]) -> Operation:
