@@ -103,3 +103,15 @@ def test_forearm_is_pushed_out_of_the_torso():
     changed = np.flatnonzero(np.abs(fixed.values - pose.values).max(axis=0) > 1e-9)
     names = {sk.channel_names[c].split("/")[0] for c in changed}
     assert names <= {"LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand"}  # that arm only
+
+
+def test_lock_sliding_plants_a_foot_that_slides_on_the_floor():
+    """The demo dance's feet shuffle over the floor faster than a contact: only lock_sliding
+    plants them, and then GMD's skate ratio falls."""
+    m = hhtsim.demo_motion(seconds=6.0)
+    body = build_model(m.skeleton, reference=m)
+    _, info_plain = repair(m, body, self_penetration=False, dynamics=False, progress=False)
+    _, info_lock = repair(m, body, self_penetration=False, lock_sliding=True, dynamics=False,
+                               progress=False)
+    assert info_lock["plants"] > info_plain["plants"]
+    assert info_lock["after"]["skate_ratio"] < 0.5 * info_lock["before"]["skate_ratio"]

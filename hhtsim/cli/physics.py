@@ -31,6 +31,8 @@ def register(sub) -> None:
     r.add_argument("--report", metavar="OUT.json", default=None,
                    help="write the quality report of the repaired motion (JSON)")
     r.add_argument("--no-self", action="store_true", help="leave self-penetration alone")
+    r.add_argument("--lock-sliding", action="store_true",
+                   help="also lock feet that stay on the floor while sliding too fast to count as contacts")
     r.set_defaults(func=_cmd_repair)
 
     m = sub.add_parser("model", help="MuJoCo humanoids for BVH skeletons")
@@ -105,7 +107,8 @@ def _cmd_repair(args) -> int:
     with InFile(args.file):
         body = humanoid_for(motion, body)
         fixed, info = repair(motion, body, th, self_penetration=not args.no_self,
-                             dynamics=not args.no_dynamics, progress=not args.quiet)
+                             lock_sliding=args.lock_sliding, dynamics=not args.no_dynamics,
+                             progress=not args.quiet)
         write_bvh(fixed, args.output)
         print(f"{args.file}: {motion.n_frames} frames at {motion.fps:g} fps")
         print(_format_repair(info))

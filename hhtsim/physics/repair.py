@@ -1,7 +1,8 @@
 """Repair: footskate cleanup, grounding, self-penetration removal.
 
 Footskate cleanup after Kovar, Schreiner & Gleicher (2002): the plants are the foot-contact runs
-of the quality check; in each, the point the foot stands on (the lowest of its heel, ball and
+of the quality check (with ``lock_sliding`` also every run of at least PLANT_MIN_S with the sole
+low: a sliding foot is too fast to count as a contact); in each, the point the foot stands on (the lowest of its heel, ball and
 toe spheres, so the foot may roll from heel to toe) is held where it was (the correction
 undoes its slip frame by frame, centred on the plant's mean position) and the foot's lowest
 point is put on the floor (grounding), and a swinging foot below the floor is lifted out; the
@@ -44,6 +45,7 @@ BLEND_S = 0.2          # corrections fade in and out over this many seconds
 SELF_WEIGHT_DEG = 5.0  # 1 cm of penetration costs as much as this change of a channel
 SELF_MAX_DEG = 60.0    # a channel moves at most this far
 SELF_PASSES = 3        # optimisation passes over the frames still penetrating
+PLANT_MIN_S = 0.1      # with lock_sliding, a foot low this long is planted even while it slides
 
 
 def euler_near(R: np.ndarray, order: str, reference_deg: np.ndarray) -> np.ndarray:
@@ -167,7 +169,27 @@ def _path_sets(sk, leg):
     return below_hip, below_knee
 
 
-def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep, fps: float):
+def _plants(contact: np.ndarray, sole_m: np.ndarray, height_m: float, hysteresis: float,
+            fps: float, lock_sliding: bool) -> np.ndarray:
+    """Frames to lock: the foot contacts, and with ``lock_sliding`` every run of at least
+    PLANT_MIN_S in which the sole stays low (below ``height_m``, leaving above ``hysteresis``
+    x it) however fast the foot slides there (a skating foot is low but too fast to count as
+    a contact)."""
+    from .contacts import _hysteresis
+
+    if not lock_sliding:
+        return contact
+    low = _hysteresis(sole_m <= height_m, sole_m <= hysteresis * height_m)
+    edges = np.flatnonzero(np.diff(np.r_[0, low.astype(int), 0]))
+    keep = np.zeros_like(low)
+    for a, b in zip(edges[::2], edges[1::2]):
+        if (b - a) / fps >= PLANT_MIN_S:
+            keep[a:b] = True
+    return contact | keep
+
+
+def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep, fps: float,
+               lock_sliding: bool = False):
     """Corrected values and counts (see the module docstring)."""
     sk = motion.skeleton
     an = anatomy(sk)
@@ -176,12 +198,16 @@ def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep,
     T = motion.n_frames
     width = max(1, round(BLEND_S * fps))
     corrections = {}
+    locked: dict[str, np.ndarray] = {}
     plants = 0
     for side, leg in an.legs.items():
-        contact = np.asarray(report.series[f"contact_{side}"])
         fs = feet_rep[side]
         heights = fs.centres[..., 2] - fs.radii
         lowest = heights.argmin(axis=1)
+        contact = _plants(np.asarray(report.series[f"contact_{side}"]), heights.min(axis=1),
+                          th.contact_height_m * th.scale(body.height_m), th.hysteresis, fps,
+                          lock_sliding)
+        locked[side] = contact
         corr = np.zeros((T, 3))
         edges = np.flatnonzero(np.diff(np.r_[0, contact.astype(int), 0]))
         slip = np.zeros((T, 2))
@@ -202,7 +228,7 @@ def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep,
         corr[under, 2] = -sole[under]
         corrections[side] = smoothstep_blend(corr, contact | under, width)
     if not corrections:
-        return motion.values.copy(), 0, np.zeros(T)
+        return motion.values.copy(), 0, np.zeros(T), {}
 
     # root height: lower it where a leg cannot reach its target
     R_file, p_file = global_transforms(motion)
@@ -260,7 +286,7 @@ def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep,
             cols = sk.rotation_columns[j]
             values[np.ix_(changed, cols)] = euler_near(local[changed], sk.rotation_orders[j],
                                                        values[np.ix_(changed, cols)])
-    return values, plants, drop
+    return values, plants, drop, locked
 
 
 def _raise_root(motion: Motion, dz_m: np.ndarray) -> np.ndarray:
@@ -467,6 +493,12 @@ def _leg_swivel(motion: Motion, body: Humanoid, th: Thresholds, contact: dict) -
     psi = {"left": np.zeros(T), "right": np.zeros(T)}
     hip_cols = {s: sk.rotation_columns[an.legs[s].hip] for s in ("left", "right")}
     delta = np.zeros_like(motion.values)
+    width = max(1, round(0.5 * BLEND_S * motion.fps))
+    # a leg moves at the hip only away from its plants (the fade must not reach a plant)
+    from scipy.ndimage import maximum_filter1d
+
+    near_plant = {s: maximum_filter1d(np.asarray(contact.get(s, np.zeros(T, bool))).astype(np.uint8),
+                                      size=2 * width + 1).astype(bool) for s in ("left", "right")}
 
     def values_for(t, x, free):
         t_arr = np.array([t])
@@ -478,7 +510,7 @@ def _leg_swivel(motion: Motion, body: Humanoid, th: Thresholds, contact: dict) -
         return vals
 
     for t in frames:
-        free = [s for s in ("left", "right") if not contact[s][t]]
+        free = [s for s in ("left", "right") if not near_plant[s][t]]
 
         def cost(x, t=t, free=free):
             vals = values_for(t, x, free)
@@ -504,7 +536,6 @@ def _leg_swivel(motion: Motion, body: Humanoid, th: Thresholds, contact: dict) -
                 k += 3
     active = np.zeros(T, dtype=bool)
     active[frames] = True
-    width = max(1, round(0.5 * BLEND_S * motion.fps))
     smooth = {k: smoothstep_blend(v, active, width) for k, v in psi.items()}
     touched = np.flatnonzero((np.abs(smooth["left"]) > 1e-9) | (np.abs(smooth["right"]) > 1e-9))
     values = motion.values.copy()
@@ -539,8 +570,8 @@ def upper_body_change_deg(before: Motion, after: Motion) -> float:
 
 
 def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresholds | None = None,
-           *, footskate: bool = True, self_penetration: bool = True, dynamics: bool = True,
-           progress: bool = True):
+           *, footskate: bool = True, self_penetration: bool = True, lock_sliding: bool = False,
+           dynamics: bool = True, progress: bool = True):
     """Clean up foot skating, ground the plants and push limbs out of the body.
 
     Parameters
@@ -556,6 +587,10 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
         Lock the plants and ground them (Kovar et al. 2002).
     self_penetration : bool
         Move arms (and legs against legs) out of other body parts.
+    lock_sliding : bool
+        Also lock feet that stay low for PLANT_MIN_S while sliding too fast to count as a
+        contact (a shuffling dance's feet); off by default: the large corrections that moves a
+        foot by can cross the legs.
     dynamics : bool
         Run the ``mj_inverse`` pass in the before/after checks.
     progress : bool
@@ -596,11 +631,11 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
         labels = check_motion(fixed, body, th, progress=False, dynamics=False)
         rep = replay(fixed, body, collisions=False, progress=False)
         feet = foot_spheres(body, rep.geom_xpos, rep.geom_xmat)
-        values, plants, drop = _footskate(fixed, body, th, labels, feet, motion.fps)
+        values, plants, drop, locked = _footskate(fixed, body, th, labels, feet, motion.fps,
+                                                  lock_sliding)
         fixed = motion.with_values(values, repaired=True)
         if self_penetration:  # legs the IK crossed: swing the knees apart, feet stay
-            contact = {s: np.asarray(labels.series[f"contact_{s}"]) for s in ("left", "right")}
-            values, n_legs = _leg_swivel(fixed, body, th, contact)
+            values, n_legs = _leg_swivel(fixed, body, th, locked)
             fixed = motion.with_values(values, repaired=True)
             n_self += n_legs
     after = check_motion(fixed, body, th, progress=progress, dynamics=dynamics)
