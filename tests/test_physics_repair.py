@@ -115,3 +115,10 @@ def test_lock_sliding_plants_a_foot_that_slides_on_the_floor():
                                progress=False)
     assert info_lock["plants"] > info_plain["plants"]
     assert info_lock["after"]["skate_ratio"] < 0.5 * info_lock["before"]["skate_ratio"]
+
+
+def test_smoothstep_blend_interpolates_across_a_short_gap():
+    active = np.array([1, 1, 0, 0, 1, 1], bool)
+    values = np.where(active, 2.0, 0.0)[:, None]
+    out = smoothstep_blend(values, active, width=5)[:, 0]
+    assert np.all(out <= 2.0 + 1e-12) and np.all(out[2:4] > 1.9)  # no double counting

@@ -80,7 +80,8 @@ def smoothstep_blend(values: np.ndarray, active: np.ndarray, width: int) -> np.n
     -------
     np.ndarray [shape=(T, ...)]
         ``values`` where active; elsewhere the corrections of the nearest active frames on
-        either side, each weighted by its fade (their sum where two fades overlap).
+        either side, each weighted by its fade; where the two fades overlap so that their
+        weights exceed 1 together, the weights are scaled to sum to 1 (an interpolation).
     """
     T = len(active)
     out = np.where(active.reshape((T,) + (1,) * (values.ndim - 1)), values, 0.0)
@@ -96,11 +97,18 @@ def smoothstep_blend(values: np.ndarray, active: np.ndarray, width: int) -> np.n
         return 2 * x**3 - 3 * x**2 + 1
 
     gap = ~active
-    for side, ref in (("prev", prev), ("next", nxt)):
+    weights, sources = [], []
+    for ref in (prev, nxt):
         ok = gap & (ref >= 0) & (ref < len(act))
         src = act[np.clip(ref, 0, len(act) - 1)]
-        w = np.where(ok, fade(np.abs(idx - src)), 0.0)
-        out[gap] += (w.reshape((T,) + (1,) * (values.ndim - 1)) * values[src])[gap]
+        weights.append(np.where(ok, fade(np.abs(idx - src)), 0.0))
+        sources.append(src)
+    # between two corrections closer than 2 widths: interpolate, never add up past either
+    total = weights[0] + weights[1]
+    norm = np.where(total > 1.0, 1.0 / np.maximum(total, 1e-30), 1.0)
+    shape = (T,) + (1,) * (values.ndim - 1)
+    for w, src in zip(weights, sources):
+        out[gap] += ((w * norm).reshape(shape) * values[src])[gap]
     return out
 
 
