@@ -12,7 +12,10 @@ In one run, for both backends, without overlays (model colours, no caption) and 
    plus H.264 encoding in imageio-ffmpeg's ffmpeg process);
 3. the ratio pyrender / mujoco for each;
 4. where a pyrender frame's time goes (numpy posing, pyrender + GL calls, rasteriser, resolve
-   and read-back, caption, and H.264 encoding alone), with and without 4x multisampling.
+   and read-back, caption, and H.264 encoding alone), with and without 4x multisampling;
+5. the starting point: stock pyrender (one node per geom, pyrender's PBR shaders, forward pass
+   and colour + depth read-back, 4x multisampling) on the same geoms and camera, in a process
+   of its own (deleting a second pyrender renderer would end the EGL display of the first).
 
 The replay and check run once, before timing. Usage: ``python benchmarks/bench_render.py
 [SECONDS]`` (default 6).
@@ -99,6 +102,49 @@ def _encode_only(clip, out) -> float:
     return 1000 * (time.perf_counter() - t0) / len(frames)
 
 
+def _stock(seconds: float) -> None:
+    """Frames per second of stock pyrender on the plain clip (run in a child process)."""
+    import pyrender
+
+    from hhtsim.physics.check import humanoid_for
+    from hhtsim.render import scene as sc
+    from hhtsim.render.camera import look_at
+    from hhtsim.render.video import _camera, _floor, _frame_at, _schedule, prepare_clip
+
+    _, motion, _ = _load(seconds)
+    clip = prepare_clip(motion, humanoid=humanoid_for(motion), progress=False)
+    times, fps = _schedule(clip, None, None, None)
+    cam = _camera("follow", [clip], SIZE, times, fps)
+    scene = pyrender.Scene(bg_color=sc.BACKGROUND, ambient_light=sc.AMBIENT)
+    nodes = [scene.add(pyrender.Mesh.from_trimesh(g.mesh, smooth=g.smooth, material=pyrender.MetallicRoughnessMaterial(
+        baseColorFactor=tuple(g.rgba)))) for g in clip.geometry.geoms]
+    centre, half, z = _floor([clip])
+    scene.add(pyrender.Mesh.from_trimesh(sc.floor_mesh(centre, half, z), smooth=False,
+                                         material=pyrender.MetallicRoughnessMaterial(
+                                             baseColorFactor=sc.FLOOR_TILES[0])))
+    for light in sc.LIGHTS:
+        pose = np.eye(4)
+        pose[:3, 2] = -np.asarray(light.direction)
+        scene.add(pyrender.DirectionalLight(intensity=3.0 * light.intensity), pose=pose)
+    camera = scene.add(pyrender.PerspectiveCamera(yfov=np.radians(cam.yfov_deg), znear=0.05, zfar=500.0,
+                                                  aspectRatio=SIZE[0] / SIZE[1]))
+    r = pyrender.OffscreenRenderer(*SIZE)
+
+    def frame(k):
+        poses = clip.poses(_frame_at(clip, times[k]))
+        for node, pose in zip(nodes, poses):
+            scene.set_pose(node, pose)
+        scene.set_pose(camera, look_at(cam.eye[k], cam.target[k]))
+        return r.render(scene)[0]
+
+    frame(0)
+    c0, t0 = _cpu_s(), time.perf_counter()
+    for k in range(1, len(times)):
+        frame(k)
+    n = len(times) - 1
+    print(f"{n / (time.perf_counter() - t0):.2f} {1000 * (_cpu_s() - c0) / n:.2f}")
+
+
 def main() -> None:
     from hhtsim.physics.check import check_motion, humanoid_for
     from hhtsim.render import offscreen
@@ -138,12 +184,26 @@ def main() -> None:
             fps, cpu, n = _render_only(marked, ghost, "pyrender", True, antialias=antialias, timings=t)
             frames = t.pop("frames", n) or n
             parts = ", ".join(f"{k} {1000 * v / frames:.1f}" for k, v in t.items())
-            print(f"  {'4x MSAA' if antialias else 'no AA  '}: {fps:5.1f} fps; {parts}")
+            print(f"  {'4x MSAA' if antialias else 'no AA  '}: {fps:5.1f} fps ({cpu:5.1f} ms CPU/frame); {parts}")
         print(f"  H.264 encoding alone (libx264 veryfast, crf 20): {_encode_only(plain, Path(tmp) / 'e.mp4'):.1f} "
               "ms per frame (in ffmpeg's process, alongside the rendering)")
+    import subprocess
+
+    res = subprocess.run([sys.executable, __file__, "--stock", str(seconds)], capture_output=True,
+                         text=True, check=False)
+    if res.returncode == 0:
+        fps_s, cpu_s = (float(x) for x in res.stdout.split()[-2:])
+        pr = results["pyrender", False][0]
+        print(f"stock pyrender, plain (render only): {fps_s:5.1f} fps ({cpu_s:5.1f} ms CPU/frame); "
+              f"hhtsim's pyrender path {pr / fps_s:.1f}x that")
+    else:
+        print(f"stock pyrender run failed: {res.stderr.strip().splitlines()[-1:]}")
     print(f"load average {os.getloadavg()[0]:.2f} at the end")
     offscreen.close()
 
 
 if __name__ == "__main__":
-    main()
+    if len(sys.argv) > 2 and sys.argv[1] == "--stock":
+        _stock(float(sys.argv[2]))
+    else:
+        main()

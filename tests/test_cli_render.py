@@ -52,7 +52,7 @@ def test_compare_makes_one_side_by_side_video(files):
     d, dance, other, _ = files
     out = d / "cmp.mp4"
     assert main(["render", str(dance), "--compare", str(other), "--size", "128x48",
-                 "--fps", "10", "-o", str(out), "-q"]) == 0
+                 "--fps", "10", "--no-antialias", "-o", str(out), "-q"]) == 0
     import imageio_ffmpeg
 
     reader = imageio_ffmpeg.read_frames(str(out))

@@ -110,3 +110,25 @@ def test_bad_requests_are_clear_and_leave_no_file(clip, tmp_path):
     with pytest.raises(ParameterError, match="unknown backend"):
         video.render_thumbnail(clip, tmp_path / "b.png", backend="vulkan")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_memory_stays_bounded_whatever_the_length(clip):
+    """Frames are made one at a time: 10 more frames keep no more Python memory."""
+    import itertools
+    import tracemalloc
+
+    w, h = 160, 120
+    frame = w * h * 3
+    frames = video.render_frames(clip, size=(w, h), end_s=0.5)
+    next(frames), next(frames)  # backend built, programs compiled
+    tracemalloc.start()
+    for _ in itertools.islice(frames, 3):
+        pass
+    held3, peak3 = tracemalloc.get_traced_memory()
+    tracemalloc.reset_peak()
+    n = 3 + sum(1 for _ in frames)
+    held13, peak13 = tracemalloc.get_traced_memory()
+    tracemalloc.stop()
+    assert n == 13
+    assert held13 - held3 < 2 * frame, (held3, held13)  # 10 frames kept would be 580 kB
+    assert peak13 < peak3 + 2 * frame, (peak3, peak13)
