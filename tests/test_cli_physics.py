@@ -10,6 +10,15 @@ from hhtsim.io.jsonio import loads_strict
 from hhtsim.physics.mjcf import load_model
 
 
+@pytest.fixture(autouse=True)
+def _progress_default_after():
+    """``-q`` switches progress off for the whole process: switch it back for later tests."""
+    yield
+    from hhtsim import _progress
+
+    _progress.set_enabled(None)
+
+
 def _one_line(capsys, rc, *needles):
     err = capsys.readouterr().err
     assert rc == 2, err
