@@ -20,7 +20,8 @@ def files(tmp_path_factory):
     other = d / "other.bvh"
     write_bvh(demo_motion(1.0, fps=30.0, bpm=90.0), other)
     report = d / "dance_quality.json"
-    assert main(["check", str(dance), "--no-dynamics", "-q", "--report", str(report)]) in (0, 1)
+    # no -q: hhtsim check -q leaves progress off for the rest of the process (cli/physics.py)
+    assert main(["check", str(dance), "--no-dynamics", "--report", str(report)]) in (0, 1)
     return d, dance, other, report
 
 

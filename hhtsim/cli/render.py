@@ -120,8 +120,16 @@ def _check_times(args, duration_s: float) -> None:
 def _cmd_render(args) -> int:
     from .. import _progress
 
+    before = _progress._ENABLED  # -q for this command only (main() may run several in-process)
     if args.quiet:
         _progress.set_enabled(False)
+    try:
+        return _render(args)
+    finally:
+        _progress.set_enabled(before)
+
+
+def _render(args) -> int:
     inputs = [args.file, args.ghost, *(args.compare or []), args.report, args.model]
     out = check_output_file(args.output, "-o", suffixes=(".mp4", ".png"), inputs=inputs)
     video = out.suffix.lower() == ".mp4"
