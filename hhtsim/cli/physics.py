@@ -171,10 +171,16 @@ def add_blend_arguments(b) -> None:
     b.add_argument("--repair", action="store_true",
                    help="also repair it (implies --check): OUTDIR/repaired.bvh and "
                         "OUTDIR/repaired_quality.json; the gate is then the repaired motion's")
+    b.add_argument("--lock-sliding", action="store_true",
+                   help="with --repair: also lock feet that slide on the floor too fast to count as contacts")
 
 
 def check_blend_arguments(args) -> None:
     """Before the blend runs: the scenario's [check] table must be valid thresholds."""
+    if getattr(args, "lock_sliding", False) and not getattr(args, "repair", False):
+        from ._common import UsageError
+
+        raise UsageError("hhtsim blend: --lock-sliding needs --repair (see --help)")
     if not (getattr(args, "check", False) or getattr(args, "repair", False)):
         return
     from ..io.scenario import load_scenario
@@ -210,7 +216,8 @@ def blend_check_step(args, result, written) -> None:
     print(report.format_summary())
     delivered = report
     if getattr(args, "repair", False):
-        fixed, info = repair(result.motion, body, th, progress=progress)
+        fixed, info = repair(result.motion, body, th, lock_sliding=getattr(args, "lock_sliding", False),
+                             progress=progress)
         written["repaired_bvh"] = write_bvh(fixed, out / BLEND_REPAIRED)
         delivered = info["report"]
         written["quality"] = delivered.write(out / BLEND_REPAIRED_QUALITY)
