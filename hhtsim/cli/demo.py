@@ -46,7 +46,9 @@ def _cmd_demo(args) -> int:
         ["info", bvh],
         ["decompose", bvh, "-o", str(out / "demo_decomposition.npz")],
         ["analyze", bvh, "--channel", "Xrotation", "-o", str(out / "analysis")],
-        ["blend", blend, "-o", str(out / "blend"), "--cache", str(out / "cache"), "--check", "--repair", "--render"],
+        # checked and repaired (the demo's feet shuffle over the floor: --lock-sliding plants them)
+        ["blend", blend, "-o", str(out / "blend"), "--cache", str(out / "cache"), "--check", "--repair",
+         "--lock-sliding", "--render"],
         # a small batch: a 3 x 2 sweep of the demo blend, checked, repaired, in report.html
         ["sweep", blend, "--grid", "operations[1].gain=1,1.3,1.6", "--grid", "operations[0].joints=upper,arms",
          "-o", str(out / "sweep")],
