@@ -115,3 +115,13 @@ def test_blend_check_repair_uses_the_scenario_check_table(blend_dances, blend_ca
     _one_line(capsys, main(["blend", str(bad), "-o", str(tmp_path / "bad"), "--check"]),
               "[check]", "unknown key 'speed'")
     assert not (tmp_path / "bad" / "blend.bvh").exists()  # refused before blending
+
+
+def test_lock_sliding_needs_repair(blend_dances, tmp_path, capsys):
+    from hhtsim.io.scenario import write_scenario
+
+    d = {"description": "flags", "inputs": {"a": {"file": "a.bvh"}}, "output": {"skeleton": "a"}}
+    scen = write_scenario(d, blend_dances / "flags.toml")
+    _one_line(capsys, main(["blend", str(scen), "-o", str(tmp_path / "x"), "--lock-sliding"]),
+              "--lock-sliding needs --repair")
+    assert not (tmp_path / "x" / "blend.bvh").exists()
