@@ -451,8 +451,8 @@ def _shared_offscreen(width: int, height: int):
     elif (r.viewport_width, r.viewport_height) != (width, height):
         if r._platform.supports_framebuffers():
             r.viewport_width, r.viewport_height = width, height
-        else:  # OSMesa renders into a buffer of the context's size: make a new one
-            close()
+        else:  # OSMesa renders into a buffer of the context's size: make a new one (its
+            _drop_pyrender()  # own context: MuJoCo's OSMesa contexts are not affected)
             return _shared_offscreen(width, height)
     return r
 
@@ -812,6 +812,10 @@ def close() -> None:
     for r in list(_SHARED["mujoco"].values()):
         r.close()
     _SHARED["mujoco"].clear()
+    _drop_pyrender()
+
+
+def _drop_pyrender() -> None:
     r = _SHARED["pyrender"]
     _SHARED["pyrender"] = None
     if r is not None:
