@@ -26,9 +26,12 @@ Fault tolerance:
 from __future__ import annotations
 
 import os
+import signal
+import threading
 import time
 import uuid
 from collections.abc import Callable, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -54,6 +57,7 @@ from .stages import BatchSettings, Job, Pipeline, StageCrash, run_stage
 __all__ = ["REPORT_NAME", "BatchOutcome", "check_results_folder", "run_batch"]
 
 REPORT_NAME = "report.html"
+_POLL_S = 0.05  # how often the client looks for finished scenarios (and for Ctrl-C)
 
 
 @dataclass(frozen=True)
@@ -225,18 +229,19 @@ def run_batch(
         out.mkdir(parents=True, exist_ok=True)  # made once a cluster is there to fill it
         if settings.cache_dir:
             Path(settings.cache_dir).mkdir(parents=True, exist_ok=True)
-        return _run_on(client, info, pipeline, todo, settings, retries, run_id, record)
+        return _run_on(client, info, pipeline, todo, settings, retries, run_id, record, stop)
 
     try:
-        if todo and client is not None:
-            info = client_info(client, "given")
-            interrupted = run(client, info)
-        elif todo:
-            with open_client(workers=workers, scheduler=scheduler, memory_per_worker=memory_per_worker,
-                             data_root=settings.data_root, connect_timeout_s=connect_timeout_s) as (c, info):
-                interrupted = run(c, info)
-        else:
-            out.mkdir(parents=True, exist_ok=True)
+        with _deferred_interrupt() as stop:
+            if todo and client is not None:
+                info = client_info(client, "given")
+                interrupted = run(client, info)
+            elif todo:
+                with open_client(workers=workers, scheduler=scheduler, memory_per_worker=memory_per_worker,
+                                 data_root=settings.data_root, connect_timeout_s=connect_timeout_s) as (c, info):
+                    interrupted = run(c, info)
+            else:
+                out.mkdir(parents=True, exist_ok=True)
     except KeyboardInterrupt:
         interrupted = True
     finally:
@@ -257,8 +262,30 @@ def run_batch(
                         out_dir=str(out), n_total=len(jobs))
 
 
+@contextmanager
+def _deferred_interrupt():
+    """Ctrl-C sets a flag that the batch loop checks, instead of raising KeyboardInterrupt
+    wherever the main thread happens to be: raised inside a finaliser (dask's
+    ``Future.__del__``) it would be printed and lost. A second Ctrl-C raises at once."""
+    stop = threading.Event()
+    if threading.current_thread() is not threading.main_thread():
+        yield stop  # signals reach the main thread only: the default behaviour stays
+        return
+
+    def on_sigint(signum, frame):
+        if stop.is_set():
+            raise KeyboardInterrupt
+        stop.set()
+
+    previous = signal.signal(signal.SIGINT, on_sigint)
+    try:
+        yield stop
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
 def _run_on(client, info: ClusterInfo, pipeline: Pipeline, todo: list[Job], settings: BatchSettings,
-            retries: int, run_id: str, record: Callable[[dict], None]) -> bool:
+            retries: int, run_id: str, record: Callable[[dict], None], stop: threading.Event) -> bool:
     """Submit ``todo`` in a window and record each row as it finishes; True if interrupted."""
     from distributed import as_completed
 
@@ -286,17 +313,23 @@ def _run_on(client, info: ClusterInfo, pipeline: Pipeline, todo: list[Job], sett
         index += 1
     ac = as_completed(first)
     try:
-        for fut in ac:
-            job = job_of.pop(fut)
-            if fut.status == "finished":
-                row = make_row(job, fut.result())
-            else:
-                row = _crash_row(job, fut.exception(), stage_of_key, info.memory_per_worker)
-            fut.release()
-            record(row)
-            if pending:
-                ac.add(submit(pending.pop(), index))
-                index += 1
+        while not ac.is_empty():
+            if stop.is_set():
+                raise KeyboardInterrupt
+            batch = ac.next_batch(block=False)
+            if not batch:
+                time.sleep(_POLL_S)
+            for fut in batch:
+                job = job_of.pop(fut)
+                if fut.status == "finished":
+                    row = make_row(job, fut.result())
+                else:
+                    row = _crash_row(job, fut.exception(), stage_of_key, info.memory_per_worker)
+                fut.release()
+                record(row)
+                if pending:
+                    ac.add(submit(pending.pop(), index))
+                    index += 1
     except KeyboardInterrupt:
         client.cancel(list(job_of))
         return True
