@@ -56,7 +56,8 @@ def caption(frame: np.ndarray, lines, *, alpha: float = 0.6) -> np.ndarray:
         return out
     band_h = min(h, pad + len(lines) * (px + pad))
     band = out[:band_h]
-    band[:] = (band * (1 - alpha) + np.array(_BAND) * alpha).astype(np.uint8)
+    keep = round((1.0 - alpha) * 256)  # integer blend: a float one cost ~1 ms a frame
+    band[:] = ((band.astype(np.uint16) * keep + (np.array(_BAND) * (256 - keep)).astype(np.uint16)) >> 8)
     img = Image.fromarray(band)
     draw = ImageDraw.Draw(img)
     for i, text in enumerate(lines):

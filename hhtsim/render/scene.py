@@ -167,7 +167,7 @@ def _geom_trimesh(model, i: int, kind: int, size: np.ndarray, sections: int) -> 
                            np.array(model.mesh_face[f0:f0 + nf]), process=False)
 
 
-def scene_geometry(model, *, groups=(0, 1, 2), sections: int = 20) -> SceneGeometry:
+def scene_geometry(model, *, groups=(0, 1, 2), sections: int = 12) -> SceneGeometry:
     """Meshes of a compiled MuJoCo model's visible geoms.
 
     Parameters
@@ -177,7 +177,9 @@ def scene_geometry(model, *, groups=(0, 1, 2), sections: int = 20) -> SceneGeome
     groups : sequence of int
         Geom groups to render: MuJoCo's viewer default (0, 1, 2), so both backends agree.
     sections : int
-        Segments around a capsule or cylinder (>= 6).
+        Segments around a capsule or cylinder (>= 6). Vertices cost in software GL (20
+        sections took 9 ms more per frame than 14 on the Perfume model); at preview sizes 12
+        look the same.
 
     Returns
     -------
