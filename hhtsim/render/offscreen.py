@@ -714,6 +714,9 @@ class MujocoBackend:
         m.vis.global_.offwidth = max(w, int(m.vis.global_.offwidth))
         m.vis.global_.offheight = max(h, int(m.vis.global_.offheight))
         m.vis.quality.offsamples = self.samples
+        # capsule tessellation like the pyrender scene's (vertices cost in software GL: 12x6
+        # instead of MuJoCo's 28x16 took 50 -> 37 ms CPU a frame on the Perfume model)
+        m.vis.quality.numslices, m.vis.quality.numstacks = 12, 6
         return m
 
     def _renderer(self, actor: int):
