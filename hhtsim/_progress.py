@@ -12,8 +12,9 @@ from __future__ import annotations
 import os
 import sys
 import time
+from contextlib import contextmanager
 
-__all__ = ["progress", "set_enabled", "enabled", "note"]
+__all__ = ["progress", "set_enabled", "enabled", "note", "scoped"]
 
 _ENABLED: bool | None = None
 
@@ -22,6 +23,17 @@ def set_enabled(on: bool | None) -> None:
     """Turn all progress output on or off for this process (None: back to the default)."""
     global _ENABLED
     _ENABLED = on
+
+
+@contextmanager
+def scoped():
+    """Restore the on/off setting on exit, so a command's ``--quiet`` does not outlive it
+    (the CLI's ``main`` runs every command inside this)."""
+    before = _ENABLED
+    try:
+        yield
+    finally:
+        set_enabled(before)
 
 
 def enabled() -> bool:

@@ -10,6 +10,7 @@ from __future__ import annotations
 import importlib
 import sys
 
+from .. import _progress
 from .._version import __version__
 from ..errors import HHTSimError
 from ._common import Parser, UsageError
@@ -36,7 +37,8 @@ def main(argv=None) -> int:
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
-        return int(args.func(args) or 0)
+        with _progress.scoped():  # a command's --quiet ends with it
+            return int(args.func(args) or 0)
     except UsageError as exc:
         print(str(exc), file=sys.stderr)
         return 2
