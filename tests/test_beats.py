@@ -427,3 +427,23 @@ def test_librosa_cache_folder(monkeypatch, tmp_path):
     monkeypatch.delenv("HHTSIM_CACHE_DIR")
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "x"))
     assert numba_cache_dir() == tmp_path / "x" / "hhtsim" / "numba"
+
+
+def test_travel_across_the_floor_is_no_accent():
+    """Root travel (here a 0.7 Hz sway of the whole body, off the beat grid) leaves the motion
+    envelope unchanged: joint speeds are taken relative to the root horizontally."""
+    from hhtsim.beats.kinematic import motion_onset_envelope
+
+    m = demo_motion(8.0, bpm=120, fps=60)
+    sk = m.skeleton
+    cols = sk.position_columns[sk.moving_roots[0]]
+    moved = np.array(m.values)
+    moved[:, cols[0]] += 40.0 * np.sin(2 * np.pi * 0.7 * m.times_s)  # cm, file x
+    moved[:, cols[2]] += 25.0 * np.cos(2 * np.pi * 0.3 * m.times_s)
+    travelling = m.with_values(moved)
+    a, _ = motion_onset_envelope(m)
+    b, _ = motion_onset_envelope(travelling)
+    np.testing.assert_allclose(a, b, atol=1e-9)
+    world_a, _ = motion_onset_envelope(m, relative_to_root=False)
+    world_b, _ = motion_onset_envelope(travelling, relative_to_root=False)
+    assert np.abs(world_a - world_b).max() > 0.05

@@ -106,15 +106,22 @@ def test_forearm_is_pushed_out_of_the_torso():
 
 
 def test_lock_sliding_plants_a_foot_that_slides_on_the_floor():
-    """The demo dance's feet shuffle over the floor faster than a contact: only lock_sliding
-    plants them, and then GMD's skate ratio falls."""
-    m = hhtsim.demo_motion(seconds=6.0)
-    body = build_model(m.skeleton, reference=m)
+    """Feet that shuffle over the floor faster than a contact (the demo dance with its whole
+    body swept sideways at up to 0.94 m/s): only lock_sliding plants them, and then GMD's
+    skate ratio falls."""
+    planted = hhtsim.demo_motion(seconds=6.0)
+    body = build_model(planted.skeleton, reference=planted)
+    sk = planted.skeleton
+    values = np.array(planted.values)
+    values[:, sk.position_columns[sk.moving_roots[0]][0]] += 10.0 * np.sin(2 * np.pi * 1.5 * planted.times_s)
+    m = planted.with_values(values)
     _, info_plain = repair(m, body, self_penetration=False, dynamics=False, progress=False)
     _, info_lock = repair(m, body, self_penetration=False, lock_sliding=True, dynamics=False,
                                progress=False)
-    assert info_lock["plants"] > info_plain["plants"]
-    assert info_lock["after"]["skate_ratio"] < 0.5 * info_lock["before"]["skate_ratio"]
+    before = info_plain["before"]["skate_ratio"]
+    assert before > 0.5
+    assert info_plain["after"]["skate_ratio"] > 0.8 * before  # contacts only: the slide stays
+    assert info_lock["after"]["skate_ratio"] < 0.2 * before
 
 
 def test_smoothstep_blend_interpolates_across_a_short_gap():

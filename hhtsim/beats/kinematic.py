@@ -3,12 +3,20 @@
 A motion onset envelope is built from joint speeds and fed to the same dynamic-programming
 tracker as music (:func:`hhtsim.beats.audio.beats_from_envelope`).
 
+Joint speeds are measured relative to the body's root horizontally (``relative_to_root``,
+default): travel across the floor is no accent, and a dancer who travels by stepping (the
+built-in demo, the Perfume routine) otherwise adds the stepping root's speed to every joint.
+Measured with the same tracker: demo 90 and 100 BPM at 60 fps read 92.3 and 103.4 BPM with
+world speeds, 90.9 and 100.0 relative to the root; aachan and kashiyuka (the same song) 130.4
+and 122.4 with world speeds, 127.7 and 125.0 relative to the root.
+
 Envelope choice (measured with librosa 0.11, 100 Hz envelope, default settings, on
-``demo_motion`` at 100/120/140 BPM and 30/60 fps, and on Perfume ``aachan.bvh`` without frame 0):
+``demo_motion`` at 100/120/140 BPM and 30/60 fps, and on Perfume ``aachan.bvh`` without frame 0;
+world speeds):
 
 * ``"rise"`` (default): positive part of the time derivative of the summed joint speed, i.e.
   where the body *starts* to move (accents, hits). Demo: within 0.3 % at all six tempo/fps
-  pairs; Perfume: 130.4 BPM (the paper reports about 130).
+  pairs; Perfume: 130.4 BPM (the paper reports about 130; 127.7 relative to the root).
 * ``"fall"``: positive part of minus that derivative (decelerations into stops). Demo: within
   0.3 %; Perfume: 122.4 BPM.
 * ``"stillness"``: ``max(speed) - speed``, peaks where the dancer stops. Demo: up to 3.4 % off
@@ -82,6 +90,7 @@ def motion_onset_envelope(
     kind: str = "rise",
     smooth_s: float = 0.03,
     rate_hz: float = ENVELOPE_RATE_HZ,
+    relative_to_root: bool = True,
 ) -> tuple[np.ndarray, float]:
     """A beat-tracking onset envelope from joint speeds.
 
@@ -103,6 +112,9 @@ def motion_onset_envelope(
         resampling.
     rate_hz : float
         Output frame rate, Hz (> 0).
+    relative_to_root : bool
+        Measure horizontal positions relative to the body's root (the first of
+        ``skeleton.moving_roots``), so travel across the floor adds no speed (default True).
 
     Returns
     -------
@@ -128,6 +140,10 @@ def motion_onset_envelope(
     rate_hz = check_positive("rate_hz", rate_hz)
     fps = motion.fps
     p = forward_kinematics(motion)  # (T, J, 3) metres
+    if relative_to_root:
+        # travel across the floor is no accent: horizontal positions relative to the body's root
+        root = p[:, motion.skeleton.moving_roots[0], :2]
+        p = np.concatenate([p[..., :2] - root[:, None], p[..., 2:]], axis=-1)
     if joints is not None:
         p = p[:, _joint_indices(motion.skeleton, joints)]
     # Central differences keep speed on the frame clock (no half-frame shift).
@@ -161,6 +177,7 @@ def beats_from_motion(
     joints=None,
     kind: str = "rise",
     smooth_s: float = 0.03,
+    relative_to_root: bool = True,
 ) -> Beats:
     """Beats of a dance from its motion alone (no music).
 
@@ -183,7 +200,7 @@ def beats_from_motion(
         octave errors (module notes). None: librosa's prior around ``start_bpm`` only.
     trim : bool
         Drop weak beats at the start and end.
-    joints, kind, smooth_s
+    joints, kind, smooth_s, relative_to_root
         Passed to :func:`motion_onset_envelope`.
 
     Returns
@@ -198,7 +215,8 @@ def beats_from_motion(
     >>> round(b.tempo_bpm)
     120
     """
-    env, rate = motion_onset_envelope(motion, joints=joints, kind=kind, smooth_s=smooth_s)
+    env, rate = motion_onset_envelope(motion, joints=joints, kind=kind, smooth_s=smooth_s,
+                                      relative_to_root=relative_to_root)
     beats = beats_from_envelope(
         env, rate, 1, start_bpm=start_bpm, tightness=tightness, bpm=bpm,
         beats_per_bar=beats_per_bar, trim=trim, tempo_range_bpm=tempo_range_bpm,
@@ -206,5 +224,6 @@ def beats_from_motion(
     )
     if joints is not None:
         joints = tuple(motion.skeleton.joint_names[j] for j in _joint_indices(motion.skeleton, joints))
-    settings = {**beats.settings, "kind": kind, "smooth_s": float(smooth_s), "joints": joints}
+    settings = {**beats.settings, "kind": kind, "smooth_s": float(smooth_s), "joints": joints,
+                "relative_to_root": bool(relative_to_root)}
     return replace(beats, settings=settings)

@@ -3,7 +3,9 @@
 Nothing is downloaded: the skeleton and the dance are made here, so ``make demo`` runs on a
 fresh clone. The dance is a sum of beat-locked oscillations (a bounce on every beat, a hip sway
 and alternating steps every two beats, arm swings, head nods on half beats), a slow posture
-drift and a little sensor-like noise - the structure NA-MEMD is meant to take apart.
+drift and a little sensor-like noise - the structure NA-MEMD is meant to take apart. The root
+is placed so that the standing foot stays where it is on the floor (the dancer travels by
+stepping), so the demo passes the physics check like real motion capture does.
 """
 
 from __future__ import annotations
@@ -84,7 +86,8 @@ def demo_motion(
         Length in seconds (> 0).
     bpm : float
         Tempo in beats per minute (30-240): the body bounces on every beat, steps and sways
-        every two beats and nods the head on half beats.
+        every two beats and nods the head on half beats. Each foot carries the body while the
+        other is lifted, and does not slide.
     fps : float
         Frame rate in Hz.
     noise_deg : float
@@ -132,14 +135,42 @@ def demo_motion(
         rot[f"{side}UpLeg"][:, 1] = -35.0 * step - 8.0 * bounce
         rot[f"{side}Leg"][:, 1] = 60.0 * step + 16.0 * bounce
         rot[f"{side}Foot"][:, 1] = -25.0 * step - 8.0 * bounce
-    values = []
-    for name, parent, _ in _JOINTS:
-        angles = rot[name] + noise_deg * rng.standard_normal((t.size, 3))
-        if parent is None:
-            # The knee bend of a bounce lowers the hips; travel a little over the clip.
-            hip_y = _STANDING_HIP_CM - 0.8 * bounce
-            pos = np.stack([4.0 * sway + 20.0 * drift, hip_y, 30.0 * np.sin(2 * np.pi * 0.02 * t)], axis=1)
-            values.append(pos)
-        values.append(angles)
+    rotations = []
+    for name, _, _ in _JOINTS:
+        rotations.append(rot[name] + noise_deg * rng.standard_normal((t.size, 3)))
+    # Stance weights: a foot carries the body while the other one is lifted.
+    eps = 0.05
+    w_left = (step_r + eps) / (step_l + step_r + 2.0 * eps)
+    root = _planted_root(sk, rotations, fps, np.stack([w_left, 1.0 - w_left], axis=1))
+    values = [root, rotations[0]] + rotations[1:]
     meta = {"source": "hhtsim demo", "bpm": float(bpm), "seed": int(seed)}
     return Motion(sk, np.concatenate(values, axis=1), fps, meta)
+
+
+def _planted_root(sk: Skeleton, rotations: list[np.ndarray], fps: float,
+                  stance: np.ndarray) -> np.ndarray:
+    """Root positions (T, 3), cm, file axes, that keep the standing foot where it is.
+
+    The dance is first posed with the root fixed; then the root moves opposite to the
+    stance-weighted motion of the balls of the feet (horizontally) and so that the stance
+    foot's lowest point stays on the floor (vertically). A dancer travels by stepping, and
+    a foot on the floor does not slide.
+    """
+    from .kinematics import forward_kinematics
+
+    T = rotations[0].shape[0]
+    fixed = np.tile([0.0, _STANDING_HIP_CM, 0.0], (T, 1))
+    posed = Motion(sk, np.concatenate([fixed] + rotations, axis=1), fps)
+    p = forward_kinematics(posed, end_sites=True)  # (T, J + E, 3) metres, Z up
+    names = list(sk.joint_names) + list(sk.end_site_names)
+    balls = p[:, [names.index("LeftToe"), names.index("RightToe")]]  # (T, 2, 3)
+    feet = [[names.index(n) for n in (f"{side}Foot", f"{side}Toe", f"{side}Toe_End")]
+            for side in ("Left", "Right")]
+    lowest = np.stack([p[:, f, 2].min(axis=1) for f in feet], axis=1)  # (T, 2)
+    step = np.diff(balls[:, :, :2], axis=0)  # (T - 1, 2, 2)
+    w = 0.5 * (stance[1:] + stance[:-1])
+    shift = np.zeros((T, 2))
+    shift[1:] = -np.cumsum(np.einsum("tf,tfa->ta", w, step), axis=0)
+    lift = -np.einsum("tf,tf->t", stance, lowest)
+    # world (x, y, z) Z up -> file (x, z_up, -y) Y up, metres -> cm
+    return fixed + np.stack([shift[:, 0], lift, -shift[:, 1]], axis=1) / 0.01
