@@ -54,8 +54,8 @@ def _run(client, jobs, settings, out: Path):
     misses = sum((r.get("cache") or {}).get("misses") or 0 for r in outcome.rows)
     stages = {k: sum(r["timings_s"].get(k, 0.0) for r in outcome.rows) / len(outcome.rows)
               for k in outcome.rows[0]["timings_s"]}
-    print("    mean seconds per scenario by stage: " + ", ".join(f"{k} {v:.2f}" for k, v in stages.items()))
-    return seconds, 60.0 * len(jobs) / seconds, c, misses
+    per_stage = "    mean seconds per scenario by stage: " + ", ".join(f"{k} {v:.2f}" for k, v in stages.items())
+    return seconds, 60.0 * len(jobs) / seconds, c, misses, per_stage
 
 
 def main(argv) -> int:
@@ -92,17 +92,20 @@ def main(argv) -> int:
                 # warm-up on a throwaway cache: imports, JIT, GL contexts in every worker
                 _run(client, warm, BatchSettings(data_root=str(DATA), cache_dir=str(tmp / "warmcache")), tmp / "warm")
                 if n == 2:
-                    s, rate, c, misses = _run(client, jobs, warm_cache, tmp / "cold")
+                    s, rate, c, misses, per_stage = _run(client, jobs, warm_cache, tmp / "cold")
                     print(f"(a) cold cache, 2 workers: {len(jobs)} scenarios in {s:.1f} s = {rate:.1f} "
                           f"scenarios/min ({c['pass']} pass, {c['fail']} fail; {misses} decompositions)")
-                    s, rate, c, misses = _run(client, jobs[:n_nocache], no_cache, tmp / "nocache")
+                    print(per_stage)
+                    s, rate, c, misses, per_stage = _run(client, jobs[:n_nocache], no_cache, tmp / "nocache")
                     figures["nocache"] = rate
                     print(f"(d) no cache, 2 workers: {n_nocache} scenarios in {s:.1f} s = {rate:.1f} scenarios/min")
-                s, rate, c, misses = _run(client, jobs, warm_cache, tmp / f"warm{n}")
+                    print(per_stage)
+                s, rate, c, misses, per_stage = _run(client, jobs, warm_cache, tmp / f"warm{n}")
                 figures[n] = rate
                 label = "(c)" if n == 2 else "(b)"
                 print(f"{label} warm cache, {n} worker(s): {len(jobs)} scenarios in {s:.1f} s = {rate:.1f} "
                       f"scenarios/min ({misses} decompositions)")
+                print(per_stage)
                 rss = client.run(_peak_rss_mb)
                 print(f"    cluster start {start_s:.1f} s; worker peak RSS "
                       + ", ".join(f"{v:.0f} MB" for v in rss.values()))
