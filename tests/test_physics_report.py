@@ -50,13 +50,23 @@ def test_report_json_is_strict_and_round_trips(walk_report, tmp_path):
     assert back.self_penetration_events == rep.self_penetration_events
 
 
-def test_report_knows_its_motion(walk_report):
+def test_report_knows_its_motion(walk_report, tmp_path):
+    import hhtsim
+
     c, rep = walk_report
     assert rep.matches(c.motion)
+    # the same motion written to BVH (10 significant digits, frame time too) and read back
+    resampled = hhtsim.resample(c.motion, 120.0)  # a frame time of 1/120 s does not round trip
+    rep120 = check_motion(resampled, c.humanoid, dynamics=False, progress=False)
+    back = hhtsim.read_bvh(hhtsim.write_bvh(resampled, tmp_path / "walk120.bvh"))
+    assert back.fps != resampled.fps or not np.array_equal(back.values, resampled.values)
+    assert rep120.matches(back)
+    # any real change is another motion: one value of one frame, one frame less, another rate
     moved = c.motion.values.copy()
-    moved[5, 0] += 1e-9
+    moved[5, 0] += 1e-3 * (1.0 + np.abs(moved[:, 0]).max())
     assert not rep.matches(c.motion.with_values(moved))
     assert not rep.matches(c.motion.with_values(c.motion.values[:-1]))
+    assert not rep.matches(c.motion.replace(fps=c.motion.fps * 1.001))
 
 
 def test_not_a_report_is_refused(tmp_path):

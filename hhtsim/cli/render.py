@@ -218,10 +218,10 @@ def blend_render_step(args, result, written) -> None:
     The delivered motion is ``written["delivered_motion"]`` (a Motion) when an earlier step
     put it there, else the repaired BVH (``written["repaired_bvh"]``), else the blend;
     ``written["quality"]`` (its quality report) adds the overlays and ``written["model"]`` (an
-    MJCF humanoid) is the model it was checked on. A report of the unrounded motion does not
-    fit the BVH as read back (values are written to 10 digits): the file is then checked again
-    on the same model for the overlays, and a note says so. Adds ``written["preview"]`` and
-    ``written["contact_sheet"]``.
+    MJCF humanoid) is the model it was checked on. A report matches the BVH as read back (the
+    fingerprint allows for the 10 digits the file holds); one that does not describe the
+    delivered motion is replaced by a check of it on the same model, with a note. Adds
+    ``written["preview"]`` and ``written["contact_sheet"]``.
     """
     from .._progress import note
     from ..io.bvh import read_bvh
@@ -240,8 +240,8 @@ def blend_render_step(args, result, written) -> None:
     if written.get("quality"):
         report = read_report(written["quality"])
         if not report.matches(motion):
-            note(f"{Path(written['quality']).name} is of the motion before it was written to BVH: "
-                 "overlays from a check of the file itself (without inverse dynamics)")
+            note(f"{Path(written['quality']).name} does not describe the delivered motion: "
+                 "overlays from a check of it (without inverse dynamics)")
             report = check_motion(motion, humanoid, report.thresholds, progress=False, dynamics=False)
     clip = v.prepare_clip(motion, humanoid=humanoid, report=report, progress=progress)
     base = result.sources.get(result.base) if getattr(result, "sources", None) else None

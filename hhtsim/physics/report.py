@@ -20,22 +20,66 @@ from ..errors import ParameterError
 from ..motion.motion import Motion
 from .thresholds import Thresholds
 
-__all__ = ["FORMAT", "QualityReport", "fingerprint", "read_report"]
+__all__ = ["FORMAT", "QualityReport", "fingerprint", "same_motion", "read_report"]
 
 FORMAT = "hhtsim.quality"
 VERSION = 1
 _BOOL_SERIES = ("contact_left", "contact_right", "sliding_left", "sliding_right", "supported")
 
 
+#: Relative tolerance of :meth:`QualityReport.matches`: a motion written to BVH (10 significant
+#: digits) and read back still matches its report; any real edit is far larger.
+MATCH_RTOL = 1e-8
+
+
+def _sample_frames(n_frames: int) -> list[int]:
+    return sorted({0, n_frames // 4, n_frames // 2, (3 * n_frames) // 4, max(n_frames - 1, 0)})
+
+
 def fingerprint(motion: Motion) -> dict:
-    """Which motion a report is of: frames, fps, sha256 of the float64 values, joint names."""
+    """Which motion a report is of.
+
+    Frames, fps, joint names, the sha256 of the float64 values (exact identity), and per-channel
+    mean, min and max plus the values of five frames, so that the same motion after a BVH round
+    trip (values rounded to 10 significant digits, frame time too) is still recognised.
+    """
     values = np.ascontiguousarray(motion.values, dtype=np.float64)
+    frames = _sample_frames(motion.n_frames)
     return {
         "n_frames": int(motion.n_frames),
         "fps": float(motion.fps),
         "sha256": hashlib.sha256(values.tobytes()).hexdigest(),
         "joint_names": list(motion.skeleton.joint_names),
+        "channel_mean": values.mean(axis=0).tolist(),
+        "channel_min": values.min(axis=0).tolist(),
+        "channel_max": values.max(axis=0).tolist(),
+        "sample_frames": frames,
+        "sample_values": values[frames].tolist(),
     }
+
+
+def same_motion(recorded: Mapping, motion: Motion, rtol: float = MATCH_RTOL) -> bool:
+    """True when ``recorded`` (a :func:`fingerprint`) describes ``motion``, up to ``rtol``."""
+    fp = fingerprint(motion)
+    if recorded.get("n_frames") != fp["n_frames"] or recorded.get("joint_names") != fp["joint_names"]:
+        return False
+    if recorded.get("sha256") == fp["sha256"] and recorded.get("fps") == fp["fps"]:
+        return True
+    try:
+        fps = float(recorded["fps"])
+        stats = [np.asarray(recorded[k], dtype=np.float64) for k in
+                 ("channel_mean", "channel_min", "channel_max", "sample_values")]
+    except (KeyError, TypeError, ValueError):
+        return False  # a report without the statistics matches only exactly
+    if not abs(fps - fp["fps"]) <= rtol * fp["fps"] or recorded.get("sample_frames") != fp["sample_frames"]:
+        return False
+    scale = 1.0 + np.abs(np.asarray(fp["channel_min"])).clip(min=np.abs(fp["channel_max"]))
+    for got, want in zip(stats, (fp["channel_mean"], fp["channel_min"], fp["channel_max"],
+                                 fp["sample_values"])):
+        want = np.asarray(want, dtype=np.float64)
+        if got.shape != want.shape or not np.all(np.abs(got - want) <= rtol * scale):
+            return False
+    return True
 
 
 @dataclass(frozen=True, eq=False)
@@ -99,9 +143,9 @@ class QualityReport:
         return self.verdict == "pass"
 
     def matches(self, motion: Motion) -> bool:
-        """True when this report is of ``motion`` (same frames, fps, values and joints)."""
-        fp = fingerprint(motion)
-        return all(self.fingerprint.get(k) == fp[k] for k in fp)
+        """True when this report is of ``motion``: same frames, joints, fps and values, also
+        after a BVH round trip of the motion (see :func:`same_motion`)."""
+        return same_motion(self.fingerprint, motion)
 
     def to_json(self) -> dict:
         return {
