@@ -497,3 +497,16 @@ def test_channel_names_in_any_case(tmp_path, tiny_bvh):
     a, b = hhtsim.read_bvh(tiny_bvh), hhtsim.read_bvh(path)
     assert b.skeleton.channels == a.skeleton.channels
     np.testing.assert_array_equal(b.values, a.values)
+
+
+def test_write_over_an_existing_file_when_the_source_is_no_path(tmp_path):
+    """A motion made in memory (meta["source"] is a label such as "hhtsim demo") may replace
+    an existing file."""
+    import hhtsim
+
+    m = hhtsim.demo_motion(seconds=0.5)
+    assert m.meta["source"] == "hhtsim demo"
+    dest = tmp_path / "demo.bvh"
+    dest.write_text("old")
+    write_bvh(m, dest)
+    assert read_bvh(dest).n_frames == m.n_frames

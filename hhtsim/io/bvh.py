@@ -465,7 +465,7 @@ def write_bvh(motion: Motion, path: str | os.PathLike, *, overwrite: bool = True
         raise ParameterError(f"write_bvh needs a Motion, got {type(motion).__name__}")
     p = Path(path)
     src = motion.meta.get("source")
-    if src and p.exists() and os.path.samefile(src, p):
+    if src and p.exists() and Path(str(src)).exists() and os.path.samefile(src, p):
         raise ParameterError(f"refusing to overwrite the input file {p}; choose another path")
     if p.exists() and not overwrite:
         raise ParameterError(f"{p} exists; pass overwrite=True or choose another path")
