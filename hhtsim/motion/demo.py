@@ -91,7 +91,8 @@ def demo_motion(
     fps : float
         Frame rate in Hz.
     noise_deg : float
-        Standard deviation of white noise added to every rotation channel, degrees.
+        Standard deviation of white noise added to every rotation channel, degrees (a fifth of
+        it on the hips and legs).
     seed : int
         Seed of the noise and of the small random phase offsets; same seed, same motion.
 
@@ -132,16 +133,26 @@ def demo_motion(
         rot[f"{side}Arm"][:, 0] = sgn * (-65.0 + 20.0 * bounce + 10.0 * drift)
         rot[f"{side}Arm"][:, 2] = 25.0 * swing
         rot[f"{side}ForeArm"][:, 2] = sgn * (30.0 + 25.0 * np.clip(swing, 0.0, None))
-        rot[f"{side}UpLeg"][:, 1] = -35.0 * step - 8.0 * bounce
-        rot[f"{side}Leg"][:, 1] = 60.0 * step + 16.0 * bounce
-        rot[f"{side}Foot"][:, 1] = -25.0 * step - 8.0 * bounce
-    rotations = []
-    for name, _, _ in _JOINTS:
-        rotations.append(rot[name] + noise_deg * rng.standard_normal((t.size, 3)))
-    # Stance weights: a foot carries the body while the other one is lifted.
-    eps = 0.05
-    w_left = (step_r + eps) / (step_l + step_r + 2.0 * eps)
-    root = _planted_root(sk, rotations, fps, np.stack([w_left, 1.0 - w_left], axis=1))
+        # The pelvis tilts and turns over the legs: each thigh undoes the pelvis's rotation
+        # (small angles), so a bounce bends the knees under a pelvis that stays above the feet.
+        rot[f"{side}UpLeg"][:, 0] = -rot["Hips"][:, 0]
+        rot[f"{side}UpLeg"][:, 1] = -32.0 * step - 15.0 * bounce - rot["Hips"][:, 1]
+        rot[f"{side}UpLeg"][:, 2] = -rot["Hips"][:, 2]
+        rot[f"{side}Leg"][:, 1] = 55.0 * step + 30.0 * bounce
+        rot[f"{side}Foot"][:, 1] = -23.0 * step - 15.0 * bounce
+    clean = [rot[name] for name, _, _ in _JOINTS]
+    # Stance weights: a foot carries the body alone once the other is lifted (smoothstep over
+    # the last 10 % of lift, where both feet change over). The root follows the clean pose:
+    # sensor noise jitters the joints, it does not shake the whole body.
+    x = np.clip(0.5 + (step_r - step_l) / 0.2, 0.0, 1.0)
+    w_left = x * x * (3.0 - 2.0 * x)
+    root = _planted_root(sk, clean, fps, np.stack([w_left, 1.0 - w_left], axis=1))
+    # A capture solve pins the pelvis and feet to their markers: the angle noise of the hips
+    # and legs is a fifth of the rest's (the same noise on the whole chain from pelvis to toe
+    # would shake a planted foot by about 1 cm per frame).
+    scale = [0.2 if name == "Hips" or "Leg" in name or "Foot" in name or "Toe" in name else 1.0
+             for name, _, _ in _JOINTS]
+    rotations = [r + k * noise_deg * rng.standard_normal((t.size, 3)) for r, k in zip(clean, scale)]
     values = [root, rotations[0]] + rotations[1:]
     meta = {"source": "hhtsim demo", "bpm": float(bpm), "seed": int(seed)}
     return Motion(sk, np.concatenate(values, axis=1), fps, meta)
@@ -152,8 +163,8 @@ def _planted_root(sk: Skeleton, rotations: list[np.ndarray], fps: float,
     """Root positions (T, 3), cm, file axes, that keep the standing foot where it is.
 
     The dance is first posed with the root fixed; then the root moves opposite to the
-    stance-weighted motion of the balls of the feet (horizontally) and so that the stance
-    foot's lowest point stays on the floor (vertically). A dancer travels by stepping, and
+    stance-weighted motion of the balls of the feet (horizontally) and so that the lower foot's
+    lowest point stays on the floor (vertically). A dancer travels by stepping, and
     a foot on the floor does not slide.
     """
     from .kinematics import forward_kinematics
@@ -171,6 +182,10 @@ def _planted_root(sk: Skeleton, rotations: list[np.ndarray], fps: float,
     w = 0.5 * (stance[1:] + stance[:-1])
     shift = np.zeros((T, 2))
     shift[1:] = -np.cumsum(np.einsum("tf,tfa->ta", w, step), axis=0)
-    lift = -np.einsum("tf,tf->t", stance, lowest)
+    # the lower foot on the floor: a soft minimum (0.5 cm) keeps the hips' path smooth where
+    # the feet change over
+    tau = 0.005
+    lift = tau * np.log(np.exp(-(lowest - lowest.min(axis=1, keepdims=True)) / tau).sum(axis=1)) \
+        - lowest.min(axis=1)
     # world (x, y, z) Z up -> file (x, z_up, -y) Y up, metres -> cm
     return fixed + np.stack([shift[:, 0], lift, -shift[:, 1]], axis=1) / 0.01
