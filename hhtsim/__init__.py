@@ -1,27 +1,34 @@
 """hhtsim: physics-validated dance motion synthesis with the Hilbert-Huang transform.
 
 The names here are the everyday API; each also lives in its layer's package
-(``hhtsim.motion``, ``hhtsim.io``, ``hhtsim.hht``, ``hhtsim.beats``, ``hhtsim.render``).
+(``hhtsim.motion``, ``hhtsim.io``, ``hhtsim.hht``, ``hhtsim.beats``, ``hhtsim.edit``,
+``hhtsim.physics``, ``hhtsim.render``, ``hhtsim.batch``).
 They are imported on first use (PEP 562), so ``import hhtsim`` and the command line start
 fast; scipy.signal, numba and librosa load only when something needs them.
 """
 
 from __future__ import annotations
 
-import importlib
-
 from . import _headless  # noqa: F401  (sets MUJOCO_GL / PYOPENGL_PLATFORM before any GL import)
 from ._version import __version__
+from ._lazy import lazy_exports
 from .errors import BVHError, ConvergenceError, HHTSimError, ParameterError, ScenarioError
 
 _LAZY = {
     "hhtsim.beats": ("Beats", "beats_from_audio", "beats_from_motion", "segment"),
     "hhtsim.hht": (
-        "Decomposition", "detect_over_decomposition", "emd", "fibonacci_relation",
-        "hilbert_spectrum", "instantaneous", "marginal_spectrum", "memd", "merge_imfs",
-        "na_memd", "singular_imfs", "stft_spectrogram", "wafa",
+        "Decomposition", "decompose_together", "detect_over_decomposition", "emd",
+        "fibonacci_relation", "hilbert_spectrum", "instantaneous", "marginal_spectrum", "memd",
+        "merge_imfs", "na_memd", "singular_imfs", "stft_spectrogram", "wafa",
     ),
+    "hhtsim.edit": ("BlendResult", "retarget", "run_blend", "write_blend"),
     "hhtsim.io.bvh": ("read_bvh", "write_bvh"),
+    "hhtsim.io.scenario": ("Scenario", "load_scenario"),
+    "hhtsim.physics": (
+        "Humanoid", "QualityReport", "build_model", "check_motion", "optimise_blend",
+        "read_report", "repair", "replay",
+    ),
+    "hhtsim.render": ("render_comparison", "render_contact_sheet", "render_thumbnail", "render_video"),
     "hhtsim.motion.demo": ("demo_motion", "demo_skeleton"),
     "hhtsim.motion.groups": ("joint_groups", "select_joints"),
     "hhtsim.motion.kinematics": ("forward_kinematics",),
@@ -38,16 +45,4 @@ __all__ = sorted(
 )
 
 
-def __getattr__(name: str):
-    if name in _WHERE:
-        value = getattr(importlib.import_module(_WHERE[name]), name)
-    elif name in _SUBPACKAGES:
-        value = importlib.import_module(f"{__name__}.{name}")
-    else:
-        raise AttributeError(f"module 'hhtsim' has no attribute {name!r}")
-    globals()[name] = value
-    return value
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_WHERE) | set(_SUBPACKAGES))
+__getattr__, __dir__ = lazy_exports(__name__, _WHERE, globals(), _SUBPACKAGES)

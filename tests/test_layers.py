@@ -9,7 +9,7 @@ import pytest
 
 PKG = Path(__file__).resolve().parents[1] / "hhtsim"
 LAYER = {  # lowest first; equal numbers may import each other
-    "errors": 0, "_arrays": 0, "_validate": 0, "_headless": 0, "_version": 0, "_progress": 0,
+    "errors": 0, "_arrays": 0, "_validate": 0, "_headless": 0, "_version": 0, "_progress": 0, "_lazy": 0,
     "motion": 1, "io": 2, "hht": 3, "beats": 4, "edit": 4, "physics": 5, "render": 6,
     "batch": 7, "cli": 8, "__main__": 8, "__init__": 9,
 }
@@ -77,3 +77,16 @@ def test_import_hhtsim_is_light():
             "assert hhtsim.read_bvh.__module__ == 'hhtsim.io.bvh'; assert 'read_bvh' in dir(hhtsim)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+def test_every_top_level_name_resolves():
+    import hhtsim
+
+    for name in hhtsim.__all__:
+        assert getattr(hhtsim, name) is not None, name
+    for pkg in ("physics", "render"):
+        mod = getattr(hhtsim, pkg)
+        for name in mod.__all__:
+            assert getattr(mod, name) is not None, f"hhtsim.{pkg}.{name}"
+    with pytest.raises(AttributeError, match="has no attribute 'nope'"):
+        hhtsim.nope  # noqa: B018

@@ -6,7 +6,7 @@ The names below load on first use, so ``import hhtsim.physics`` does not import 
 
 from __future__ import annotations
 
-import importlib
+from .._lazy import lazy_exports
 
 _LAZY = {
     "build_model": "mjcf", "load_model": "mjcf", "save_model": "mjcf", "find_model": "mjcf",
@@ -20,13 +20,4 @@ __all__ = ["Humanoid", "QualityReport", "Replay", "Thresholds", "build_model", "
            "root_wrench", "save_model"]
 
 
-def __getattr__(name: str):
-    if name in _LAZY:
-        value = getattr(importlib.import_module(f"{__name__}.{_LAZY[name]}"), name)
-        globals()[name] = value
-        return value
-    raise AttributeError(f"module 'hhtsim.physics' has no attribute {name!r}")
-
-
-def __dir__():
-    return sorted(set(globals()) | set(_LAZY))
+__getattr__, __dir__ = lazy_exports(__name__, {k: f".{m}" for k, m in _LAZY.items()}, globals())
