@@ -112,3 +112,19 @@ def test_bad_flags(folder, capsys, tmp_path):
     _fails(capsys, ["blend", str(scen), "-o", str(f)], "-o", "is a file, not a folder")
     _fails(capsys, ["blend", str(scen), "-o", str(tmp_path / "o"), "--cache", str(f)], "--cache", "is a file")
     _fails(capsys, ["blend", str(folder / "none.toml")], "no such scenario file")
+
+
+def test_warnings_are_one_line_each(folder, capsys, blend_cache_dir, tmp_path):
+    """A fallback (here: a part too short for two beats) is one 'hhtsim: warning:' line on
+    stderr, not a Python warning with its file, line and source."""
+    d = {"description": "weak", "inputs": {
+        "a": {"file": str(folder / "a.bvh"), "beats": {"source": "fixed", "bpm": 120.0}},
+        "b": {"file": str(folder / "b.bvh"), "beats": {"source": "fixed", "bpm": 30.0}, "duration_s": 1.5}},
+        "align": {"beats": True}, "decomposition": {"seed": 0},
+        "operations": [{"op": "replace", "from": "b", "joints": "arms"}], "output": {"skeleton": "a"}}
+    scen = write_scenario(d, tmp_path / "weak.toml")
+    assert main(["blend", str(scen), "-o", str(tmp_path / "o"), "--cache", str(blend_cache_dir), "-q"]) == 0
+    err = capsys.readouterr().err.strip().splitlines()
+    want = ("hhtsim: warning: beat alignment of b onto a skipped: 1 and 17 beat(s) found in their parts "
+            "(at least 2 each needed); b keeps its own speed")
+    assert err == [want], err

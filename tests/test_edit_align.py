@@ -81,10 +81,29 @@ def test_beat_time_map_puts_beats_on_the_reference_beats():
     tau = np.array([0.0, 10.0])  # outside the pairs: the mean tempo ratio
     out, _ = beat_time_map(tau, src, ref)
     assert out[0] == pytest.approx(0.1 - 0.2 * 0.9) and out[1] == pytest.approx(src[9] + (10.0 - ref[9]) * 0.9)
-    with pytest.raises(ParameterError, match="octave error"):
-        beat_time_map(ref, np.arange(12) * 0.25, ref)
+    assert info["pairing"] == "1:1" and info["n_dropped"] == 0
     with pytest.raises(ParameterError, match="at least 2 beats"):
         beat_time_map(ref, src[:1], ref)
+    with pytest.raises(ParameterError, match="max_stretch"):
+        beat_time_map(ref, np.arange(12) * 0.35, ref, max_stretch=1.2)  # 0.7x, or 1.4x at every 2nd
+
+
+def test_beat_time_map_folds_an_octave_and_drops_a_jittered_beat():
+    ref = np.arange(16) * 0.5  # 120 BPM
+    double = np.arange(32) * 0.25 + 0.1  # a tracker at double tempo: every second beat is paired
+    t, info = beat_time_map(ref, double, ref)
+    assert info["pairing"] == "every 2nd source beat" and info["mean_speed"] == pytest.approx(1.0)
+    np.testing.assert_allclose(t, double[::2][:16], atol=1e-12)
+    # one beat 0.2 s late and one missing: a warp through them would change the speed by 2.3x
+    # and 2x; those pairs are dropped as anchors and every other beat still lands on its pair
+    src = np.arange(20) * 0.45
+    src[5] += 0.2
+    src = np.delete(src, 12)
+    t, info = beat_time_map(ref, src, ref, max_stretch=1.6)
+    assert 1 <= info["n_dropped"] <= 8 and info["speed_max"] <= 1.6 and info["speed_min"] >= 1 / 1.6
+    assert np.all(np.diff(t) > 0)
+    on_beat = np.isclose(t[:, None], src[None, :], atol=1e-9).any(axis=1)
+    assert on_beat.sum() >= 16 - info["n_dropped"]
 
 
 def test_stretch_and_sample_at(dance):

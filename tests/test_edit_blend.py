@@ -231,3 +231,194 @@ def test_beats_from_music_and_a_fixed_grid(dances, blend_cache_dir, tmp_path):
     assert r.report["inputs"]["b"]["beats"]["source"].startswith("audio")
     assert r.report["inputs"]["a"]["beats"]["tempo_bpm"] == 120.0
     assert r.report["inputs"]["b"]["time_map"]["mean_speed"] == pytest.approx(1.2, rel=0.02)
+
+
+# ------------------------------------------------- other dances under the shipped names
+# The shipped scenarios are run with other dances saved under their file names: rigs with
+# Mixamo and 3ds Max biped names (with spaces), Z up, metres, other frame rates and tempi, a
+# calibration T-pose frame 0 or none. Built from the demo dance, so nothing is downloaded.
+
+def _rig_variant(motion, names=None, *, z_up=False, metres=False, rest_frame=False):
+    """The demo dance on a renamed, Z-up and/or metre rig, optionally with a T-pose frame 0."""
+    from hhtsim.motion.rotations import euler_to_matrix, matrix_to_euler
+    from hhtsim.motion.skeleton import Skeleton
+
+    sk = motion.skeleton
+    v = np.array(motion.values, copy=True)
+    if rest_frame:  # the zero pose (arms out: a T-pose), standing where the dance starts
+        first = np.zeros_like(v[:1])
+        first[0, sk.position_columns[0]] = v[0, sk.position_columns[0]]
+        v = np.vstack([first, v])
+    rc, pc = sk.rotation_columns[0], sk.position_columns[0]
+    if z_up:  # the whole dance turned +90 deg about X through the root: Y up -> Z up
+        turn = euler_to_matrix(np.array([90.0, 0.0, 0.0]), "XYZ")
+        v[:, rc] = matrix_to_euler(turn @ euler_to_matrix(v[:, rc], sk.rotation_orders[0]), sk.rotation_orders[0])
+        v[:, pc] = v[:, pc] @ turn.T
+    scale = sk.length_unit_m if metres else 1.0
+    v[:, pc] *= scale
+    names = names or {n: n for n in sk.joint_names}
+    new = Skeleton(tuple(names[n] for n in sk.joint_names), sk.parents, sk.offsets * scale, sk.channels,
+                   sk.end_site_parents, sk.end_site_offsets * scale)
+    return hhtsim.Motion(new, v, motion.fps)
+
+
+@pytest.fixture(scope="module")
+def other_root(tmp_path_factory, blend_dances) -> Path:
+    """A data root holding the shipped scenarios' file names, none of them the original dance;
+    the "salsa" is the leaning dance of ``blend_dances`` (a trend of its own: the demo dances
+    share one slow drift)."""
+    from test_motion_generality import BIPED, MIXAMO
+
+    from hhtsim.motion.demo import demo_motion
+
+    root = tmp_path_factory.mktemp("other-dances")
+    files = {
+        "perfume/aachan.bvh": _rig_variant(demo_motion(12.0, bpm=126, fps=60, seed=4), MIXAMO, z_up=True,
+                                           metres=True, rest_frame=True),
+        "cmu/60_01_scaled.bvh": _rig_variant(hhtsim.read_bvh(blend_dances / "lean.bvh"), BIPED),
+        "perfume/A_test.bvh": _rig_variant(demo_motion(6.0, bpm=120, fps=24, seed=6)),
+        "perfume/B_test.bvh": _rig_variant(demo_motion(7.0, bpm=128, fps=100, seed=7), MIXAMO),
+        "perfume/C_test.bvh": _rig_variant(demo_motion(7.0, bpm=116, fps=30, seed=8), BIPED, rest_frame=True),
+    }
+    for rel, m in files.items():
+        (root / rel).parent.mkdir(parents=True, exist_ok=True)
+        hhtsim.write_bvh(m, root / rel)
+    return root
+
+
+@pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
+def test_shipped_scenario_runs_on_other_rigs_under_its_names(path, other_root, blend_cache_dir):
+    from hhtsim.edit.retarget import lowest_point_m
+
+    r = run_blend(load_scenario(path), data_root=other_root, cache_dir=blend_cache_dir, progress=False)
+    assert np.isfinite(r.motion.values).all() and r.motion.n_frames > 100
+    base_file = hhtsim.read_bvh(r.report["inputs"][r.base]["path"])
+    assert r.motion.skeleton == base_file.skeleton
+    for name, info in r.report["inputs"].items():
+        if "retarget" in info:  # every mapped bone points as in the source, whatever the rig
+            assert info["retarget"]["bone_agreement"]["median_cos"] > 0.999, name
+    aachan = r.report["inputs"].get("perfume") or r.report["inputs"].get("dance")
+    if aachan is not None:  # the Z-up metre file with its T-pose frame 0
+        assert aachan["rest_frame_dropped"] and aachan["rest_pose"] == "first frame"
+    step = np.linalg.norm(np.diff(FK(r.motion)[:, 0], axis=0), axis=1) * r.motion.fps
+    assert step.max() < 5.0  # m/s: the root path does not jump
+    ops = r.fidelity["operations"]
+    if path.stem in ("perfume_with_salsa_trend", "salsa_with_perfume_trend"):
+        (op,) = ops  # nearer the intended trend than the base's own (8 s clips: fewer IMFs than the data's)
+        assert op["posture_rms_to_intended_trend_m"] < 0.7 * op["posture_rms_to_base_trend_m"]
+        floor = r.report["output"]["floor"]
+        assert floor["mode"] == "base" and floor["standing_frames"] > 0.5
+        # standing on the base dance's floor in the frames where both dances stand
+        low, base_low = lowest_point_m(r.motion), lowest_point_m(r.sources[r.base])
+        assert np.mean(np.abs(low - np.median(base_low)) < 0.02) >= floor["standing_frames"] - 1e-9
+    elif path.stem in ("perfume_upper_on_salsa_steps", "perfume_trio_exchange"):
+        (op,) = ops
+        assert op["corr_source"] > 0.99 and r.fidelity["untouched_joints_max_dev_m"] < 1e-6
+        if path.stem == "perfume_upper_on_salsa_steps":
+            assert r.report["inputs"]["perfume"]["time_map"]["kind"] == "beats"
+    elif path.stem == "exaggerate_fast_primitives":
+        assert ops[0]["achieved_gain"] == pytest.approx(1.5)
+    elif path.stem == "identity":
+        assert np.abs(FK(r.motion, end_sites=True) - FK(r.sources["dance"], end_sites=True)).max() < 1e-6
+
+
+def test_trio_band_is_the_same_movement_at_any_frame_rate(other_root, blend_cache_dir):
+    """IMF k's band halves with the frame rate; the trio scenario names its band in Hz."""
+    r = run_blend(load_scenario(SCENARIOS[[p.stem for p in SCENARIOS].index("perfume_trio_exchange")]),
+                  data_root=other_root, cache_dir=blend_cache_dir, progress=False)
+    assert r.motion.fps == pytest.approx(24.0)
+    freqs = r.report["decomposition"]["imf_freq_hz"]["a"]
+    chosen = [freqs[k - 1] for k in r.report["operations"][0]["imfs"]]
+    assert chosen and all(2.5 <= f < 8.0 for f in chosen)
+
+
+def _fixed_beats_scenario(dances: Path, folder: Path, name: str, bpm_a: float, bpm_b: float, **inputs_b) -> Path:
+    d = {"description": name, "inputs": {
+        "a": {"file": str(dances / "a.bvh"), "beats": {"source": "fixed", "bpm": bpm_a}},
+        "b": {"file": str(dances / "b.bvh"), "beats": {"source": "fixed", "bpm": bpm_b}, **inputs_b}},
+        "align": {"beats": True}, "decomposition": {"seed": 0},
+        "operations": [{"op": "replace", "from": "b", "joints": "arms"}], "output": {"skeleton": "a"}}
+    return write_scenario(d, folder / f"{name}.toml")
+
+
+def test_beat_warp_pairs_every_second_beat_an_octave_apart(dances, blend_cache_dir, tmp_path):
+    r = _run(_fixed_beats_scenario(dances, tmp_path, "octave", 130.0, 60.0), blend_cache_dir)
+    tm = r.report["inputs"]["b"]["time_map"]
+    assert tm["kind"] == "beats" and tm["pairing"] == "every 2nd reference beat"
+    assert tm["mean_speed"] == pytest.approx(130.0 / (2 * 60.0), rel=1e-6)  # 1.08, not 2.17
+
+
+def test_too_few_beats_keep_the_dances_speed_with_a_warning(dances, blend_cache_dir, tmp_path):
+    # a 1.5 s part at 30 BPM holds one beat: no grid to warp along
+    path = _fixed_beats_scenario(dances, tmp_path, "weak", 120.0, 30.0, duration_s=1.5)
+    with pytest.warns(UserWarning, match=r"beat alignment of b onto a skipped: 1 and \d+ beat"):
+        r = _run(path, blend_cache_dir)
+    assert r.report["inputs"]["b"]["time_map"]["kind"] == "identity"
+    assert "keeps its own speed" in r.report["inputs"]["b"]["time_map"]["fallback"]
+
+
+def test_a_band_without_imfs_changes_nothing_with_a_warning(dances, blend_cache_dir):
+    path = _scenario(dances, "empty_band", [{"op": "gain", "gain": 2.0, "joints": "arms",
+                                             "imfs": {"min_hz": 14.5, "max_hz": 14.6}}], inputs=("a",))
+    with pytest.warns(UserWarning, match=r"no IMF of a has its mean frequency in \{min_hz: 14.5, max_hz: 14.6\}"):
+        r = _run(path, blend_cache_dir)
+    assert np.abs(FK(r.motion) - FK(r.sources["a"])).max() < 1e-6
+    assert "changes nothing" in r.fidelity["operations"][0]["skipped"] and r.report["operations"][0]["imfs"] == []
+
+
+def test_still_channels_are_carried_in_the_trend_not_sifted(dances, blend_cache_dir, tmp_path):
+    """Channels that move less than the capture resolution in every dance (a large rig's toes,
+    fingers, helper bones) are all trend: the identity is still exact, NA-MEMD sifts fewer."""
+    a = hhtsim.read_bvh(dances / "a.bvh")
+    sk = a.skeleton
+    v = np.array(a.values, copy=True)
+    for joint, deg in (("LeftHand", 12.0), ("RightHand", -7.0), ("Head", 3.0)):
+        j = sk.index(joint)
+        v[:, sk.rotation_columns[j]] = deg + 1e-3 * np.sin(np.arange(len(v)))[:, None]  # 0.002 deg
+    hhtsim.write_bvh(a.with_values(v), tmp_path / "still.bvh")
+    d = {"description": "still", "inputs": {"a": {"file": str(tmp_path / "still.bvh")}},
+         "decomposition": {"seed": 0}, "operations": [], "output": {"skeleton": "a"}}
+    r = _run(write_scenario(d, tmp_path / "still.toml"), blend_cache_dir)
+    trend_only = r.report["decomposition"]["trend_only_channels"]
+    assert {n.split("/")[0] for n in trend_only} == {"LeftHand", "RightHand", "Head"}
+    dec = r.decompositions["a"]
+    cols = [dec.channel_names.index(n) for n in trend_only]
+    assert np.all(dec.imfs[:, :, cols] == 0.0) and dec.n_channels == len(r.report["decomposition"]["channels"])
+    assert np.abs(FK(r.motion, end_sites=True) - FK(r.sources["a"], end_sites=True)).max() < 1e-6
+
+
+def test_a_clip_too_short_for_a_tempo_is_blended_unwarped_through_the_cache(blend_cache_dir, tmp_path):
+    """One second of dance holds no tempo (NaN, stored as null in the cache's records)."""
+    from hhtsim.motion.demo import demo_motion
+
+    for name, bpm in (("a", 120.0), ("b", 100.0)):
+        hhtsim.write_bvh(demo_motion(1.0, bpm=bpm, fps=40, seed=9), tmp_path / f"{name}.bvh")
+    d = {"description": "short", "inputs": {n: {"file": f"{n}.bvh", "beats": {}} for n in ("a", "b")},
+         "align": {"beats": True}, "decomposition": {"seed": 0},
+         "operations": [{"op": "replace", "from": "b", "joints": "upper"}], "output": {"skeleton": "a"}}
+    path = write_scenario(d, tmp_path / "short.toml")
+    for _ in range(2):  # computed, then read back from the cache
+        with pytest.warns(UserWarning, match="beat alignment of b onto a skipped"):
+            r = _run(path, blend_cache_dir)
+        assert r.report["inputs"]["b"]["time_map"]["kind"] == "identity" and np.isfinite(r.motion.values).all()
+        assert np.isnan(r.report["inputs"]["b"]["beats"]["tempo_bpm"])
+
+
+@pytest.mark.skipif(not HAVE_DATA, reason=MISSING_DATA_REASON)
+def test_fig2_with_bandai_as_perfume_and_iclone_as_salsa(blend_cache_dir, tmp_path):
+    """Fig. 2 on two other real rigs under its names: Bandai (6 channels per joint, bones along
+    X, no T-pose frame) onto iClone CC_Base (100 joints, Y-bone zero pose, 60 fps). Most of the
+    iClone joints (toes, twist and ShareBone helpers) barely move: they are carried in the trend."""
+    for rel, src in (("perfume/aachan.bvh", "bandai/dataset-1_dance-short_normal_001.bvh"),
+                     ("cmu/60_01_scaled.bvh", "cmu/005_02.bvh")):
+        (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / rel).symlink_to(DATA_DIR / src)
+    path = SCENARIOS[[p.stem for p in SCENARIOS].index("perfume_upper_on_salsa_steps")]
+    r = run_blend(load_scenario(path), data_root=tmp_path, cache_dir=blend_cache_dir, progress=False)
+    perfume = r.report["inputs"]["perfume"]
+    assert perfume["rest_pose"] == "zero pose" and perfume["time_map"]["kind"] == "beats"
+    assert perfume["retarget"]["bone_agreement"]["median_cos"] > 0.999
+    assert r.fidelity["operations"][0]["corr_source"] > 0.99 and r.fidelity["untouched_joints_max_dev_m"] < 1e-6
+    dec = r.report["decomposition"]
+    assert len(dec["trend_only_channels"]) > 0.3 * len(dec["channels"])
+    assert np.isfinite(r.motion.values).all() and r.motion.skeleton.n_joints == 100

@@ -84,7 +84,8 @@ def post_steps(args) -> list[PostStep]:
 
         steps.append(blend_render_step)
     if getattr(args, "check", False) or getattr(args, "repair", False):
-        from .physics import blend_gate_step  # the exit status, after the preview is written
+        # the exit status, after the preview is written
+        from .physics import blend_gate_step
 
         steps.append(blend_gate_step)
     return steps
@@ -114,20 +115,22 @@ def _validate(args):
 def _cmd_blend(args) -> int:
     from .. import _progress
     from ..edit.blend import run_blend, write_blend
+    from .analysis import _one_line_warnings  # warnings as "hhtsim: warning: ..." lines
 
     before = _progress._ENABLED  # -q for this command only (main() may run several in-process)
     if args.quiet:
         _progress.set_enabled(False)
     try:
-        scenario, data, out, cache = _validate(args)
-        result = run_blend(scenario, data_root=data, cache_dir=cache, progress=not args.quiet)
-        written = write_blend(result, out)
-        _summary(result, written)
-        for step in post_steps(args):
-            rc = step(args, result, written)
-            if rc:
-                return int(rc)
-        return 0
+        with _one_line_warnings():
+            scenario, data, out, cache = _validate(args)
+            result = run_blend(scenario, data_root=data, cache_dir=cache, progress=not args.quiet)
+            written = write_blend(result, out)
+            _summary(result, written)
+            for step in post_steps(args):
+                rc = step(args, result, written)
+                if rc:
+                    return int(rc)
+            return 0
     finally:
         _progress.set_enabled(before)
 

@@ -64,56 +64,112 @@ def stretch_time_map(n_frames: int, fps: float, source_duration_s: float, target
     return np.arange(n_frames) / fps * (source_duration_s / target_duration_s)
 
 
+def _thin_anchors(b: np.ndarray, r: np.ndarray, max_log: float) -> np.ndarray | None:
+    """Indices of the beat pairs kept as warp anchors: the fewest pairs dropped so that no
+    segment between kept pairs changes the speed by more than ``exp(max_log)`` (a jittered,
+    missed or extra beat spreads its error over the neighbouring beats), or None when even the
+    first and last pair alone exceed it."""
+    keep = list(range(b.size))
+    while True:
+        s = np.log(np.diff(b[keep]) / np.diff(r[keep]))
+        worst = int(np.argmax(np.abs(s)))
+        if abs(s[worst]) <= max_log:
+            return np.array(keep)
+        if len(keep) <= 2:
+            return None
+        best = None
+        for drop in (worst, worst + 1):  # either end of the worst segment
+            trial = keep[:drop] + keep[drop + 1 :]
+            score = np.abs(np.log(np.diff(b[trial]) / np.diff(r[trial]))).max()
+            if best is None or score < best[0]:
+                best = (score, trial)
+        keep = best[1]
+
+
 def beat_time_map(times_s: np.ndarray, beats_s: np.ndarray, reference_beats_s: np.ndarray, *,
                   max_stretch: float = 1.6) -> tuple[np.ndarray, dict]:
     """Piecewise-linear time warp taking a reference dance's beat grid onto a source's.
 
     Beat k of the reference is paired with beat k of the source (from the first beat of each);
-    between pairs time runs linearly, outside them at the mean tempo ratio.
+    between pairs time runs linearly, outside them at the mean tempo ratio. Two things beat
+    trackers get wrong are absorbed rather than passed on as a jerky warp:
+
+    * an **octave**: when one grid runs at about twice the other's tempo (a tracker locked to
+      half or double time, or two dances that are), every second beat of the faster grid is
+      paired (whichever pairing has the mean speed nearest 1, on a log scale);
+    * **jitter, missed and extra beats**: pairs around which the local speed would change by
+      more than ``max_stretch`` are dropped as anchors, the fewest needed, so time runs
+      linearly across them.
 
     Parameters
     ----------
     times_s : np.ndarray [shape=(T,)]
         Output frame times (the reference's clock), seconds.
     beats_s, reference_beats_s : np.ndarray [shape=(B,), (B_ref,)]
-        Beat times of the source and of the reference, seconds from each clip's start.
+        Beat times of the source and of the reference, seconds from each clip's start,
+        increasing.
     max_stretch : float
-        Largest allowed local speed factor (and its inverse): a larger one means the two beat
-        grids are an octave apart (a tracker locked to half or double tempo).
+        Largest allowed local speed factor (and its inverse), > 1.
 
     Returns
     -------
     source_times_s : np.ndarray [shape=(T,)]
         Where in the source each output frame is taken from (may fall outside the clip).
     info : dict
-        ``n_pairs``, ``speed_min``, ``speed_max``, ``mean_speed`` (source seconds per output
-        second).
+        ``n_pairs`` (anchors used), ``n_dropped`` (pairs dropped as anchors), ``pairing``
+        ("1:1", "every 2nd source beat" or "every 2nd reference beat"), ``speed_min``,
+        ``speed_max``, ``mean_speed`` (source seconds per output second).
+
+    Raises
+    ------
+    ParameterError
+        Fewer than 2 beats in either grid, beat times that do not increase, or a mean tempo
+        ratio beyond ``max_stretch`` whatever the pairing.
     """
-    b = np.asarray(beats_s, dtype=np.float64)
-    r = np.asarray(reference_beats_s, dtype=np.float64)
-    n = min(b.size, r.size)
-    if n < 2:
+    b0 = np.asarray(beats_s, dtype=np.float64)
+    r0 = np.asarray(reference_beats_s, dtype=np.float64)
+    if min(b0.size, r0.size) < 2:
         raise ParameterError(
-            f"beat alignment needs at least 2 beats in each dance; found {b.size} and {r.size}"
+            f"beat alignment needs at least 2 beats in each dance; found {b0.size} and {r0.size}"
         )
-    b, r = b[:n], r[:n]
-    speed = np.diff(b) / np.diff(r)
-    if np.any(speed <= 0):
+    if np.any(np.diff(b0) <= 0) or np.any(np.diff(r0) <= 0):
         raise ParameterError("beat times must increase")
-    worst = float(max(speed.max(), 1.0 / speed.min()))
-    mean = float((b[-1] - b[0]) / (r[-1] - r[0]))
-    if worst > max_stretch:
+    if not max_stretch > 1.0:
+        raise ParameterError(f"max_stretch={max_stretch} must be > 1")
+    max_log = float(np.log(max_stretch))
+    best = None
+    for label, (sb, sr) in (("1:1", (1, 1)), ("every 2nd source beat", (2, 1)),
+                            ("every 2nd reference beat", (1, 2))):
+        for phase in range(max(sb, sr)):
+            b, r = b0[phase % sb :: sb], r0[phase % sr :: sr]
+            n = min(b.size, r.size)
+            if n < 2:
+                continue
+            b, r = b[:n], r[:n]
+            keep = _thin_anchors(b, r, max_log)
+            if keep is None:
+                continue
+            mean = (b[keep[-1]] - b[keep[0]]) / (r[keep[-1]] - r[keep[0]])
+            # nearest speed 1 first (an octave apart is a factor 2: 0.69 in log), then the
+            # fewest dropped anchors; 1:1 wins ties
+            score = (round(abs(np.log(mean)) / 0.05), n - keep.size)
+            if best is None or score < best[0]:
+                best = (score, label, b[keep], r[keep], float(mean), n)
+    if best is None:
+        ratio = (b0[-1] - b0[0]) / (r0[-1] - r0[0])
         raise ParameterError(
-            f"the beat warp would change the speed by {worst:.2f}x (tempo ratio {mean:.2f}); "
-            "an octave error of a beat tracker? set the dances' tempo_range_bpm or bpm, "
-            "or raise [align] max_stretch"
+            f"the beat grids cannot be warped onto each other within max_stretch = {max_stretch:g} "
+            f"(tempo ratio {ratio:.2f}, also at double or half tempo); set the dances' "
+            "tempo_range_bpm or bpm, or raise [align] max_stretch"
         )
+    _, pairing, b, r, mean, n_pairs = best
+    speed = np.diff(b) / np.diff(r)
     t = np.asarray(times_s, dtype=np.float64)
     out = np.interp(t, r, b)
     out = np.where(t < r[0], b[0] + (t - r[0]) * mean, out)
     out = np.where(t > r[-1], b[-1] + (t - r[-1]) * mean, out)
-    return out, {"n_pairs": int(n), "speed_min": float(speed.min()), "speed_max": float(speed.max()),
-                 "mean_speed": mean}
+    return out, {"n_pairs": int(b.size), "n_dropped": int(n_pairs - b.size), "pairing": pairing,
+                 "speed_min": float(speed.min()), "speed_max": float(speed.max()), "mean_speed": mean}
 
 
 # ------------------------------------------------------------------------ cross-fades

@@ -35,6 +35,7 @@ import hashlib
 import os
 import platform
 import time
+import warnings
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field, fields, replace
 from pathlib import Path
@@ -57,6 +58,8 @@ from .retarget import (
     bone_agreement,
     floor_height_m,
     joint_map,
+    leg_length_m,
+    lowest_point_m,
     missing_core_roles,
     rest_pose,
     retarget,
@@ -77,6 +80,11 @@ __all__ = [
 _EPS_S = 1e-9
 #: A signal channel whose values vary less than this (rad, m or deg) is still.
 _STILL = 1e-9
+#: A decomposed channel whose range is below this in every dance, by unit suffix, is carried in
+#: the trend, not sifted: about a tenth of optical motion-capture noise (0.06 deg, 0.1 mm), so
+#: no gain makes it visible. Large rigs are full of such channels (iClone's toes, twist and
+#: "ShareBone" helpers), and NA-MEMD's cost grows with the square of the channel count.
+_RESOLUTION = {"_rad": 1e-3, "_deg": float(np.degrees(1e-3)), "_m": 1e-4}
 
 
 # -------------------------------------------------------------------------- dataclasses
@@ -131,6 +139,9 @@ class PreparedBlend:
     op_channels : tuple of np.ndarray
         Per operation, its channel mask over the decomposed channels.
     timings_s : Mapping
+    sifted : np.ndarray [shape=(C_decomposed,), dtype=bool] or None
+        Decomposed channels that are sifted into IMFs; the others move less than the capture
+        resolution in every dance (:data:`_RESOLUTION`) and are all trend. None: all sifted.
     """
 
     scenario: Scenario
@@ -141,6 +152,7 @@ class PreparedBlend:
     mask: np.ndarray
     op_channels: tuple
     timings_s: Mapping
+    sifted: np.ndarray | None = None
 
     @property
     def channel_names(self) -> tuple[str, ...]:
@@ -337,8 +349,11 @@ def _beats_cached(scenario: Scenario, name: str, performance: Motion, span: tupl
                 "settings": dict(b.settings), "note": b.note}
 
     r = cache.get_or_compute_record(key, compute)
-    return Beats(r["tempo_bpm"], np.array(r["beat_times_s"], dtype=np.float64), np.array(r["strong"], dtype=bool),
-                 r["beats_per_bar"], r["source"], r["duration_s"], r["settings"], r["note"])
+    # strict JSON stores a missing tempo (NaN: no tempo in a still or very short part) as null
+    tempo = float("nan") if r["tempo_bpm"] is None else r["tempo_bpm"]
+    return Beats(tempo, np.array(r["beat_times_s"], dtype=np.float64).reshape(-1),
+                 np.array(r["strong"], dtype=bool).reshape(-1), r["beats_per_bar"], r["source"], r["duration_s"],
+                 r["settings"], r["note"])
 
 
 def _beats_for(scenario: Scenario, name: str, performance: Motion, span: tuple[float, float], data_root):
@@ -502,6 +517,15 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
         if n == base or not al.enabled:
             maps_t[n] = tau.copy()
             infos[n]["time_map"] = {"kind": "identity"}
+        elif al.beats and min(beats[n].n_beats, beats[base].n_beats) < 2:
+            # a weak beat or a part too short to hold two: no grid to warp along, so the dance
+            # keeps its own speed (said in blend.json and as a warning)
+            why = (f"beat alignment of {n} onto {base} skipped: {beats[n].n_beats} and "
+                   f"{beats[base].n_beats} beat(s) found in their parts (at least 2 each needed); "
+                   f"{n} keeps its own speed")
+            warnings.warn(why, UserWarning, stacklevel=2)
+            maps_t[n] = tau.copy()
+            infos[n]["time_map"] = {"kind": "identity", "fallback": why}
         elif al.beats:
             try:
                 maps_t[n], w = beat_time_map(tau, beats[n].beat_times_s, beats[base].beat_times_s,
@@ -577,6 +601,7 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
     if not mask.any():
         raise _err(sc, "decomposition", "no channel moves in any dance; nothing to decompose")
     dec_names = tuple(n for n, m in zip(sig[base].channel_names, mask) if m)
+    sifted = _sifted(stack[:, :, mask], dec_names)
     op_masks = tuple(_op_mask(sc, op, dec_names, target) if op.op != "merge" else None for op in sc.operations)
     timings["signals_s"] = time.perf_counter() - t0
     dances = {}
@@ -592,7 +617,16 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
         dances[n] = PreparedDance(n, paths[n], _sha256_file(paths[n]), raw[n], rests[n], clips[n],
                                   beats.get(n), aligned[n], MappingProxyType(infos[n]))
     return PreparedBlend(sc, base, fps, MappingProxyType(dances), MappingProxyType(sig), mask, op_masks,
-                         MappingProxyType(timings))
+                         MappingProxyType(timings), sifted)
+
+
+def _sifted(stack: np.ndarray, names) -> np.ndarray:
+    """(C,) channels of ``stack`` (D, T, C) that move more than the capture resolution in some
+    dance (:data:`_RESOLUTION`; channels of other units always)."""
+    ranges = np.ptp(stack, axis=1).max(axis=0)
+    res = np.array([next((v for k, v in _RESOLUTION.items() if n.endswith(k)), 0.0) for n in names])
+    out = ranges > res
+    return out if out.any() else np.ones_like(out)  # nothing moves visibly: sift it all anyway
 
 
 # ---------------------------------------------------------------------------- decompose
@@ -606,9 +640,30 @@ class _Channels:
     channel_names: tuple[str, ...]
 
 
+def _sifted_of(prep: PreparedBlend) -> np.ndarray:
+    return np.ones(int(prep.mask.sum()), dtype=bool) if prep.sifted is None else np.asarray(prep.sifted)
+
+
 def _inputs(prep: PreparedBlend) -> dict[str, _Channels]:
-    return {n: _Channels(np.ascontiguousarray(s.values[:, prep.mask]), prep.fps, prep.channel_names)
+    """The sifted channels of every dance (what the decomposition reads)."""
+    keep = _sifted_of(prep)
+    names = tuple(n for n, k in zip(prep.channel_names, keep) if k)
+    return {n: _Channels(np.ascontiguousarray(s.values[:, prep.mask][:, keep]), prep.fps, names)
             for n, s in prep.signals.items()}
+
+
+def _with_still_channels(prep: PreparedBlend, name: str, dec: Decomposition) -> Decomposition:
+    """``dec`` (sifted channels) over every decomposed channel: the still ones are all trend."""
+    keep = _sifted_of(prep)
+    if keep.all():
+        return dec
+    values = prep.signals[name].values[:, prep.mask]
+    imfs = np.zeros((dec.n_imfs, values.shape[0], values.shape[1]))
+    imfs[:, :, keep] = dec.imfs
+    trend = np.array(values, copy=True)
+    trend[:, keep] = dec.trend
+    config = {**dict(dec.config), "trend_only_channels": [n for n, k in zip(prep.channel_names, keep) if not k]}
+    return replace(dec, imfs=imfs, trend=trend, channel_names=prep.channel_names, config=config)
 
 
 def decomposition_cache_key(method: str, options: Mapping, inputs: Mapping[str, _Channels]) -> dict:
@@ -629,8 +684,12 @@ def _decompose(inputs: Mapping[str, _Channels], method: str, options: Mapping,
                progress_on: bool) -> tuple[Decomposition, ...]:
     from ..hht.joint import decompose_together
 
-    return decompose_together(list(inputs.values()), method=method, labels=list(inputs),
-                              progress=progress_on, **options)
+    with warnings.catch_warnings():
+        # the channels are time-first by construction; a short clip of a large rig simply has
+        # more channels than frames, which NA-MEMD handles (it warns in case of a transpose)
+        warnings.filterwarnings("ignore", message="signals have more channels", category=UserWarning)
+        return decompose_together(list(inputs.values()), method=method, labels=list(inputs),
+                                  progress=progress_on, **options)
 
 
 def decompose_prepared(prep: PreparedBlend, *, cache_dir=None, progress_on: bool = True
@@ -667,7 +726,7 @@ def decompose_prepared(prep: PreparedBlend, *, cache_dir=None, progress_on: bool
             decs = cache.get_or_compute(key, compute) if cache is not None else compute()
         except ParameterError as exc:
             raise _err(prep.scenario, "decomposition", str(exc)) from None
-        out.update(zip(group, decs))
+        out.update({n: _with_still_channels(prep, n, dec) for n, dec in zip(group, decs)})
     info = {"calls": len(groups), "keys": keys,
             "cache": None if cache is None else {"dir": str(cache.root), **cache.stats.as_dict()}}
     return out, info
@@ -697,13 +756,17 @@ def _apply(prep: PreparedBlend, decs: Mapping[str, Decomposition]) -> tuple[Deco
                 records.append({**rec, "_mask": mask, "_imfs": np.zeros(0, int), "_src_imfs": np.zeros(0, int),
                                 "_after": result})
                 continue
-            idx = _ops.resolve_imfs(op.get("imfs"), result, mask, what=f"{t} imfs")
+            idx = _ops.resolve_imfs(op.get("imfs"), result, mask, what=f"{t} imfs", empty_band="empty")
             sidx = None
             if src is not None:
-                sidx = _ops.resolve_imfs(op.get("from_imfs") or op.get("imfs"), src, mask,
+                sidx = _ops.resolve_imfs(op.get("from_imfs") or op.get("imfs"), src, mask, empty_band="empty",
                                          what=f"{t} {'from_imfs' if op.get('from_imfs') else 'imfs'} (in {op.source})")
             gain = op.get("gain", 1.0)
-            if op.op == "gain":
+            if idx.size == 0 or (sidx is not None and sidx.size == 0):
+                rec["skipped"] = _empty_band(t, op, prep.base if idx.size == 0 else op.source,
+                                             result if idx.size == 0 else src, mask)
+                warnings.warn(rec["skipped"], UserWarning, stacklevel=2)
+            elif op.op == "gain":
                 result = _ops.scale_imfs(result, gain, idx, mask)
             elif op.op == "drop":
                 result = _ops.drop_imfs(result, idx, mask)
@@ -731,6 +794,14 @@ def _apply(prep: PreparedBlend, decs: Mapping[str, Decomposition]) -> tuple[Deco
             rec["from_imfs"] = [int(i) + 1 for i in sidx]
         records.append({**rec, "_mask": mask, "_imfs": idx, "_src_imfs": sidx, "_after": result})
     return result, records
+
+
+def _empty_band(table: str, op, dance: str, dec: Decomposition, mask) -> str:
+    """Why an operation on a frequency band no IMF of ``dance`` falls in changes nothing."""
+    spec = op.get("from_imfs") if dance == op.source and op.get("from_imfs") is not None else op.get("imfs")
+    f = ", ".join(f"{k + 1}: {v:.2f}" for k, v in enumerate(_ops.imf_frequencies_hz(dec, mask)))
+    return (f"{table} ({op.label}): no IMF of {dance} has its mean frequency in {spec.describe()} Hz "
+            f"in the chosen channels (IMF: Hz {f}); the operation changes nothing")
 
 
 def _window(op, dec: Decomposition) -> tuple[float, float]:
@@ -775,8 +846,8 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
     result, records = _apply(prep, decs)
     motion = _motion_of(prep, result.reconstruct())
     floor_info = None
-    if sc.output.floor == "base":
-        motion, floor_info = _onto_the_floor(prep, motion, records)
+    if sc.output.floor != "keep":
+        motion, floor_info = _onto_the_floor(prep, motion, records, sc.output.floor)
     motion = Motion(motion.skeleton, motion.values, motion.fps, {
         "source": None, "blend": sc.name, "base": prep.base,
         "length_unit_m": motion.skeleton.length_unit_m,
@@ -798,17 +869,54 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
                        MappingProxyType(fid), MappingProxyType(report), MappingProxyType(timings))
 
 
-def _onto_the_floor(prep: PreparedBlend, motion: Motion, records) -> tuple[Motion, dict | None]:
-    """Lift (or lower) a blend whose operations touch the root or the legs so its lowest point
-    (median over frames) is where the base dance's is; others are left exactly as they are."""
+#: A dance stands in a frame when its lowest point is within this fraction of its leg length
+#: of its floor (its median lowest point): 5 cm for an 0.8 m leg; jumps and lifts go higher.
+_STANDING_FRACTION = 0.06
+
+
+def _standing(motion: Motion) -> np.ndarray:
+    """(T,) frames in which a dance stands on its floor (:data:`_STANDING_FRACTION`)."""
+    low = lowest_point_m(motion)
+    leg = leg_length_m(motion.skeleton) or 0.8
+    return low - np.median(low) < _STANDING_FRACTION * leg
+
+
+def _onto_the_floor(prep: PreparedBlend, motion: Motion, records, mode: str) -> tuple[Motion, dict | None]:
+    """Stand a blend whose operations touch the root or the legs on the base dance's floor.
+
+    Such a blend (a trend of one dance under the IMFs of another, legs of one dance under the
+    root of another) has no reason to keep its feet on the floor: its pelvis height and its leg
+    angles come from different dances. ``mode = "base"``: in every frame in which the base
+    dance and every dance those operations take from stand on their floors, the blend is
+    lifted or lowered so its lowest point is on the base dance's floor; between such frames
+    (jumps, lifts) the lift is interpolated, so the blend's own flight stays. ``"median"``: one
+    constant lift, so the median lowest point is the base's. Other blends are left as they are.
+    """
     sk = motion.skeleton
     legs = set(select_joints(sk, "lower"))
-    touched = {prep.channel_names[c].split("/", 1)[0] for r in records if r.get("_mask") is not None
-               for c in np.flatnonzero(r["_mask"])}
-    if not touched & legs:
+    touching = [r for r in records if r.get("_mask") is not None and not r.get("skipped")
+                and {prep.channel_names[c].split("/", 1)[0] for c in np.flatnonzero(r["_mask"])} & legs]
+    if not touching:
         return motion, None
-    lift = floor_height_m(prep.dances[prep.base].aligned) - floor_height_m(motion)
-    return ground_transform(motion, 0.0, (0.0, 0.0), (0.0, 0.0), lift), {"lift_m": float(lift)}
+    base = prep.dances[prep.base].aligned
+    floor = floor_height_m(base)
+    low = lowest_point_m(motion)
+    if mode == "median":
+        lift = np.full(motion.n_frames, floor - float(np.median(low)))
+        standing = None
+    else:
+        standing = _standing(base)
+        for name in {r["from"] for r in touching if r.get("from")} - {prep.base}:
+            standing &= _standing(prep.dances[name].aligned)
+        if standing.any():
+            frames = np.flatnonzero(standing)
+            lift = np.interp(np.arange(motion.n_frames), frames, (floor - low)[frames])
+        else:  # every frame in the air in some dance: keep the median on the floor at least
+            lift = np.full(motion.n_frames, floor - float(np.median(low)))
+    info = {"mode": mode, "lift_m": float(np.median(lift)), "lift_min_m": float(lift.min()),
+            "lift_max_m": float(lift.max()),
+            "standing_frames": None if standing is None else float(standing.mean())}
+    return ground_transform(motion, 0.0, (0.0, 0.0), (0.0, 0.0), lift), info
 
 
 def _motion_of(prep: PreparedBlend, decomposed: np.ndarray) -> Motion:
@@ -867,6 +975,7 @@ def _report(prep, decs, dec_info, result, records, motion, fid, timings) -> dict
             "n_imfs": {n: dec.n_imfs for n, dec in decs.items()},
             "n_frames": prep.n_frames,
             "channels": list(prep.channel_names),
+            "trend_only_channels": [n for n, k in zip(prep.channel_names, _sifted_of(prep)) if not k],
             "imf_freq_hz": {n: _ops.imf_frequencies_hz(dec).tolist() for n, dec in decs.items()},
             "input_sha256": {n: dec.provenance.get("input_sha256") for n, dec in decs.items()},
             **dec_info,

@@ -223,6 +223,9 @@ def measure_fidelity(motion: Motion, sources: Mapping[str, Motion], base: str,
         if rec["op"] == "merge":
             per_op.append({"label": rec["label"], "op": "merge"})
             continue
+        if rec.get("skipped"):  # an empty frequency band: the operation changed nothing
+            per_op.append({"label": rec["label"], "op": rec["op"], "skipped": rec["skipped"]})
+            continue
         if rec["op"] == "trend":
             fig = _trend_op(rec, motion, base, channel_names, result, decs, motion_of)
         else:

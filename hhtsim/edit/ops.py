@@ -102,11 +102,13 @@ def imf_frequencies_hz(dec: Decomposition, channels=None) -> np.ndarray:
     return out
 
 
-def resolve_imfs(spec: ImfSpec | None, dec: Decomposition, channels=None, *, what: str = "imfs") -> np.ndarray:
+def resolve_imfs(spec: ImfSpec | None, dec: Decomposition, channels=None, *, what: str = "imfs",
+                 empty_band: str = "error") -> np.ndarray:
     """0-based indices of the IMFs an :class:`ImfSpec` names in ``dec``.
 
-    Raises a ParameterError naming ``what`` when an index is out of range or a band holds no
-    IMF (listing the IMFs' frequencies).
+    Raises a ParameterError naming ``what`` when an index is out of range, or when a band
+    holds no IMF (listing the IMFs' frequencies) unless ``empty_band="empty"``: then a band no
+    IMF of this dance falls in gives no indices (a dance may simply not move in that band).
     """
     K = dec.n_imfs
     if spec is None or spec.kind == "all":
@@ -137,7 +139,7 @@ def resolve_imfs(spec: ImfSpec | None, dec: Decomposition, channels=None, *, wha
         lo = -np.inf if spec.min_hz is None else spec.min_hz
         hi = np.inf if spec.max_hz is None else spec.max_hz
         idx = [k for k in range(K) if lo <= f[k] < hi]
-        if not idx:
+        if not idx and empty_band != "empty":
             listed = ", ".join(f"{k + 1}: {v:.2f}" for k, v in enumerate(f))
             raise ParameterError(f"{what}: no IMF has its mean frequency in [{lo}, {hi}) Hz (IMF: Hz {listed})")
     else:  # pragma: no cover - ImfSpec validates its kind

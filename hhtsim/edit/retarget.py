@@ -64,6 +64,7 @@ __all__ = [
     "bone_agreement",
     "joint_map",
     "leg_length_m",
+    "lowest_point_m",
     "rest_pose",
     "retarget",
     "skeleton_roles",
@@ -527,21 +528,32 @@ def _place_pelvis(sk: Skeleton, values: np.ndarray, fps: float, mover: int, pelv
     return out
 
 
-def _floor_m(motion: Motion, pelvis: int) -> float:
-    """Median over frames of the lowest point of the body below (and at) the pelvis, metres."""
+def _lowest_m(motion: Motion, pelvis: int) -> np.ndarray:
+    """(T,) lowest point of the body below (and at) the pelvis in each frame, metres."""
     sk = motion.skeleton
     below = np.array(sk.descendants(pelvis))
     ends = np.flatnonzero(np.isin(sk.end_site_parents, below))
     P = forward_kinematics(motion, end_sites=True)[:, np.concatenate([below, sk.n_joints + ends])]
-    return float(np.median(P[:, :, 2].min(axis=1)))
+    return P[:, :, 2].min(axis=1)
+
+
+def _floor_m(motion: Motion, pelvis: int) -> float:
+    """Median over frames of the lowest point of the body below (and at) the pelvis, metres."""
+    return float(np.median(_lowest_m(motion, pelvis)))
+
+
+def lowest_point_m(motion: Motion) -> np.ndarray:
+    """(T,) height of the lowest point (joint or End Site) of the body from the pelvis down in
+    each frame, metres above z = 0 (a dummy root at the origin, as Bandai's, does not count)."""
+    sk = motion.skeleton
+    p = _pelvis(sk, skeleton_roles(sk), {j: j for j in range(sk.n_joints)})
+    return _lowest_m(motion, p if p is not None else sk.moving_roots[-1])
 
 
 def floor_height_m(motion: Motion) -> float:
-    """Median over frames of the lowest point (joint or End Site) of the body from the pelvis
-    down, metres above z = 0: where this rig's points sit when the dancer stands on the floor."""
-    sk = motion.skeleton
-    p = _pelvis(sk, skeleton_roles(sk), {j: j for j in range(sk.n_joints)})
-    return _floor_m(motion, p if p is not None else sk.moving_roots[-1])
+    """Median over frames of :func:`lowest_point_m`: where this rig's points sit when the
+    dancer stands on the floor (markers sit above the sole by a rig-dependent height)."""
+    return float(np.median(lowest_point_m(motion)))
 
 
 def _pelvis(sk: Skeleton, roles: Mapping[str, str], pairs: Mapping[int, int]) -> int | None:

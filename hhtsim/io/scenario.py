@@ -88,7 +88,7 @@ DECOMPOSITION_KEYS = (
     "noise_ratio", "seed", "max_imfs", "options",
 )
 OUTPUT_KEYS = ("skeleton", "fps", "floor")
-FLOOR_MODES = ("base", "keep")
+FLOOR_MODES = ("base", "median", "keep")
 REST_FRAME = ("auto", "drop", "keep")
 REST_POSE = ("auto", "zero", "first")
 BEAT_SOURCES = ("motion", "audio", "fixed")
@@ -421,9 +421,11 @@ class DecompositionSpec:
 @dataclass(frozen=True)
 class OutputSpec:
     """``[output]``: the base dance (whose skeleton, timing and place the blend takes), fps, and
-    ``floor``: "base" shifts a blend whose operations touch the root or the legs vertically so it
-    stands on the floor where the base dance does (a trend of one dance under the IMFs of another
-    need not); "keep" leaves it."""
+    ``floor``, for a blend whose operations touch the root or the legs (a trend of one dance
+    under the IMFs of another need not keep its feet on the floor): "base" lifts or lowers it
+    frame by frame so its lowest point is on the base dance's floor wherever the dances it is
+    made of stand (jumps in between keep their own flight); "median" by one constant, so its
+    median lowest point is the base's; "keep" leaves it."""
 
     skeleton: str
     fps: float | None = None
