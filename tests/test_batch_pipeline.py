@@ -67,7 +67,7 @@ def sweep(tmp_path_factory):
     write_demo_scenario(root)
     out = root / "sweep"
     out.mkdir()
-    paths = write_sweep(root / "base.toml", [parse_grid("operations[1].gain=0.5,1,2")], out)
+    paths = write_sweep(root / "base.toml", [parse_grid("operations[1].gain=0.5,1,8")], out)
     moved = DEMO_BASE.replace('"dances/', '"../dances/')  # these two live in the sweep folder
     (out / "bad_key.toml").write_text(moved.replace("gain = 1.0", "gian = 1.0"))
     (out / "bad_file.toml").write_text(moved.replace("/arms.bvh", "/garbage.bvh"))
@@ -89,7 +89,7 @@ def first_batch(client, sweep):
 def test_batch_of_a_sweep_decomposes_the_shared_dances_once(first_batch):
     out, outcome = first_batch
     rows = {r["scenario"]: r for r in outcome.rows}
-    good = ["base__gain=0.5", "base__gain=1", "base__gain=2"]
+    good = ["base__gain=0.5", "base__gain=1", "base__gain=8"]  # 8: the fast bands make the feet slide
     assert set(rows) == set(good) | {"bad_key", "bad_file", "diverging"}
     assert all(rows[n]["status"] in ("pass", "fail") for n in good)
     misses = [rows[n]["cache"]["misses"] for n in good]
@@ -116,7 +116,7 @@ def test_batch_of_a_sweep_decomposes_the_shared_dances_once(first_batch):
         assert read_bvh(out / r["outputs"]["blend_bvh"]).n_frames == demo_motion(DEMO_SECONDS, fps=DEMO_FPS).n_frames
     assert any(rows[n]["repaired"] for n in good), "no demo blend failed its check: the repair path went untested"
     # the gain on IMFs 1-2 does change the blend
-    a, b = (read_bvh(out / rows[n]["outputs"]["blend_bvh"]).values for n in ("base__gain=0.5", "base__gain=2"))
+    a, b = (read_bvh(out / rows[n]["outputs"]["blend_bvh"]).values for n in ("base__gain=0.5", "base__gain=8"))
     assert np.abs(a - b).max() > 1e-3
     assert rows["bad_key"]["status"] == "error" and rows["bad_key"]["error"]["stage"] == "load"
     assert "gian" in rows["bad_key"]["error"]["message"] and "\n" not in rows["bad_key"]["error"]["message"]

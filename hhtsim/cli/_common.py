@@ -7,7 +7,10 @@ Checks here run before any heavy work, and their messages name the flag the user
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
+import sys
+import warnings
 from pathlib import Path
 
 from ..errors import BVHError, HHTSimError
@@ -21,7 +24,20 @@ __all__ = [
     "check_output_dir",
     "check_output_file",
     "number",
+    "one_line_warnings",
 ]
+
+
+@contextlib.contextmanager
+def one_line_warnings():
+    """Warnings as one line each on stderr (``hhtsim: warning: ...``), not file:line dumps."""
+    def show(message, category, filename, lineno, file=None, line=None):
+        print(f"hhtsim: warning: {message}", file=sys.stderr, flush=True)
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("default")
+        warnings.showwarning = show
+        yield
 
 
 class UsageError(Exception):

@@ -10,8 +10,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import sys
-import warnings
 from pathlib import Path
 
 import numpy as np
@@ -24,6 +22,7 @@ from ._common import (
     check_output_file,
     load_for_decomposition,
     number,
+    one_line_warnings,
 )
 
 __all__ = ["register"]
@@ -40,18 +39,6 @@ def register(sub) -> None:
     info.set_defaults(func=_cmd_info)
     _add_decompose(sub)
     _add_analyze(sub)
-
-
-@contextlib.contextmanager
-def _one_line_warnings():
-    """Warnings as one line each on stderr (``hhtsim: warning: ...``), not file:line dumps."""
-    def show(message, category, filename, lineno, file=None, line=None):
-        print(f"hhtsim: warning: {message}", file=sys.stderr, flush=True)
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("default")
-        warnings.showwarning = show
-        yield
 
 
 @contextlib.contextmanager
@@ -189,7 +176,7 @@ def _tempo_range(text):
 
 
 def _cmd_analyze(args) -> int:
-    with _one_line_warnings(), _quiet(args):
+    with one_line_warnings(), _quiet(args):
         return _analyze(args)
 
 
@@ -281,7 +268,7 @@ def format_imf_table(summ, iters=None) -> str:
 
 
 def _cmd_decompose(args) -> int:
-    with _one_line_warnings(), _quiet(args):
+    with one_line_warnings(), _quiet(args):
         return _decompose(args)
 
 

@@ -115,13 +115,13 @@ def _validate(args):
 def _cmd_blend(args) -> int:
     from .. import _progress
     from ..edit.blend import run_blend, write_blend
-    from .analysis import _one_line_warnings  # warnings as "hhtsim: warning: ..." lines
+    from ._common import one_line_warnings  # warnings as "hhtsim: warning: ..." lines
 
     before = _progress._ENABLED  # -q for this command only (main() may run several in-process)
     if args.quiet:
         _progress.set_enabled(False)
     try:
-        with _one_line_warnings():
+        with one_line_warnings():
             scenario, data, out, cache = _validate(args)
             result = run_blend(scenario, data_root=data, cache_dir=cache, progress=not args.quiet)
             written = write_blend(result, out)

@@ -39,11 +39,13 @@ def as_signal_array(signals, fps: float | None = None, channel_names=None):
     ------
     ParameterError
         Complex or non-numeric values, fewer than 4 samples, non-finite values, fps <= 0.
-        More channels than samples warns (the array is probably transposed).
+        More channels than samples warns for a plain array (it is probably transposed; a
+        Signals object carries its time axis, so a short clip of a large rig does not warn).
     fps : float
     channel_names : tuple of str [length C]
     """
-    if hasattr(signals, "values") and hasattr(signals, "channel_names"):
+    timed = hasattr(signals, "values") and hasattr(signals, "channel_names")
+    if timed:
         x = _real_array(signals.values)
         fps = float(signals.fps) if fps is None else float(fps)
         channel_names = tuple(signals.channel_names) if channel_names is None else channel_names
@@ -58,7 +60,7 @@ def as_signal_array(signals, fps: float | None = None, channel_names=None):
         raise ParameterError(f"signals need at least 4 samples in time; got {x.shape[0]}")
     if x.shape[1] < 1:
         raise ParameterError("signals need at least one channel")
-    if x.shape[1] > x.shape[0]:
+    if x.shape[1] > x.shape[0] and not timed:
         warnings.warn(
             f"signals have more channels ({x.shape[1]}) than samples ({x.shape[0]}): time must "
             f"be the first axis; if this is (C, T), pass its transpose (.T)",
