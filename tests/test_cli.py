@@ -211,3 +211,12 @@ def test_ensemble_size_from_the_command_line(demo_bvh, tmp_path, capsys):
                  "--trials", "2", "-o", str(out)]) == 0
     assert "EEMD channel 1/" in capsys.readouterr().err  # progress over the trials
     assert hhtsim.Decomposition.load(out).config["trials"] == 2
+
+
+@pytest.mark.parametrize("command", ["decompose", "analyze", "blend", "check", "repair", "render", "batch"])
+def test_every_long_command_takes_q_and_quiet(command):
+    from hhtsim.cli import build_parser
+
+    sub = next(a for a in build_parser()._actions if getattr(a, "choices", None))
+    flags = {s for a in sub.choices[command]._actions for s in a.option_strings}
+    assert {"-q", "--quiet"} <= flags

@@ -38,6 +38,8 @@ def main(argv=None) -> int:
     try:
         args = parser.parse_args(argv)
         with _progress.scoped():  # a command's --quiet ends with it
+            if getattr(args, "quiet", False):
+                _progress.set_enabled(False)
             return int(args.func(args) or 0)
     except UsageError as exc:
         print(str(exc), file=sys.stderr)

@@ -25,7 +25,13 @@ __all__ = [
     "check_output_file",
     "number",
     "one_line_warnings",
+    "add_quiet",
 ]
+
+
+def add_quiet(parser) -> None:
+    """``-q/--quiet`` on a command: no progress output while it runs (``main`` applies it)."""
+    parser.add_argument("-q", "--quiet", action="store_true", help="no progress output (for scripts)")
 
 
 @contextlib.contextmanager

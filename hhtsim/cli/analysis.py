@@ -9,7 +9,6 @@ checked right after the signals are built, still before sifting.
 from __future__ import annotations
 
 import argparse
-import contextlib
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +16,7 @@ import numpy as np
 from ..errors import HHTSimError
 from ._common import (
     InFile,
+    add_quiet,
     check_input_file,
     check_output_dir,
     check_output_file,
@@ -39,21 +39,6 @@ def register(sub) -> None:
     info.set_defaults(func=_cmd_info)
     _add_decompose(sub)
     _add_analyze(sub)
-
-
-@contextlib.contextmanager
-def _quiet(args):
-    """``--quiet``: no progress output while the command runs."""
-    from .. import _progress
-
-    if not getattr(args, "quiet", False):
-        yield
-        return
-    _progress.set_enabled(False)
-    try:
-        yield
-    finally:
-        _progress.set_enabled(None)
 
 
 def _cmd_info(args) -> int:
@@ -91,7 +76,7 @@ def _add_method_flags(p, *, default_seed: int = 0) -> None:
                    default=None, help="(NA-)MEMD: scale every channel to unit std before sifting "
                                       "(default: on when the channels mix units, e.g. degrees "
                                       "and metres)")
-    p.add_argument("--quiet", action="store_true", help="no progress output (for scripts)")
+    add_quiet(p)
 
 
 def _check_method_flags(args) -> None:
@@ -176,7 +161,7 @@ def _tempo_range(text):
 
 
 def _cmd_analyze(args) -> int:
-    with one_line_warnings(), _quiet(args):
+    with one_line_warnings():
         return _analyze(args)
 
 
@@ -268,7 +253,7 @@ def format_imf_table(summ, iters=None) -> str:
 
 
 def _cmd_decompose(args) -> int:
-    with one_line_warnings(), _quiet(args):
+    with one_line_warnings():
         return _decompose(args)
 
 

@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 from ..errors import HHTSimError
-from ._common import check_input_file, check_output_dir, number
+from ._common import add_quiet, check_input_file, check_output_dir, number
 
 __all__ = ["register"]
 
@@ -43,7 +43,7 @@ def register(sub) -> None:
                    help="extra tries of a stage that failed unexpectedly (default 2)")
     b.add_argument("--connect-timeout", type=number(float, lo=0, lo_open=True), default=10.0,
                    metavar="S", help="seconds to reach --scheduler and its first worker (default 10)")
-    b.add_argument("-q", "--quiet", action="store_true", help="no progress output")
+    add_quiet(b)
     b.set_defaults(func=_cmd_batch)
 
     s = sub.add_parser(
@@ -71,7 +71,6 @@ def _data_root(value) -> str | None:
 
 
 def _cmd_batch(args) -> int:
-    from .. import _progress
     from ..batch.cluster import check_scheduler_address, parse_memory
     from ..batch.jobs import find_scenarios, make_jobs
     from ..batch.results import RESULTS_NAME, SUMMARY_NAME
@@ -79,8 +78,6 @@ def _cmd_batch(args) -> int:
     from ..batch.stages import BatchSettings
     from .blend import default_cache_dir
 
-    if args.quiet:
-        _progress.set_enabled(False)
     files = find_scenarios(args.scenarios)
     data_root = _data_root(args.data)
     if args.scheduler is not None:

@@ -13,7 +13,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from ..errors import HHTSimError
-from ._common import check_output_dir, check_output_file
+from ._common import add_quiet, check_output_dir, check_output_file
 
 __all__ = ["default_cache_dir", "post_steps", "register"]
 
@@ -46,7 +46,7 @@ def register(sub) -> None:
     b.add_argument("--cache", metavar="DIR", default=None,
                    help=f"decomposition cache folder (default $HHTSIM_CACHE or {default_cache_dir()})")
     b.add_argument("--no-cache", action="store_true", help="decompose without the cache")
-    b.add_argument("-q", "--quiet", action="store_true", help="no progress output")
+    add_quiet(b)
     _add_post_step_arguments(b)
     b.set_defaults(func=_cmd_blend)
 
@@ -113,26 +113,19 @@ def _validate(args):
 
 
 def _cmd_blend(args) -> int:
-    from .. import _progress
     from ..edit.blend import run_blend, write_blend
     from ._common import one_line_warnings  # warnings as "hhtsim: warning: ..." lines
 
-    before = _progress._ENABLED  # -q for this command only (main() may run several in-process)
-    if args.quiet:
-        _progress.set_enabled(False)
-    try:
-        with one_line_warnings():
-            scenario, data, out, cache = _validate(args)
-            result = run_blend(scenario, data_root=data, cache_dir=cache, progress=not args.quiet)
-            written = write_blend(result, out)
-            _summary(result, written)
-            for step in post_steps(args):
-                rc = step(args, result, written)
-                if rc:
-                    return int(rc)
-            return 0
-    finally:
-        _progress.set_enabled(before)
+    with one_line_warnings():
+        scenario, data, out, cache = _validate(args)
+        result = run_blend(scenario, data_root=data, cache_dir=cache, progress=not args.quiet)
+        written = write_blend(result, out)
+        _summary(result, written)
+        for step in post_steps(args):
+            rc = step(args, result, written)
+            if rc:
+                return int(rc)
+        return 0
 
 
 def _summary(result, written) -> None:

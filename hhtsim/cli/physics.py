@@ -8,7 +8,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ._common import InFile, check_input_file, check_output_file, load_for_decomposition
+from ._common import (
+    InFile,
+    add_quiet,
+    check_input_file,
+    check_output_file,
+    load_for_decomposition,
+)
 
 __all__ = ["register"]
 
@@ -55,17 +61,14 @@ def _common_flags(p) -> None:
                    help="detection settings and limits (keys of hhtsim.physics.Thresholds)")
     p.add_argument("--keep-rest-frame", action="store_true", help="do not drop a detected rest-pose frame 0")
     p.add_argument("--no-dynamics", action="store_true", help="skip the mj_inverse pass")
-    p.add_argument("-q", "--quiet", action="store_true", help="no progress output")
+    add_quiet(p)
 
 
 def _prepare(args):
     """Validate every path and option, then load: (motion, humanoid or None, thresholds)."""
-    from .. import _progress
     from ..physics.mjcf import load_model
     from ..physics.thresholds import Thresholds, read_thresholds
 
-    if args.quiet:
-        _progress.set_enabled(False)
     check_input_file(args.file, "FILE.bvh")
     if args.model is not None:
         check_input_file(args.model, "--model")

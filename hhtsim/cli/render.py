@@ -14,6 +14,7 @@ from pathlib import Path
 from ..errors import HHTSimError
 from ._common import (
     InFile,
+    add_quiet,
     check_input_file,
     check_output_file,
     load_for_decomposition,
@@ -87,7 +88,7 @@ def register(sub) -> None:
     r.add_argument("--no-antialias", action="store_true",
                    help="no 4x multisampling (pyrender): about twice as fast in software GL")
     r.add_argument("--keep-rest-frame", action="store_true", help="do not drop a detected rest-pose frame 0")
-    r.add_argument("-q", "--quiet", action="store_true", help="no progress output")
+    add_quiet(r)
     r.set_defaults(func=_cmd_render)
 
 
@@ -118,18 +119,6 @@ def _check_times(args, duration_s: float) -> None:
 
 
 def _cmd_render(args) -> int:
-    from .. import _progress
-
-    before = _progress._ENABLED  # -q for this command only (main() may run several in-process)
-    if args.quiet:
-        _progress.set_enabled(False)
-    try:
-        return _render(args)
-    finally:
-        _progress.set_enabled(before)
-
-
-def _render(args) -> int:
     inputs = [args.file, args.ghost, *(args.compare or []), args.report, args.model]
     out = check_output_file(args.output, "-o", suffixes=(".mp4", ".png"), inputs=inputs)
     video = out.suffix.lower() == ".mp4"
