@@ -90,3 +90,16 @@ def test_every_top_level_name_resolves():
             assert getattr(mod, name) is not None, f"hhtsim.{pkg}.{name}"
     with pytest.raises(AttributeError, match="has no attribute 'nope'"):
         hhtsim.nope  # noqa: B018
+
+
+def test_the_command_line_starts_light():
+    """Building the parser of every command loads no heavy library (`hhtsim --version` in
+    about 0.15 s): each command imports its work when it runs."""
+    import subprocess
+    import sys
+
+    code = ("import sys, hhtsim.cli; hhtsim.cli.build_parser(); heavy = [m for m in ('scipy', "
+            "'numba', 'librosa', 'matplotlib', 'mujoco', 'dask', 'distributed', 'pyrender', "
+            "'trimesh') if m in sys.modules]; print(heavy)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"

@@ -39,18 +39,20 @@ def _cmd_demo(args) -> int:
 
     out = check_output_dir(args.output, "-o")
     bvh = str(_demo_input(out))
-    from ..edit.demo import write_demo_blend
+    from ..edit.demo import write_demo_blend  # here, so `hhtsim --version` stays fast
 
     blend = str(write_demo_blend(out))
     steps = [
         ["info", bvh],
         ["decompose", bvh, "-o", str(out / "demo_decomposition.npz")],
         ["analyze", bvh, "--channel", "Xrotation", "-o", str(out / "analysis")],
-        # checked and repaired (the demo's feet shuffle over the floor: --lock-sliding plants them)
+        # blended, checked on the MuJoCo humanoid, repaired, previewed
         ["blend", blend, "-o", str(out / "blend"), "--cache", str(out / "cache"), "--check", "--repair",
-         "--lock-sliding", "--render"],
-        # a small batch: a 3 x 2 sweep of the demo blend, checked, repaired, in report.html
-        ["sweep", blend, "--grid", "operations[1].gain=1,1.3,1.6", "--grid", "operations[0].joints=upper,arms",
+         "--render"],
+        # a small batch: a 3 x 2 sweep of the demo blend (the fastest IMFs' gain, on the arms or
+        # the whole body: at 12 on the whole body the feet slide and the gate fails), checked,
+        # repaired where it fails, in report.html
+        ["sweep", blend, "--grid", "operations[1].gain=1,4,12", "--grid", "operations[1].joints=arms,all",
          "-o", str(out / "sweep")],
         ["batch", str(out / "sweep"), "-o", str(out / "batch"), "--cache", str(out / "cache"), "--resume"],
     ]
