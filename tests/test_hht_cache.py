@@ -212,3 +212,15 @@ def test_json_records_hit_and_survive_corruption(tmp_path):
     with pytest.warns(CacheWarning, match="checksum mismatch"):
         assert cache.get_or_compute_record(key, compute) == first
     assert calls == [1, 1]
+
+
+def test_cache_keys_carry_the_code_that_made_the_entry():
+    """A result cached by other code (an edited checkout, another release) is not reused: the
+    keys hold a digest of the source of the layers that compute them."""
+    from hhtsim._version import source_digest
+    from hhtsim.edit.blend import decomposition_cache_key
+
+    key = decomposition_cache_key("na-memd", {"seed": 0}, {})
+    assert key["code"] == source_digest("hht") and len(key["code"]) == 16
+    assert source_digest("hht") == source_digest("hht")  # stable within a process
+    assert source_digest("hht") != source_digest("beats", "motion")

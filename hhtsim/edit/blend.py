@@ -44,7 +44,7 @@ from types import MappingProxyType
 import numpy as np
 
 from .._progress import note, progress
-from .._version import __version__
+from .._version import __version__, source_digest
 from ..errors import HHTSimError, ParameterError, ScenarioError
 from ..hht.decomposition import Decomposition
 from ..io.scenario import ImfSpec, Scenario, load_scenario
@@ -338,7 +338,8 @@ def _beats_cached(scenario: Scenario, name: str, performance: Motion, span: tupl
     opts = dict(scenario.inputs[name].beats)
     if "audio" in opts:
         opts["audio_sha256"] = _sha256_file(scenario.resolve_file(opts["audio"], data_root))
-    key = {"what": "hhtsim beats", "hhtsim": __version__, "values": array_sha256(performance.values),
+    key = {"what": "hhtsim beats", "hhtsim": __version__, "code": source_digest("beats", "motion"),
+           "values": array_sha256(performance.values),
            "fps": performance.fps, "joints": list(performance.skeleton.joint_names), "options": opts,
            "span_s": list(span)}
 
@@ -673,6 +674,7 @@ def decomposition_cache_key(method: str, options: Mapping, inputs: Mapping[str, 
     return {
         "what": "hhtsim decompose_together",
         "hhtsim": __version__,
+        "code": source_digest("hht"),
         "method": method,
         "options": dict(options),
         "inputs": [{"label": n, "sha256": array_sha256(c.values), "fps": c.fps,
