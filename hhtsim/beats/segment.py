@@ -237,6 +237,15 @@ def _boundary_times(beats: Beats, per: str) -> np.ndarray:
     return beats.beat_times_s if _check_per(per) == "beat" else beats.downbeat_times_s
 
 
+def _clip_duration_s(beats: Beats, duration_s) -> float:
+    """The clip length: ``duration_s`` if given, else the one the Beats carry."""
+    if duration_s is None:
+        duration_s = beats.duration_s
+    if duration_s is None:
+        raise ParameterError("duration_s is needed: these Beats do not know the clip length")
+    return check_positive("duration_s", duration_s)
+
+
 def segment_bounds_s(beats: Beats, per: str = "beat", *, duration_s: float | None = None) -> np.ndarray:
     """Segment boundaries in seconds: 0, the beats (or downbeats) inside the clip, the end.
 
@@ -256,11 +265,7 @@ def segment_bounds_s(beats: Beats, per: str = "beat", *, duration_s: float | Non
         (after the last beat) are usually partial.
     """
     inner = _boundary_times(beats, per)
-    if duration_s is None:
-        duration_s = beats.duration_s
-    if duration_s is None:
-        raise ParameterError("duration_s is needed: these Beats do not know the clip length")
-    duration_s = check_positive("duration_s", duration_s)
+    duration_s = _clip_duration_s(beats, duration_s)
     inner = inner[(inner > 0.0) & (inner < duration_s)]
     return np.concatenate([[0.0], inner, [duration_s]])
 
@@ -287,11 +292,7 @@ def beat_spans_s(beats: Beats, per: str = "beat", *, duration_s: float | None = 
         Start and end times, s; ``n`` beats (downbeats) with ``0 <= t < duration_s``.
     """
     marks = _boundary_times(beats, per)
-    if duration_s is None:
-        duration_s = beats.duration_s
-    if duration_s is None:
-        raise ParameterError("duration_s is needed: these Beats do not know the clip length")
-    duration_s = check_positive("duration_s", duration_s)
+    duration_s = _clip_duration_s(beats, duration_s)
     marks = marks[(marks >= 0.0) & (marks < duration_s)]
     if marks.size == 0:
         return np.zeros((0, 2))
