@@ -6,21 +6,31 @@ PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 # Headless OpenGL: EGL (Mesa) by default, OSMesa as the fallback (hhtsim picks at import time).
 DEB_PACKAGES := libegl1 libgl1 libegl-mesa0 libosmesa6
-# Headless Chromium + ChromeDriver: the batch report's browser test.
-DEB_PACKAGES += chromium chromium-driver
+# Headless Chromium + ChromeDriver: the batch report's browser test (skipped, with the reason,
+# where they are missing and cannot be installed).
+TEST_DEB_PACKAGES := chromium chromium-driver
 OUT    ?= demo_out
 
-.PHONY: demo test bench system venv clean
+.PHONY: demo test bench system system-test venv clean
 
-system:
-	@missing=""; for p in $(DEB_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+# $(1): Debian packages; $(2): "required" (stop when they cannot be installed) or "optional".
+define deb_install
+	@missing=""; for p in $(1); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
 	if [ -n "$$missing" ]; then \
 	  if [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
 	    echo "installing Debian packages:$$missing"; \
 	    (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing >/dev/null) \
-	      || { echo "apt-get failed; install these Debian packages:$$missing"; exit 1; }; \
+	      || { echo "apt-get failed; install these Debian packages:$$missing"; [ "$(2)" = optional ]; }; \
+	  elif [ "$(2)" = optional ]; then echo "note: without$$missing the tests that need them are skipped"; \
 	  else echo "please install these Debian packages (as root: apt-get install$$missing)"; exit 1; fi; \
 	fi
+endef
+
+system:
+	$(call deb_install,$(DEB_PACKAGES),required)
+
+system-test: system
+	$(call deb_install,$(TEST_DEB_PACKAGES),optional)
 
 $(STAMP): pyproject.toml
 	@$(PYTHON) -c 'import sys; sys.exit(sys.version_info < (3, 11))' \
@@ -36,7 +46,7 @@ venv: system $(STAMP)
 demo: venv
 	$(VENV)/bin/hhtsim demo -o $(OUT)
 
-test: venv
+test: system-test $(STAMP)
 	$(PY) -m pytest -q
 
 bench: venv
