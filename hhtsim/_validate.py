@@ -6,7 +6,18 @@ import math
 
 from .errors import ParameterError
 
-__all__ = ["check_positive"]
+__all__ = ["FPS_RTOL", "check_positive", "same_rate"]
+
+#: Frame rates that agree to this relative tolerance are one rate. BVH files write the frame
+#: time with 6-7 digits, so two "30 fps" files read as 30.00003 (0.0333333 s) and 30.0003 fps
+#: (0.033333 s); 1e-4 is 36 ms over an hour.
+FPS_RTOL = 1e-4
+
+
+def same_rate(*fps: float) -> bool:
+    """True when all frame rates ``fps`` (Hz) are one rate within :data:`FPS_RTOL`."""
+    ref = float(fps[0])
+    return all(abs(float(f) - ref) <= FPS_RTOL * ref for f in fps[1:])
 
 
 def check_positive(name: str, value, *, optional: bool = False, unit: str = "") -> float | None:

@@ -125,3 +125,35 @@ def test_lock_sliding_needs_repair(blend_dances, tmp_path, capsys):
     _one_line(capsys, main(["blend", str(scen), "-o", str(tmp_path / "x"), "--lock-sliding"]),
               "--lock-sliding needs --repair")
     assert not (tmp_path / "x" / "blend.bvh").exists()
+
+
+def test_blend_check_fits_the_humanoid_to_the_whole_base_dance(blend_dances, blend_cache_dir, tmp_path, capsys):
+    """A scenario that blends only a floor-work part of the base dance is still judged on the
+    dancer's standing body: the humanoid is fitted to the whole clip, not to the part used."""
+    from hhtsim.io.bvh import read_bvh, write_bvh
+    from hhtsim.io.scenario import write_scenario
+    from hhtsim.physics.mjcf import build_model
+
+    a = read_bvh(blend_dances / "a.bvh")
+    sk, v = a.skeleton, a.values.copy()
+    r = sk.roots[0]
+    half = a.n_frames // 2
+    v[half - 10 :, sk.rotation_columns[r][list(sk.channels[r][3:]).index("Xrotation")]] = -90.0
+    v[half - 10 :, sk.position_columns[r][1]] = 15.0 - sk.offsets[r][1]  # on its back, 15 cm up
+    folder = tmp_path / "dances"
+    folder.mkdir()
+    write_bvh(a.with_values(v), folder / "floor.bvh")
+    write_bvh(read_bvh(blend_dances / "b.bvh"), folder / "b.bvh")
+    d = {"description": "floor part", "inputs": {"a": {"file": "floor.bvh", "span": [0.55, 1.0]},
+                                                 "b": {"file": "b.bvh"}},
+         "decomposition": {"seed": 0}, "operations": [{"op": "replace", "from": "b", "joints": "arms"}],
+         "output": {"skeleton": "a"}}
+    out = tmp_path / "out"
+    rc = main(["blend", str(write_scenario(d, folder / "floor.toml")), "-o", str(out),
+               "--cache", str(blend_cache_dir), "-q", "--check"])
+    assert rc in (0, 1), capsys.readouterr().err
+    body = load_model(out / "humanoid.xml")
+    standing = build_model(a.skeleton, reference=a)
+    lying = build_model(a.skeleton, reference=a.with_values(v[half:]))
+    assert lying.height_m < 0.6 * standing.height_m  # what a body fitted to the part would be
+    assert body.height_m == pytest.approx(standing.height_m, rel=0.03)

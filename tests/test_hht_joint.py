@@ -95,3 +95,20 @@ def test_unequal_fps_and_empty():
         decompose_together([s, s2])
     with pytest.raises(ParameterError, match="at least one input"):
         decompose_together([])
+
+
+def test_frame_times_rounded_in_the_file_are_one_rate():
+    """Two "30 fps" files whose Frame Time was written with 6 and 7 digits decompose together;
+    30 and 30.1 fps do not."""
+    import dataclasses
+
+    m = hhtsim.demo_motion(seconds=2.0, fps=30.0)
+    s = hhtsim.to_signals(m, "rotvec", joints="root")
+    for fps, ok in ((1 / 0.0333333, True), (1 / 0.033333, True), (30.1, False)):
+        other = dataclasses.replace(s, fps=fps)
+        if ok:
+            a, b = decompose_together([s, other], noise_ratio=0.1, seed=0)
+            assert a.fps == b.fps == s.fps and a.n_imfs == b.n_imfs
+        else:
+            with pytest.raises(ParameterError, match="needs one frame rate"):
+                decompose_together([s, other])

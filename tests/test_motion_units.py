@@ -155,3 +155,30 @@ def test_empty_motion_units(tiny_bvh):
     assert (g.length_unit_m, g.unit) == (1.0, "m") and np.isnan(g.height_units)
     with pytest.raises(ParameterError, match="no frames"):
         skeleton_height(empty)
+
+
+def _floor_work(m: hhtsim.Motion, share: float) -> hhtsim.Motion:
+    """``m`` lying on its back (root pitched 90 deg, pelvis 15 cm up) in the middle ``share`` of
+    its frames: a dance with floor work."""
+    sk = m.skeleton
+    r = sk.roots[0]
+    values = m.values.copy()
+    T = m.n_frames
+    lo, hi = int(T * (1 - share) / 2), int(T * (1 + share) / 2)
+    cols = sk.rotation_columns[r]
+    x = list(sk.channels[r][3:]).index("Xrotation")
+    values[lo:hi, cols[x]] = -90.0
+    values[lo:hi, sk.position_columns[r][1]] = 15.0 - sk.offsets[r][1]
+    return m.with_values(values)
+
+
+@pytest.mark.parametrize("share", [0.6, 0.85])
+def test_height_of_a_dance_with_floor_work_is_the_standing_height(share):
+    standing = hhtsim.demo_motion(6.0)
+    floor = _floor_work(standing, share)
+    lying = floor.with_values(floor.values[len(floor.values) // 2 : len(floor.values) // 2 + 1])
+    assert skeleton_height(lying) < 0.5 * skeleton_height(standing)  # the pose is really low
+    assert skeleton_height(floor) == pytest.approx(skeleton_height(standing), rel=0.03)
+    assert detect_up_axis(floor) == "Y"  # lying along Z in most frames does not make Z up
+    g = detect_length_unit(floor)
+    assert g.unit == "cm" and g.height_m == pytest.approx(detect_length_unit(standing).height_m, rel=0.03)

@@ -17,7 +17,9 @@ from typing import Mapping
 
 import numpy as np
 
+from .._validate import same_rate
 from ..errors import ParameterError
+from ..hht._repr import brief
 from ..hht.decomposition import Decomposition
 from ..hht.joint import decompose_together
 from ..hht.modes import detect_over_decomposition, fibonacci_relation, singular_imfs
@@ -25,7 +27,6 @@ from ..hht.spectra import hilbert_spectrum, instantaneous
 from ..hht.stft import stft_spectrogram
 from ..hht.summary import imf_summary
 from ..hht.wafa import wafa
-from ..hht._repr import brief
 from ..io.jsonio import write_json
 from ..motion.motion import Motion
 from ..motion.represent import to_signals
@@ -482,7 +483,7 @@ def analyze_motions(
                             trials=trials, standardize=standardize)}
     if mode == "joint":
         fps = {round(s.fps, 6) for s in sigs.values()}
-        if len(fps) > 1:
+        if not same_rate(*fps):
             raise ParameterError(
                 f"joint analysis needs one frame rate, got {sorted(fps)} fps; "
                 "use mode='separate' (--separate) or resample the motions"

@@ -56,6 +56,7 @@ class Blended:
     outputs: dict
     fidelity: dict
     decomposition: dict
+    humanoid: Any = None  # fitted to the base dance's whole clip (see humanoid_for_blend)
 
 
 @dataclass(frozen=True)
@@ -113,15 +114,17 @@ def blend(job: Job, settings: BatchSettings, scenario, decomposed: dict) -> Blen
     result = run_blend(scenario, data_root=settings.data_root, cache_dir=settings.cache_dir, progress=False)
     files = write_blend(result, job.out_dir)
     spectrum = _spectrum_png(result.result, Path(job.out_dir) / "spectrum.png")
+    from ..physics.check import humanoid_for_blend
+
     return Blended(result.motion, {"blend_bvh": str(files["bvh"]), "blend_json": str(files["json"]),
                                    "spectrum": str(spectrum)},
-                   dict(result.fidelity), dict(decomposed))
+                   dict(result.fidelity), dict(decomposed), humanoid_for_blend(result))
 
 
 def check(job: Job, settings: BatchSettings, scenario, blended: Blended):
     from ..physics.check import check_motion, humanoid_for
 
-    body = humanoid_for(blended.motion)
+    body = humanoid_for(blended.motion, blended.humanoid)
     report = check_motion(blended.motion, body, _thresholds(scenario), progress=False)
     report.write(Path(job.out_dir) / "quality.json")
     return report, body

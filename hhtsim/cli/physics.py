@@ -202,15 +202,14 @@ def blend_check_step(args, result, written) -> None:
     report of the delivered motion, ``written["gate"]`` 0 (pass) or 1 (fail).
     """
     from ..io.bvh import write_bvh
-    from ..physics.check import check_motion
-    from ..physics.mjcf import build_model, save_model
+    from ..physics.check import check_motion, humanoid_for_blend
+    from ..physics.mjcf import save_model
     from ..physics.repair import repair
 
     progress = not getattr(args, "quiet", False)
     out = Path(written["bvh"]).parent
     th = args.physics_thresholds
-    base = result.sources[result.base]
-    body = build_model(result.motion.skeleton, reference=base, name=f"{result.base}_humanoid")
+    body = humanoid_for_blend(result)
     written["model"] = save_model(body, out / BLEND_MODEL)
     report = check_motion(result.motion, body, th, progress=progress)
     written["quality"] = report.write(out / BLEND_QUALITY)

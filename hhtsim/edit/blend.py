@@ -44,6 +44,7 @@ from types import MappingProxyType
 import numpy as np
 
 from .._progress import note, progress
+from .._validate import same_rate
 from .._version import __version__, source_digest
 from ..errors import HHTSimError, ParameterError, ScenarioError
 from ..hht.decomposition import Decomposition
@@ -102,6 +103,8 @@ class PreparedDance:
     raw : Motion
         As read (with any rest frame).
     rest : RestPose
+    performance : Motion
+        The whole dance as read, any rest frame dropped (the clip a humanoid is fitted to).
     clip : Motion
         The part of the dance used, on its own skeleton and fps.
     beats : Beats or None
@@ -116,6 +119,7 @@ class PreparedDance:
     file_sha256: str
     raw: Motion
     rest: RestPose
+    performance: Motion
     clip: Motion
     beats: object
     aligned: Motion
@@ -175,6 +179,10 @@ class BlendResult:
         ``motion.skeleton.length_unit_m`` metres per unit), at the output fps.
     sources : Mapping[str, Motion]
         Each dance aligned onto the output skeleton and frames (ghosts, comparisons).
+    performances : Mapping[str, Motion]
+        Each whole dance as read, rest frame dropped, on its own skeleton and fps: the base's
+        is the unedited clip the physics humanoid is fitted to (a part of it, say one spent
+        kneeling, would give a wrong body).
     base : str
         The dance whose skeleton, clock and place the blend takes.
     decompositions : Mapping[str, Decomposition]
@@ -190,6 +198,7 @@ class BlendResult:
 
     motion: Motion
     sources: Mapping[str, Motion]
+    performances: Mapping[str, Motion]
     base: str
     decompositions: Mapping[str, Decomposition]
     result: Decomposition
@@ -447,7 +456,7 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
     fps = float(sc.output.fps or clips[base].fps)
     al = sc.align
     if not al.enabled:
-        off = {n: c.fps for n, c in clips.items() if not np.isclose(c.fps, fps, rtol=1e-6)}
+        off = {n: c.fps for n, c in clips.items() if not same_rate(c.fps, fps)}
         if off:
             listed = ", ".join(f"{n} {f:g} fps" for n, f in off.items())
             raise _err(sc, "align", f"enabled = false but the output is at {fps:g} fps and {listed}; "
@@ -615,7 +624,7 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
             b = beats[n]
             infos[n]["beats"] = {"source": b.source, "tempo_bpm": b.tempo_bpm, "n_beats": b.n_beats,
                                  "settings": dict(b.settings)}
-        dances[n] = PreparedDance(n, paths[n], _sha256_file(paths[n]), raw[n], rests[n], clips[n],
+        dances[n] = PreparedDance(n, paths[n], _sha256_file(paths[n]), raw[n], rests[n], performances[n], clips[n],
                                   beats.get(n), aligned[n], MappingProxyType(infos[n]))
     return PreparedBlend(sc, base, fps, MappingProxyType(dances), MappingProxyType(sig), mask, op_masks,
                          MappingProxyType(timings), sifted)
@@ -867,7 +876,8 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
                "total_s": time.perf_counter() - t_all}
     report = _report(prep, decs, dec_info, result, records, motion, fid, timings)
     report["output"]["floor"] = floor_info
-    return BlendResult(motion, MappingProxyType(sources), prep.base, MappingProxyType(dict(decs)), result,
+    performances = {n: d.performance for n, d in prep.dances.items()}
+    return BlendResult(motion, MappingProxyType(sources), MappingProxyType(performances), prep.base, MappingProxyType(dict(decs)), result,
                        MappingProxyType(fid), MappingProxyType(report), MappingProxyType(timings))
 
 

@@ -22,6 +22,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from .._validate import same_rate
 from ..errors import ParameterError
 from ..hht.decomposition import Decomposition
 from ..hht.modes import merge_imfs
@@ -284,7 +285,7 @@ def paste_imfs(dec: Decomposition, other: Decomposition, start_s: float, end_s: 
     ``start_s``); raised-cosine ramps of ``fade_s`` seconds blend it in and out
     (:func:`window_weights`). ``trend=True`` pastes the trend too.
     """
-    if dec.fps != other.fps or dec.channel_names != other.channel_names:
+    if not same_rate(dec.fps, other.fps) or dec.channel_names != other.channel_names:
         raise ParameterError("paste needs decompositions with one fps and the same channels")
     T = dec.n_samples
     shift = int(np.round(((start_s if source_start_s is None else source_start_s) - start_s) * dec.fps))

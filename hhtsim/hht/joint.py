@@ -12,11 +12,12 @@ Arrays only: this module knows nothing of skeletons.
 from __future__ import annotations
 
 import warnings
-from dataclasses import replace
 from collections.abc import Sequence
+from dataclasses import replace
 
 import numpy as np
 
+from .._validate import same_rate
 from ..errors import ParameterError
 from .decomposition import Decomposition, as_signal_array
 
@@ -146,13 +147,13 @@ def decompose_together(
     array_fps = fps if fps is not None else next((f for f in owns if f is not None), None)
     for lab, s, own in zip(labels, items, owns):
         x, f, n = as_signal_array(s, fps=own if own is not None else array_fps)
-        if own is not None and fps is not None and not np.isclose(own, fps, rtol=1e-6):
+        if own is not None and fps is not None and not same_rate(own, fps):
             raise ParameterError(f"input {lab!r} is at {own:g} fps but fps={fps:g} was given")
         xs.append(x)
         names.append(n)
         rates[lab] = f
     ref = next(iter(rates.values()))
-    if any(not np.isclose(f, ref, rtol=1e-6) for f in rates.values()):
+    if not same_rate(*rates.values()):
         listed = ", ".join(f"{k} {v:g} fps" for k, v in rates.items())
         raise ParameterError(f"joint decomposition needs one frame rate; got {listed}; "
                              "resample the inputs first")

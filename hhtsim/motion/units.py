@@ -39,7 +39,8 @@ class UnitGuess:
         A key of ``KNOWN_UNITS_M``, or "normalised" when no known unit gives a plausible
         height and the skeleton was scaled to ``NOMINAL_HEIGHT_M``.
     height_units : float
-        Standing height in file units (median head-to-foot extent along the up axis).
+        Standing height in file units (median head-to-foot extent along the up axis; see
+        :func:`skeleton_height` for clips with floor work).
     height_m : float
         The same in metres under the chosen unit.
     """
@@ -48,6 +49,13 @@ class UnitGuess:
     unit: str
     height_units: float
     height_m: float
+
+
+#: A clip whose upright frames stand this much taller than its median frame spends much of
+#: its time crouched, kneeling or on the floor: its height comes from the upright frames.
+FLOOR_WORK_RATIO = 1.10
+#: The share of frames taken as upright in such a clip (the top tenth of the arms-free extent).
+_UPRIGHT_PERCENTILE = 90.0
 
 
 def _sample_frames(motion: Motion, n: int = 120) -> Motion:
@@ -81,26 +89,48 @@ def detect_up_axis(motion: Motion) -> str:
     """"Y" or "Z": the axis along which the body is tallest in most frames.
 
     Per frame (not over time, so travelling does not count) the extent of all joints is
-    measured along Y and Z; the larger median wins. BVH files are nearly always Y up.
+    measured along Y and Z; the larger 90th percentile over frames wins (Y unless Z is 1.2
+    times larger: BVH files are nearly always Y up). A percentile, not the median, so that a
+    dance lying on the floor for most of the clip is still read by its upright frames.
     """
     if motion.n_frames == 0:
         return "Y"
     pts = _file_points(_sample_frames(motion))
-    ext = pts.max(axis=1) - pts.min(axis=1)
-    return "Z" if np.median(ext[:, 2]) > 1.2 * np.median(ext[:, 1]) else "Y"
+    ext = np.percentile(pts.max(axis=1) - pts.min(axis=1), _UPRIGHT_PERCENTILE, axis=0)
+    return "Z" if ext[2] > 1.2 * ext[1] else "Y"
 
 
 def skeleton_height(motion: Motion) -> float:
     """Standing height in file units: median over frames of the vertical extent of the body.
 
     Uses the file's up axis (``motion.skeleton.up_axis``) and End Sites (head top, toe tips).
+    A clip with floor work (the 90th percentile of the extent without the arms, which may reach
+    overhead, exceeds the median by more than ``FLOOR_WORK_RATIO``) gets that percentile
+    instead: a median would measure the kneeling or sitting figure. On the clips in
+    ../shared/data the ratio is 1.005-1.036, so their heights are the median.
     """
     if motion.n_frames == 0:
         raise ParameterError("cannot measure the height of a motion with no frames")
     pts = _file_points(_sample_frames(motion))
     axis = _AXIS[motion.skeleton.up_axis]
-    ext = pts[..., axis].max(axis=1) - pts[..., axis].min(axis=1)
-    return float(np.median(ext))
+    up = pts[..., axis]
+    median = float(np.median(up.max(axis=1) - up.min(axis=1)))
+    body = up[:, ~_arm_points(motion.skeleton)]
+    if body.shape[1] >= 2:
+        upright = float(np.percentile(body.max(axis=1) - body.min(axis=1), _UPRIGHT_PERCENTILE))
+        if upright > FLOOR_WORK_RATIO * median:
+            return upright
+    return median
+
+
+def _arm_points(sk) -> np.ndarray:
+    """Mask over the points of :func:`_file_points`: True for arm joints and their End Sites."""
+    from .groups import classify_joints
+
+    cls = classify_joints(sk)
+    arm = [cls[n][1] == "arm" for n in sk.joint_names]
+    arm += [arm[p] for p in sk.end_site_parents]
+    return np.asarray(arm, dtype=bool)[_body_points(sk)]
 
 
 def detect_length_unit(motion: Motion) -> UnitGuess:

@@ -9,7 +9,7 @@ from .mjcf import Humanoid, build_model, find_model, load_model
 from .report import QualityReport, fingerprint
 from .thresholds import Thresholds
 
-__all__ = ["check_motion", "humanoid_for"]
+__all__ = ["check_motion", "humanoid_for", "humanoid_for_blend"]
 
 
 def humanoid_for(motion: Motion, humanoid: Humanoid | None = None) -> Humanoid:
@@ -26,6 +26,22 @@ def humanoid_for(motion: Motion, humanoid: Humanoid | None = None) -> Humanoid:
     if path is not None:
         return load_model(path)
     return build_model(motion.skeleton, reference=motion)
+
+
+def humanoid_for_blend(result, name: str | None = None) -> Humanoid:
+    """The body to judge a blend on: built for the blend's skeleton and fitted to the base
+    dance's whole unedited performance (``result.performances[result.base]``), so the blend
+    is measured against the dancer it claims to be; a part of the clip (one spent kneeling, or
+    a second of it) would give a wrong height and feet.
+
+    Parameters
+    ----------
+    result : hhtsim.edit.BlendResult
+    name : str, optional
+        The MJCF model name (default ``"<base>_humanoid"``).
+    """
+    return build_model(result.motion.skeleton, reference=result.performances[result.base],
+                       name=name or f"{result.base}_humanoid")
 
 
 def check_motion(motion: Motion, humanoid: Humanoid | None = None,

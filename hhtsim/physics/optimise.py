@@ -141,8 +141,7 @@ def optimise_blend(scenario, *, data_root=None, cache_dir=None, lam: float = 0.5
 
     from ..edit.blend import run_blend
     from ..io.scenario import Scenario, load_scenario
-    from .check import check_motion
-    from .mjcf import build_model
+    from .check import check_motion, humanoid_for_blend
 
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario)
@@ -172,7 +171,7 @@ def optimise_blend(scenario, *, data_root=None, cache_dir=None, lam: float = 0.5
         result = run_blend(with_parameters(scenario, params, x), data_root=data_root,
                            cache_dir=cache_dir, progress=False)
         if body is None:  # one body for every evaluation: fitted to the unedited base dance
-            body = build_model(result.motion.skeleton, reference=result.sources[result.base])
+            body = humanoid_for_blend(result)
         report = check_motion(result.motion, body, th, progress=False)
         deviation = float(np.sum(((x - requested) / scales) ** 2))
         objective = report.penalty + lam * deviation
