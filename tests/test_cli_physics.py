@@ -157,3 +157,47 @@ def test_blend_check_fits_the_humanoid_to_the_whole_base_dance(blend_dances, ble
     lying = build_model(a.skeleton, reference=a.with_values(v[half:]))
     assert lying.height_m < 0.6 * standing.height_m  # what a body fitted to the part would be
     assert body.height_m == pytest.approx(standing.height_m, rel=0.03)
+
+
+def test_relative_gate_passes_a_blend_no_worse_than_its_source(blend_dances, blend_cache_dir, tmp_path, capsys):
+    """Limits no real clip meets: the identity blend fails the absolute gate, passes the
+    relative one (it is its source), and a blend that shakes the legs fails both."""
+    from hhtsim.io.scenario import write_scenario
+    from hhtsim.physics.thresholds import LIMIT_KEYS
+
+    tight = {f"max_{k}": 1e-9 for k in LIMIT_KEYS}
+    rc, reports = {}, {}
+    for name, ops, relative in (("abs", [], 0.0), ("rel", [], 1.25),
+                                ("shake", [{"op": "gain", "gain": 8.0, "joints": "legs",
+                                            "imfs": {"min_hz": 1.0}}], 1.25)):
+        d = {"description": name, "inputs": {"a": {"file": "a.bvh"}}, "decomposition": {"seed": 0},
+             "operations": ops, "output": {"skeleton": "a"},
+             "check": {**tight, "source_factor": relative}}
+        out = tmp_path / name
+        rc[name] = main(["blend", str(write_scenario(d, tmp_path / f"{name}.toml")), "--data",
+                         str(blend_dances), "-o", str(out), "--cache", str(blend_cache_dir), "-q", "--check"])
+        reports[name] = loads_strict((out / "quality.json").read_text())
+    capsys.readouterr()
+    assert (rc["abs"], rc["rel"], rc["shake"]) == (1, 0, 1)
+    rel = reports["rel"]
+    assert rel["thresholds"]["source_factor"] == 1.25 and rel["thresholds"]["allow"]
+    assert rel["limits"]["skating_mm_per_contact_frame"] == pytest.approx(
+        1.25 * reports["abs"]["summary"]["skating_mm_per_contact_frame"], rel=1e-9, abs=1e-9)
+    assert rel["penalty"] == reports["abs"]["penalty"]  # the penalty keeps the absolute limits
+
+
+def test_check_with_a_source_gates_relative_to_it(blend_dances, tmp_path, capsys):
+    from hhtsim.physics.thresholds import LIMIT_KEYS
+
+    a = str(blend_dances / "a.bvh")
+    tight = tmp_path / "tight.toml"
+    tight.write_text("".join(f"max_{k} = 1e-9\n" for k in LIMIT_KEYS))
+    assert main(["check", a, "--thresholds", str(tight), "-q"]) == 1
+    assert main(["check", a, "--thresholds", str(tight), "--source", a, "-q",
+                 "--report", str(tmp_path / "q.json")]) == 0
+    out = capsys.readouterr().out
+    assert "gate         relative:" in out and "1.25 x the worst source" in out
+    assert loads_strict((tmp_path / "q.json").read_text())["thresholds"]["source_factor"] == 1.25
+    _one_line(capsys, main(["check", a, "--source", str(blend_dances / "anon.bvh")]),
+              "--source", "anon.bvh", "not the skeleton of")
+    _one_line(capsys, main(["check", a, "--source", str(tmp_path / "none.bvh")]), "--source", "none.bvh")

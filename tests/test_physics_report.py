@@ -129,3 +129,38 @@ def test_default_thresholds_pass_every_unedited_real_clip():
         c = clip(relative(path))
         rep = check_motion(c.motion, progress=False)
         assert rep.verdict == "pass", (path.name, rep.failures)
+
+
+def test_relative_gate_raises_limits_to_the_worst_source_only_for_the_verdict():
+    th = Thresholds(source_factor=1.25)
+    H, fps = 1.7, 30.0
+    limits = th.limits(H, fps)
+    src_a = {k: 0.5 * v for k, v in limits.items()}
+    src_b = {**src_a, "pfc": 2.0 * limits["pfc"], "skate_ratio": float("nan")}
+    gate = th.relative_to([src_a, src_b])
+    assert gate.allow["pfc"] == pytest.approx(2.5 * limits["pfc"])  # 1.25 x the worse source
+    assert gate.allow["skate_ratio"] == pytest.approx(1.25 * src_a["skate_ratio"])  # NaN skipped
+    assert gate.gate_limit("pfc", H, fps) == pytest.approx(2.5 * limits["pfc"])
+    assert gate.gate_limit("skate_ratio", H, fps) == limits["skate_ratio"]  # the limit is higher
+    blend = {**src_a, "pfc": 2.4 * limits["pfc"]}
+    assert judge(blend, th, H, fps)[0] == "fail"  # absolute: over the limit
+    assert judge(blend, gate, H, fps)[0] == "pass"  # relative: no worse than 1.25 x its sources
+    worse = {**blend, "pfc": 2.6 * limits["pfc"]}
+    verdict, failures, _ = judge(worse, gate, H, fps)
+    assert verdict == "fail" and failures[0]["limit"] == pytest.approx(2.5 * limits["pfc"])
+    assert penalty(blend, gate, H, fps) == penalty(blend, th, H, fps)  # absolute limits
+    # off by default, and unchanged without sources
+    assert Thresholds().relative_to([src_b]) == Thresholds() and th.relative_to([]) is th
+    back = Thresholds.from_dict(gate.to_dict())
+    assert back.allow == gate.allow and back.source_factor == 1.25
+
+
+def test_relative_gate_settings_are_checked():
+    with pytest.raises(ParameterError, match="source_factor=0.5 must be 0 .off. or >= 1"):
+        Thresholds.from_dict({"source_factor": 0.5})
+    with pytest.raises(ParameterError, match="unknown allow \\['speed'\\]"):
+        Thresholds.from_dict({"allow": {"speed": 1.0}})
+    with pytest.raises(ParameterError, match="allow.pfc=-1.0 must be a finite number >= 0"):
+        Thresholds.from_dict({"allow": {"pfc": -1.0}})
+    th = Thresholds.from_dict({"allow": {"pfc": 100.0}})
+    assert judge({k: 0.0 for k in LIMIT_KEYS} | {"pfc": 99.0}, th, 1.7)[0] == "pass"

@@ -57,6 +57,7 @@ class Blended:
     fidelity: dict
     decomposition: dict
     humanoid: Any = None  # fitted to the base dance's whole clip (see humanoid_for_blend)
+    sources: tuple = ()  # the dances aligned onto the blend's body (the relative gate)
 
 
 @dataclass(frozen=True)
@@ -118,14 +119,16 @@ def blend(job: Job, settings: BatchSettings, scenario, decomposed: dict) -> Blen
 
     return Blended(result.motion, {"blend_bvh": str(files["bvh"]), "blend_json": str(files["json"]),
                                    "spectrum": str(spectrum)},
-                   dict(result.fidelity), dict(decomposed), humanoid_for_blend(result))
+                   dict(result.fidelity), dict(decomposed), humanoid_for_blend(result),
+                   tuple(result.sources.values()))
 
 
 def check(job: Job, settings: BatchSettings, scenario, blended: Blended):
-    from ..physics.check import check_motion, humanoid_for
+    from ..physics.check import check_motion, humanoid_for, relative_thresholds
 
     body = humanoid_for(blended.motion, blended.humanoid)
-    report = check_motion(blended.motion, body, _thresholds(scenario), progress=False)
+    th = relative_thresholds(_thresholds(scenario), blended.sources, body)
+    report = check_motion(blended.motion, body, th, progress=False)
     report.write(Path(job.out_dir) / "quality.json")
     return report, body
 
@@ -140,7 +143,7 @@ def repair(job: Job, settings: BatchSettings, scenario, blended: Blended, checke
     from ..io.jsonio import write_json
     from ..physics.repair import repair as repair_motion
 
-    fixed, info = repair_motion(blended.motion, body, _thresholds(scenario), progress=False)
+    fixed, info = repair_motion(blended.motion, body, report.thresholds, progress=False)
     fixed_report = info["report"]  # the repaired motion's check, same humanoid and thresholds
     info = {k: v for k, v in info.items() if k != "report"}
     write_bvh(fixed, out / "repaired.bvh")

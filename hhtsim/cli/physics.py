@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..errors import ParameterError
 from ._common import (
     InFile,
     add_quiet,
@@ -17,6 +18,9 @@ from ._common import (
 )
 
 __all__ = ["register"]
+
+#: The relative gate's factor when --source is given and the thresholds set none.
+DEFAULT_SOURCE_FACTOR = 1.25
 
 
 def register(sub) -> None:
@@ -59,6 +63,11 @@ def _common_flags(p) -> None:
                         "else one fitted to this file)")
     p.add_argument("--thresholds", metavar="THRESHOLDS.toml", default=None,
                    help="detection settings and limits (keys of hhtsim.physics.Thresholds)")
+    p.add_argument("--source", metavar="SOURCE.bvh", action="append", default=[],
+                   help="an unedited clip on the same skeleton that the motion was made from "
+                        "(repeatable): relative gate, a metric fails only above both its limit "
+                        f"and SOURCE_FACTOR x the worst source's (the thresholds' source_factor, "
+                        f"else {DEFAULT_SOURCE_FACTOR:g})")
     p.add_argument("--keep-rest-frame", action="store_true", help="do not drop a detected rest-pose frame 0")
     p.add_argument("--no-dynamics", action="store_true", help="skip the mj_inverse pass")
     add_quiet(p)
@@ -74,6 +83,8 @@ def _prepare(args):
         check_input_file(args.model, "--model")
     if args.thresholds is not None:
         check_input_file(args.thresholds, "--thresholds")
+    for src in args.source:
+        check_input_file(src, "--source")
     if getattr(args, "report", None) is not None:
         check_output_file(args.report, "--report", suffixes=(".json",), inputs=[args.file])
     if getattr(args, "output", None) is not None and args.func is _cmd_repair:
@@ -84,13 +95,35 @@ def _prepare(args):
         motion = load_for_decomposition(args.file, keep_rest_frame=args.keep_rest_frame)
         if body is not None:
             body.check_motion(motion)
-    return motion, body, th
+    sources = []
+    for src in args.source:
+        with InFile(src):
+            m = load_for_decomposition(src, keep_rest_frame=args.keep_rest_frame)
+            if not m.skeleton.same_layout(motion.skeleton):
+                raise ParameterError(f"--source {src}: not the skeleton of {args.file} (the relative "
+                                     "gate compares clips on one body); retarget it first")
+            sources.append(m.replace(skeleton=motion.skeleton))
+    if sources and not th.source_factor:
+        th = th.replace(source_factor=DEFAULT_SOURCE_FACTOR)
+    return motion, body, th, sources
+
+
+def _gate(args, motion, body, th, sources):
+    """(humanoid, thresholds): the relative gate's limits when --source clips were given."""
+    from ..physics.check import humanoid_for, relative_thresholds
+
+    body = humanoid_for(motion, body)
+    for src, m in zip(args.source, sources):
+        with InFile(src):
+            th = relative_thresholds(th, [m], body)  # allow accumulates the worst source
+    return body, th
 
 
 def _cmd_check(args) -> int:
     from ..physics.check import check_motion
 
-    motion, body, th = _prepare(args)
+    motion, body, th, sources = _prepare(args)
+    body, th = _gate(args, motion, body, th, sources)
     with InFile(args.file):
         report = check_motion(motion, body, th, progress=not args.quiet, dynamics=not args.no_dynamics)
     print(f"{args.file}: {motion.n_frames} frames at {motion.fps:g} fps")
@@ -103,12 +136,11 @@ def _cmd_check(args) -> int:
 
 def _cmd_repair(args) -> int:
     from ..io.bvh import write_bvh
-    from ..physics.check import humanoid_for
     from ..physics.repair import repair
 
-    motion, body, th = _prepare(args)
+    motion, body, th, sources = _prepare(args)
+    body, th = _gate(args, motion, body, th, sources)
     with InFile(args.file):
-        body = humanoid_for(motion, body)
         fixed, info = repair(motion, body, th, self_penetration=not args.no_self,
                              lock_sliding=args.lock_sliding, dynamics=not args.no_dynamics,
                              progress=not args.quiet)
@@ -202,15 +234,15 @@ def blend_check_step(args, result, written) -> None:
     report of the delivered motion, ``written["gate"]`` 0 (pass) or 1 (fail).
     """
     from ..io.bvh import write_bvh
-    from ..physics.check import check_motion, humanoid_for_blend
+    from ..physics.check import check_motion, humanoid_for_blend, relative_thresholds
     from ..physics.mjcf import save_model
     from ..physics.repair import repair
 
     progress = not getattr(args, "quiet", False)
     out = Path(written["bvh"]).parent
-    th = args.physics_thresholds
     body = humanoid_for_blend(result)
     written["model"] = save_model(body, out / BLEND_MODEL)
+    th = relative_thresholds(args.physics_thresholds, result.sources.values(), body)
     report = check_motion(result.motion, body, th, progress=progress)
     written["quality"] = report.write(out / BLEND_QUALITY)
     print(f"\ncheck of the blend on a {body.height_m:.2f} m, {body.mass_kg:.0f} kg humanoid fitted to "

@@ -9,7 +9,7 @@ from .mjcf import Humanoid, build_model, find_model, load_model
 from .report import QualityReport, fingerprint
 from .thresholds import Thresholds
 
-__all__ = ["check_motion", "humanoid_for", "humanoid_for_blend"]
+__all__ = ["check_motion", "humanoid_for", "humanoid_for_blend", "relative_thresholds"]
 
 
 def humanoid_for(motion: Motion, humanoid: Humanoid | None = None) -> Humanoid:
@@ -42,6 +42,16 @@ def humanoid_for_blend(result, name: str | None = None) -> Humanoid:
     """
     return build_model(result.motion.skeleton, reference=result.performances[result.base],
                        name=name or f"{result.base}_humanoid")
+
+
+def relative_thresholds(thresholds: Thresholds, sources, humanoid: Humanoid) -> Thresholds:
+    """``thresholds`` with the relative gate's ``allow`` from checks of ``sources`` (Motions
+    on the humanoid's skeleton: a blend's dances aligned onto its body and frames) when
+    ``thresholds.source_factor`` > 0; else ``thresholds`` unchanged."""
+    if not thresholds.source_factor:
+        return thresholds
+    reports = [check_motion(m, humanoid, thresholds, progress=False) for m in sources]
+    return thresholds.relative_to(reports)
 
 
 def check_motion(motion: Motion, humanoid: Humanoid | None = None,
@@ -90,7 +100,7 @@ def check_motion(motion: Motion, humanoid: Humanoid | None = None,
     verdict, failures, missing = judge(summary, th, body.height_m, motion.fps)
     return QualityReport(
         fingerprint=fingerprint(motion), series=series, self_penetration_events=events,
-        summary=summary, thresholds=th, limits=th.limits(body.height_m, motion.fps), verdict=verdict,
+        summary=summary, thresholds=th, limits=th.gate_limits(body.height_m, motion.fps), verdict=verdict,
         failures=failures, penalty=total, penalty_terms=terms, missing=missing,
         humanoid={"height_m": body.height_m, "mass_kg": body.mass_kg, "sha256": body.sha256,
                   "build": dict(body.build)},

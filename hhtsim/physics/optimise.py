@@ -141,7 +141,7 @@ def optimise_blend(scenario, *, data_root=None, cache_dir=None, lam: float = 0.5
 
     from ..edit.blend import run_blend
     from ..io.scenario import Scenario, load_scenario
-    from .check import check_motion, humanoid_for_blend
+    from .check import check_motion, humanoid_for_blend, relative_thresholds
 
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario)
@@ -157,22 +157,23 @@ def optimise_blend(scenario, *, data_root=None, cache_dir=None, lam: float = 0.5
         scenario.check, source=f"{scenario.source} [check]")
     requested = np.array([p.requested for p in params])
     scales = np.array([p.scale for p in params])
-    body = None
+    body = gate = None
     cache: dict[tuple, tuple] = {}
     history: list[dict] = []
     bar = _progress("optimise blend", total=int(max_evals), unit="blend", show=progress)
 
     def evaluate(x):
-        nonlocal body
+        nonlocal body, gate
         x = np.clip(np.asarray(x, float), [p.lower for p in params], [p.upper for p in params])
         key = tuple(np.round(x, 9))
         if key in cache:
             return cache[key]
         result = run_blend(with_parameters(scenario, params, x), data_root=data_root,
                            cache_dir=cache_dir, progress=False)
-        if body is None:  # one body for every evaluation: fitted to the unedited base dance
+        if body is None:  # one body and gate for every evaluation: the sources do not change
             body = humanoid_for_blend(result)
-        report = check_motion(result.motion, body, th, progress=False)
+            gate = relative_thresholds(th, result.sources.values(), body)
+        report = check_motion(result.motion, body, gate, progress=False)
         deviation = float(np.sum(((x - requested) / scales) ** 2))
         objective = report.penalty + lam * deviation
         cache[key] = (objective, result, report, x)

@@ -37,14 +37,15 @@ def penalty(summary: dict, thresholds: Thresholds, height_m: float,
 
 def judge(summary: dict, thresholds: Thresholds, height_m: float,
           fps: float | None = None) -> tuple[str, list[dict], list[str]]:
-    """Verdict ("pass"/"fail"), the exceeded limits, and metrics that could not be computed."""
+    """Verdict ("pass"/"fail"), the exceeded gate limits (``max(limit, allow)``, see
+    :meth:`Thresholds.gate_limit`), and metrics that could not be computed."""
     failures, missing = [], []
     for key in LIMIT_KEYS:
         value = summary.get(key)
         if value is None or not math.isfinite(value):
             missing.append(key)
             continue
-        limit = thresholds.limit(key, height_m, fps)
+        limit = thresholds.gate_limit(key, height_m, fps)
         if value > limit:
             failures.append({"metric": key, "value": value, "limit": limit})
     return ("fail" if failures else "pass"), failures, missing

@@ -101,7 +101,8 @@ class QualityReport:
     summary : Mapping
         The metrics (keys of the README table) and ``penalty``.
     thresholds : Thresholds
-    limits : Mapping summary key -> limit for this figure's height
+    limits : Mapping summary key -> gate limit for this figure's height and frame rate
+        (``max(limit, allow)``: the absolute limit unless a relative gate raised it)
     verdict : str
         "pass" or "fail".
     failures : tuple of dict
@@ -207,6 +208,11 @@ class QualityReport:
             f"{s['root_residual_bw_p95']:.2f} body weights; support violations "
             f"{100 * s['support_violation_ratio']:.1f} % of contact frames"),
         ]
+        raised = [k for k, v in self.thresholds.allow.items()
+                  if v > self.thresholds.limit(k, s["height_m"], self.fingerprint.get("fps"))]
+        if self.thresholds.source_factor and raised:
+            lines.append(f"gate         relative: {len(raised)} limit(s) raised to "
+                         f"{self.thresholds.source_factor:g} x the worst source ({', '.join(raised)})")
         for f in self.failures:
             lines.append(f"over limit   {f['metric']} = {f['value']:.4g} > {f['limit']:.4g}")
         return "\n".join(lines)

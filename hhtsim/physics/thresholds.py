@@ -85,6 +85,18 @@ class Thresholds:
 
     Limits (verdict "fail" when any is exceeded): ``max_<summary key>``.
 
+    Relative gate
+    -------------
+    source_factor : 0 (off) or a factor >= 1. With it, ``hhtsim blend --check`` and the batch
+        gate also check the blend's sources (each dance as aligned onto the output body, same
+        frames) and a metric fails only where the blend exceeds both its limit and
+        ``source_factor`` times the worst source's value: real mocap that breaks an absolute
+        limit by itself (a floor offset, the dancer's own arm-to-torso contacts) is no fault of
+        the blend. The penalty still uses the absolute limits.
+    allow : Mapping summary key -> value (the metric's own units, for the figure checked)
+        Per-metric gate floors: the verdict fails a metric only above ``max(limit, allow)``.
+        Set by :meth:`relative_to` from the sources' reports; may be given by hand.
+
     weights : Mapping summary key -> weight of the penalty (see :mod:`hhtsim.physics.penalty`).
     """
 
@@ -112,11 +124,13 @@ class Thresholds:
     max_pfc: float = 7.3
     max_root_residual_bw_p95: float = 2.4
     max_support_violation_ratio: float = 0.28
+    source_factor: float = 0.0
+    allow: Mapping = field(default_factory=dict)
     weights: Mapping = field(default_factory=lambda: dict(DEFAULT_WEIGHTS))
 
     def __post_init__(self):
         for f in fields(self):
-            if f.name in ("weights", "scale_with_height"):
+            if f.name in ("weights", "allow", "scale_with_height"):
                 continue
             v = getattr(self, f.name)
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
@@ -130,16 +144,12 @@ class Thresholds:
                 raise ParameterError(f"thresholds: {k}={getattr(self, k)} must be > 0")
         if self.hysteresis < 1:
             raise ParameterError(f"thresholds: hysteresis={self.hysteresis} must be >= 1")
+        if 0 < self.source_factor < 1:
+            raise ParameterError(f"thresholds: source_factor={self.source_factor} must be 0 (off) or >= 1")
+        object.__setattr__(self, "allow", MappingProxyType(_metric_table(self.allow, "allow")))
         w = dict(self.weights)
-        bad = sorted(set(w) - set(DEFAULT_WEIGHTS))
-        if bad:
-            raise ParameterError(
-                f"thresholds: unknown weights {bad}; valid: {', '.join(DEFAULT_WEIGHTS)}")
-        merged = {**DEFAULT_WEIGHTS, **w} if w else dict(DEFAULT_WEIGHTS)
-        for k, v in merged.items():
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
-                raise ParameterError(f"thresholds: weights.{k}={v!r} must be a finite number >= 0")
-        object.__setattr__(self, "weights", MappingProxyType({k: float(v) for k, v in merged.items()}))
+        merged = {**DEFAULT_WEIGHTS, **_metric_table(w, "weights")}
+        object.__setattr__(self, "weights", MappingProxyType(merged))
 
     # -- scaling --------------------------------------------------------------------------
     def scale(self, height_m: float) -> float:
@@ -156,10 +166,32 @@ class Thresholds:
     def limits(self, height_m: float, fps: float | None = None) -> dict[str, float]:
         return {k: self.limit(k, height_m, fps) for k in LIMIT_KEYS}
 
+    def gate_limit(self, key: str, height_m: float, fps: float | None = None) -> float:
+        """The value above which summary ``key`` fails the verdict: ``max(limit, allow)``."""
+        return max(self.limit(key, height_m, fps), self.allow.get(key, 0.0))
+
+    def gate_limits(self, height_m: float, fps: float | None = None) -> dict[str, float]:
+        return {k: self.gate_limit(k, height_m, fps) for k in LIMIT_KEYS}
+
+    def relative_to(self, summaries) -> Thresholds:
+        """These thresholds with ``allow`` set to ``source_factor`` times the worst value of
+        each gated metric over ``summaries`` (the sources' report summaries, or reports);
+        unchanged when ``source_factor`` is 0 or there are no summaries. NaN values count as 0."""
+        summaries = [getattr(x, "summary", x) for x in summaries]
+        if not self.source_factor or not summaries:
+            return self
+        allow = {}
+        for key in LIMIT_KEYS:
+            vals = [float(s.get(key) or 0.0) for s in summaries]
+            worst = max((v for v in vals if math.isfinite(v)), default=0.0)
+            allow[key] = max(self.source_factor * worst, self.allow.get(key, 0.0))
+        return replace(self, allow=allow)
+
     # -- dict / file ----------------------------------------------------------------------
     def to_dict(self) -> dict:
         d = {f.name: getattr(self, f.name) for f in fields(self)}
         d["weights"] = dict(self.weights)
+        d["allow"] = dict(self.allow)
         return d
 
     @classmethod
@@ -180,10 +212,11 @@ class Thresholds:
                 raise ParameterError(
                     f"{source}: unknown key {k!r}{hint}; valid keys: {', '.join(valid)}")
         kw = dict(d)
-        if "weights" in kw:
-            if not isinstance(kw["weights"], Mapping):
-                raise ParameterError(f"{source}: weights must be a table")
-            kw["weights"] = dict(kw["weights"])
+        for table in ("weights", "allow"):
+            if table in kw:
+                if not isinstance(kw[table], Mapping):
+                    raise ParameterError(f"{source}: {table} must be a table")
+                kw[table] = dict(kw[table])
         try:
             return cls(**kw)
         except ParameterError as exc:
@@ -191,6 +224,17 @@ class Thresholds:
 
     def replace(self, **changes) -> Thresholds:
         return replace(self, **changes)
+
+
+def _metric_table(table: Mapping, name: str) -> dict[str, float]:
+    """A {gated summary key: finite number >= 0} table, checked (``name``: weights, allow)."""
+    bad = sorted(set(table) - set(DEFAULT_WEIGHTS))
+    if bad:
+        raise ParameterError(f"thresholds: unknown {name} {bad}; valid: {', '.join(DEFAULT_WEIGHTS)}")
+    for k, v in table.items():
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < 0:
+            raise ParameterError(f"thresholds: {name}.{k}={v!r} must be a finite number >= 0")
+    return {k: float(v) for k, v in table.items()}
 
 
 def read_thresholds(path) -> Thresholds:
