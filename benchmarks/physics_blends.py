@@ -29,7 +29,8 @@ KEYS = (("skating_mm_per_contact_frame", "skate mm/fr"), ("skating_total_m", "sk
 def main(argv) -> int:
     from hhtsim.edit.blend import run_blend
     from hhtsim.io.scenario import load_scenario
-    from hhtsim.physics import build_model, check_motion
+    from hhtsim.physics import check_motion
+    from hhtsim.physics.check import humanoid_for_blend
     from hhtsim.physics.repair import repair
     from hhtsim.physics.thresholds import Thresholds
 
@@ -47,8 +48,9 @@ def main(argv) -> int:
         t0 = time.perf_counter()
         res = run_blend(sc, data_root=data, cache_dir=cache, progress=False)
         th = Thresholds.from_dict(sc.check, source=f"{path.name} [check]")
-        body = build_model(res.motion.skeleton, reference=res.sources[res.base])
+        body = humanoid_for_blend(res)  # as hhtsim blend --check: fitted to the whole base clip
         rows = [(f"source {k}", check_motion(m, body, th, progress=False)) for k, m in res.sources.items()]
+        th = th.relative_to([rep for _, rep in rows])  # the scenario's relative gate, if it sets one
         _, info = repair(res.motion, body, th, progress=False)
         rows += [("blend", check_motion(res.motion, body, th, progress=False)), ("repaired", info["report"])]
         for label, rep in rows:

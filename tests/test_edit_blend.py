@@ -422,3 +422,35 @@ def test_fig2_with_bandai_as_perfume_and_iclone_as_salsa(blend_cache_dir, tmp_pa
     dec = r.report["decomposition"]
     assert len(dec["trend_only_channels"]) > 0.3 * len(dec["channels"])
     assert np.isfinite(r.motion.values).all() and r.motion.skeleton.n_joints == 100
+
+
+def test_a_base_dance_without_root_translation_names_the_table_and_the_fix(dances, blend_cache_dir, tmp_path):
+    """An in-place clip (root with rotation channels only) as the base: a trend from a dance
+    placed onto it cannot be turned and shifted; the error says which table and what to set."""
+    from dataclasses import replace
+
+    from hhtsim.errors import ScenarioError
+    from hhtsim.io.bvh import read_bvh, write_bvh
+
+    a = read_bvh(dances / "a.bvh")
+    sk = a.skeleton
+    r = sk.roots[0]
+    keep = np.ones(sk.n_channels, dtype=bool)
+    keep[sk.position_columns[r]] = False
+    channels = tuple(ch[3:] if j == r else ch for j, ch in enumerate(sk.channels))
+    still = hhtsim.Motion(replace(sk, channels=channels), a.values[:, keep], a.fps)
+    write_bvh(still, tmp_path / "still.bvh")
+    write_bvh(read_bvh(dances / "lean.bvh"), tmp_path / "lean.bvh")
+    d = {"description": "in place", "inputs": {"still": {"file": "still.bvh"}, "lean": {"file": "lean.bvh"}},
+         "decomposition": {"seed": 0}, "operations": [{"op": "trend", "from": "lean"}],
+         "output": {"skeleton": "still"}}
+    path = write_scenario(d, tmp_path / "in_place.toml")
+    with pytest.raises(ScenarioError, match=r"\[align\] root = 'start' places lean on the skeleton of "
+                                            r"still \(still.bvh\).*set root = \"keep\""):
+        _run(path, blend_cache_dir)
+    d["align"] = {"root": "keep"}
+    with pytest.raises(ScenarioError, match=r"\[output\] floor = 'base' on still \(still.bvh\).*set floor = \"keep\""):
+        _run(write_scenario(d, tmp_path / "in_place_keep.toml"), blend_cache_dir)
+    d["output"]["floor"] = "keep"
+    r = _run(write_scenario(d, tmp_path / "in_place_kept.toml"), blend_cache_dir)
+    assert r.motion.skeleton.channels == still.skeleton.channels  # the layout of the in-place rig

@@ -588,7 +588,11 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
                 infos[n]["retarget"] = {**m.meta["retarget"], "bone_agreement": agree}
                 bar.set_postfix_str(f"{n}: median cos {agree['median_cos']:.4f}")
             if al.enabled and al.root != "keep":
-                m, infos[n]["placement"] = place_root(m, aligned[base], _pelvis(target), al.root)
+                try:
+                    m, infos[n]["placement"] = place_root(m, aligned[base], _pelvis(target), al.root)
+                except ParameterError as exc:
+                    raise _err(sc, "align", f"root = {al.root!r} places {n} on the skeleton of {base} "
+                               f"({paths[base].name}): {exc}; set root = \"keep\"") from None
             aligned[n] = m
             bar.update(1)
     timings["retarget_s"] = time.perf_counter() - t0
@@ -858,7 +862,11 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
     motion = _motion_of(prep, result.reconstruct())
     floor_info = None
     if sc.output.floor != "keep":
-        motion, floor_info = _onto_the_floor(prep, motion, records, sc.output.floor)
+        try:
+            motion, floor_info = _onto_the_floor(prep, motion, records, sc.output.floor)
+        except ParameterError as exc:
+            raise _err(sc, "output", f"floor = {sc.output.floor!r} on {prep.base} "
+                       f"({prep.dances[prep.base].path.name}): {exc}; set floor = \"keep\"") from None
     motion = Motion(motion.skeleton, motion.values, motion.fps, {
         "source": None, "blend": sc.name, "base": prep.base,
         "length_unit_m": motion.skeleton.length_unit_m,
