@@ -220,3 +220,21 @@ def test_every_long_command_takes_q_and_quiet(command):
     sub = next(a for a in build_parser()._actions if getattr(a, "choices", None))
     flags = {s for a in sub.choices[command]._actions for s in a.option_strings}
     assert {"-q", "--quiet"} <= flags
+
+
+@pytest.mark.parametrize("command, module, func", [("check", "physics", "_cmd_check"),
+                                                   ("render", "render", "_cmd_render"),
+                                                   ("batch", "batch", "_cmd_batch")])
+def test_every_command_prints_warnings_as_one_line(command, module, func, monkeypatch, capsys, tmp_path):
+    import importlib
+    import warnings
+
+    def warn_and_succeed(args):
+        warnings.warn("something to know", UserWarning, stacklevel=2)
+        return 0
+
+    monkeypatch.setattr(importlib.import_module(f"hhtsim.cli.{module}"), func, warn_and_succeed)
+    argv = {"check": ["check", "x.bvh"], "render": ["render", "x.bvh", "-o", str(tmp_path / "x.png")],
+            "batch": ["batch", "x.toml", "-o", str(tmp_path / "b")]}[command]
+    assert main(argv) == 0
+    assert capsys.readouterr().err == "hhtsim: warning: something to know\n"

@@ -121,3 +121,20 @@ def test_replay_arrays_are_read_only(rng):
     with pytest.raises(ValueError):
         rep.geom_xpos[0, 0, 0] = 1.0
     assert rep.geom_xmat.shape == (4, rep.humanoid.model().ngeom, 3, 3)
+
+
+def test_an_in_place_clip_is_refused_with_the_reason():
+    """A root with rotation channels only hangs at its OFFSET: floor contact would mean nothing."""
+    from dataclasses import replace
+
+    from hhtsim.physics import check_motion
+
+    m = hhtsim.demo_motion(2.0)
+    sk = m.skeleton
+    r = sk.roots[0]
+    keep = np.ones(sk.n_channels, dtype=bool)
+    keep[sk.position_columns[r]] = False
+    channels = tuple(ch[3:] if j == r else ch for j, ch in enumerate(sk.channels))
+    still = hhtsim.Motion(replace(sk, channels=channels), m.values[:, keep], m.fps)
+    with pytest.raises(ParameterError, match="root 'Hips' has no position channels .an in-place clip."):
+        check_motion(still, progress=False)

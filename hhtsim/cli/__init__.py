@@ -13,7 +13,7 @@ import sys
 from .. import _progress
 from .._version import __version__
 from ..errors import HHTSimError
-from ._common import Parser, UsageError
+from ._common import Parser, UsageError, one_line_warnings
 
 __all__ = ["main", "build_parser"]
 
@@ -37,7 +37,8 @@ def main(argv=None) -> int:
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
-        with _progress.scoped():  # a command's --quiet ends with it
+        # a command's --quiet ends with it; warnings are one "hhtsim: warning: ..." line each
+        with _progress.scoped(), one_line_warnings():
             if getattr(args, "quiet", False):
                 _progress.set_enabled(False)
             return int(args.func(args) or 0)

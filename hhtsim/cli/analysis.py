@@ -22,7 +22,6 @@ from ._common import (
     check_output_file,
     load_for_decomposition,
     number,
-    one_line_warnings,
 )
 
 __all__ = ["register"]
@@ -161,11 +160,6 @@ def _tempo_range(text):
 
 
 def _cmd_analyze(args) -> int:
-    with one_line_warnings():
-        return _analyze(args)
-
-
-def _analyze(args) -> int:
     from ..batch.analysis import analyze_motions, format_comparison, write_analysis
     from ..motion.represent import to_signals
 
@@ -253,11 +247,6 @@ def format_imf_table(summ, iters=None) -> str:
 
 
 def _cmd_decompose(args) -> int:
-    with one_line_warnings():
-        return _decompose(args)
-
-
-def _decompose(args) -> int:
     from dataclasses import replace as dc_replace
 
     from ..hht.joint import decompose_together

@@ -114,18 +114,16 @@ def _validate(args):
 
 def _cmd_blend(args) -> int:
     from ..edit.blend import run_blend, write_blend
-    from ._common import one_line_warnings  # warnings as "hhtsim: warning: ..." lines
 
-    with one_line_warnings():
-        scenario, data, out, cache = _validate(args)
-        result = run_blend(scenario, data_root=data, cache_dir=cache, progress=not args.quiet)
-        written = write_blend(result, out)
-        _summary(result, written)
-        for step in post_steps(args):
-            rc = step(args, result, written)
-            if rc:
-                return int(rc)
-        return 0
+    scenario, data, out, cache = _validate(args)
+    result = run_blend(scenario, data_root=data, cache_dir=cache, progress=not args.quiet)
+    written = write_blend(result, out)
+    _summary(result, written)
+    for step in post_steps(args):
+        rc = step(args, result, written)
+        if rc:
+            return int(rc)
+    return 0
 
 
 def _summary(result, written) -> None:

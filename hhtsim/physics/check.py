@@ -5,7 +5,7 @@ from __future__ import annotations
 from .._progress import note
 from ..errors import ParameterError
 from ..motion.motion import Motion
-from .mjcf import Humanoid, build_model, find_model, load_model
+from .mjcf import Humanoid, build_model, find_model, joint_plan, load_model
 from .report import QualityReport, fingerprint
 from .thresholds import Thresholds
 
@@ -90,6 +90,11 @@ def check_motion(motion: Motion, humanoid: Humanoid | None = None,
         raise ParameterError(f"thresholds must be a Thresholds, got {type(th).__name__}")
     body = humanoid_for(motion, humanoid)
     motion = motion.replace(skeleton=body.skeleton)
+    if not joint_plan(body.skeleton).free:
+        roots = ", ".join(repr(body.skeleton.joint_names[r]) for r in body.skeleton.roots)
+        # without the root's path the body hangs at its OFFSET: floor contact means nothing
+        raise ParameterError(f"root {roots} has no position channels (an in-place clip): the physics "
+                             "check needs the root's path over the floor; export the clip with root translation")
     rep = replay(motion, body, progress=progress)
     wrench = root_wrench(motion, body, cutoff_hz=th.dynamics_cutoff_hz, progress=progress) if dynamics else None
     if progress:
