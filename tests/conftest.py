@@ -91,6 +91,20 @@ def real_bvh(relative: str) -> Path:
     return p
 
 
+def in_place(motion):
+    """``motion`` with its root's position channels removed (an in-place clip)."""
+    from dataclasses import replace
+
+    import hhtsim
+
+    sk = motion.skeleton
+    r = sk.roots[0]
+    keep = np.ones(sk.n_channels, dtype=bool)
+    keep[sk.position_columns[r]] = False
+    channels = tuple(ch[3:] if j == r else ch for j, ch in enumerate(sk.channels))
+    return hhtsim.Motion(replace(sk, channels=channels), motion.values[:, keep], motion.fps)
+
+
 @pytest.fixture
 def rng() -> np.random.Generator:
     """A fresh ``np.random.default_rng`` with a fixed seed (same numbers in every test run)."""

@@ -427,18 +427,12 @@ def test_fig2_with_bandai_as_perfume_and_iclone_as_salsa(blend_cache_dir, tmp_pa
 def test_a_base_dance_without_root_translation_names_the_table_and_the_fix(dances, blend_cache_dir, tmp_path):
     """An in-place clip (root with rotation channels only) as the base: a trend from a dance
     placed onto it cannot be turned and shifted; the error says which table and what to set."""
-    from dataclasses import replace
+    from conftest import in_place
 
     from hhtsim.errors import ScenarioError
     from hhtsim.io.bvh import read_bvh, write_bvh
 
-    a = read_bvh(dances / "a.bvh")
-    sk = a.skeleton
-    r = sk.roots[0]
-    keep = np.ones(sk.n_channels, dtype=bool)
-    keep[sk.position_columns[r]] = False
-    channels = tuple(ch[3:] if j == r else ch for j, ch in enumerate(sk.channels))
-    still = hhtsim.Motion(replace(sk, channels=channels), a.values[:, keep], a.fps)
+    still = in_place(read_bvh(dances / "a.bvh"))
     write_bvh(still, tmp_path / "still.bvh")
     write_bvh(read_bvh(dances / "lean.bvh"), tmp_path / "lean.bvh")
     d = {"description": "in place", "inputs": {"still": {"file": "still.bvh"}, "lean": {"file": "lean.bvh"}},

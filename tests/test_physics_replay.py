@@ -125,16 +125,10 @@ def test_replay_arrays_are_read_only(rng):
 
 def test_an_in_place_clip_is_refused_with_the_reason():
     """A root with rotation channels only hangs at its OFFSET: floor contact would mean nothing."""
-    from dataclasses import replace
+    from conftest import in_place
 
     from hhtsim.physics import check_motion
 
-    m = hhtsim.demo_motion(2.0)
-    sk = m.skeleton
-    r = sk.roots[0]
-    keep = np.ones(sk.n_channels, dtype=bool)
-    keep[sk.position_columns[r]] = False
-    channels = tuple(ch[3:] if j == r else ch for j, ch in enumerate(sk.channels))
-    still = hhtsim.Motion(replace(sk, channels=channels), m.values[:, keep], m.fps)
+    still = in_place(hhtsim.demo_motion(2.0))
     with pytest.raises(ParameterError, match="root 'Hips' has no position channels .an in-place clip."):
         check_motion(still, progress=False)
