@@ -108,6 +108,7 @@ def test_blend_check_repair_uses_the_scenario_check_table(blend_dances, blend_ca
     assert rc == (0 if report["verdict"] == "pass" else 1)
     assert report["thresholds"]["max_pfc"] == 100.0
     assert "plants locked" in text and (out / "humanoid.xml").is_file()
+    assert (out / "quality.png").stat().st_size > 10_000  # the repaired blend's findings, drawn
     assert read_bvh(out / "repaired.bvh").skeleton.channels == read_bvh(out / "blend.bvh").skeleton.channels
     assert loads_strict((out / "quality.json").read_text())["format"] == "hhtsim.quality"
     d["check"] = {"max_pfc": 100.0, "speed": 1}
@@ -201,3 +202,14 @@ def test_check_with_a_source_gates_relative_to_it(blend_dances, tmp_path, capsys
     _one_line(capsys, main(["check", a, "--source", str(blend_dances / "anon.bvh")]),
               "--source", "anon.bvh", "not the skeleton of")
     _one_line(capsys, main(["check", a, "--source", str(tmp_path / "none.bvh")]), "--source", "none.bvh")
+
+
+def test_check_draws_its_findings(blend_dances, tmp_path, capsys):
+    from matplotlib.image import imread
+
+    a = str(blend_dances / "a.bvh")
+    rc = main(["check", a, "--plot", str(tmp_path / "q.png"), "-q"])
+    assert rc in (0, 1) and imread(tmp_path / "q.png").shape[:2] == (900, 1000)
+    assert f"wrote {tmp_path / 'q.png'}" in capsys.readouterr().out
+    _one_line(capsys, main(["check", a, "--plot", str(tmp_path / "q.jpg")]), "--plot", ".png")
+    _one_line(capsys, main(["check", a, "--plot", str(tmp_path / "none" / "q.png")]), "--plot")

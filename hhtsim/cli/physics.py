@@ -30,6 +30,9 @@ def register(sub) -> None:
     c.add_argument("file", metavar="FILE.bvh")
     _common_flags(c)
     c.add_argument("--report", metavar="OUT.json", default=None, help="write the quality report (JSON)")
+    c.add_argument("--plot", metavar="OUT.png", default=None,
+                   help="draw the findings frame by frame (feet, skating, floor, self-penetration, "
+                        "root force) with the limits")
     c.set_defaults(func=_cmd_check)
 
     r = sub.add_parser(
@@ -87,6 +90,8 @@ def _prepare(args):
         check_input_file(src, "--source")
     if getattr(args, "report", None) is not None:
         check_output_file(args.report, "--report", suffixes=(".json",), inputs=[args.file])
+    if getattr(args, "plot", None) is not None:
+        check_output_file(args.plot, "--plot", suffixes=(".png",), inputs=[args.file])
     if getattr(args, "output", None) is not None and args.func is _cmd_repair:
         check_output_file(args.output, "-o", suffixes=(".bvh",), inputs=[args.file])
     th = read_thresholds(args.thresholds) if args.thresholds is not None else Thresholds()
@@ -131,6 +136,10 @@ def _cmd_check(args) -> int:
     if args.report:
         report.write(args.report)
         print(f"wrote {args.report}")
+    if args.plot:
+        from ..render.quality_plot import plot_quality
+
+        print(f"wrote {plot_quality(report, args.plot, title=Path(args.file).name)}")
     return 0 if report.passed else 1
 
 
@@ -195,14 +204,15 @@ BLEND_MODEL = "humanoid.xml"
 BLEND_QUALITY = "quality.json"
 BLEND_REPAIRED = "repaired.bvh"
 BLEND_REPAIRED_QUALITY = "repaired_quality.json"
+BLEND_QUALITY_PLOT = "quality.png"  # the delivered motion's findings, frame by frame
 
 
 def add_blend_arguments(b) -> None:
     """``--check`` and ``--repair`` for ``hhtsim blend``."""
     b.add_argument("--check", action="store_true",
                    help="replay the blend on a humanoid fitted to the base dance and judge it with "
-                        "the scenario's [check] table: OUTDIR/quality.json, OUTDIR/humanoid.xml; "
-                        "exit 1 when it fails")
+                        "the scenario's [check] table: OUTDIR/quality.json, quality.png, "
+                        "humanoid.xml; exit 1 when it fails")
     b.add_argument("--repair", action="store_true",
                    help="also repair it (implies --check): OUTDIR/repaired.bvh and "
                         "OUTDIR/repaired_quality.json; the gate is then the repaired motion's")
@@ -231,12 +241,14 @@ def blend_check_step(args, result, written) -> None:
     Writes OUTDIR/humanoid.xml (``written["model"]``, fitted to the base dance's unedited
     clip), OUTDIR/quality.json, and with --repair OUTDIR/repaired.bvh and
     OUTDIR/repaired_quality.json (``written["repaired_bvh"]``); ``written["quality"]`` is the
-    report of the delivered motion, ``written["gate"]`` 0 (pass) or 1 (fail).
+    report of the delivered motion, drawn in OUTDIR/quality.png (``written["quality_plot"]``),
+    ``written["gate"]`` 0 (pass) or 1 (fail).
     """
     from ..io.bvh import write_bvh
     from ..physics.check import check_motion, humanoid_for_blend, relative_thresholds
     from ..physics.mjcf import save_model
     from ..physics.repair import repair
+    from ..render.quality_plot import plot_quality
 
     progress = not getattr(args, "quiet", False)
     out = Path(written["bvh"]).parent
@@ -260,6 +272,10 @@ def blend_check_step(args, result, written) -> None:
         print(f"wrote {written['repaired_bvh']} and {written['quality']}")
     else:
         print(f"wrote {written['quality']}")
+    what = "repaired blend" if delivered is not report else "blend"
+    written["quality_plot"] = plot_quality(delivered, out / BLEND_QUALITY_PLOT,
+                                           title=f"{result.report['scenario']['name']}: {what}")
+    print(f"wrote {written['quality_plot']}")
     written["gate"] = 0 if delivered.passed else 1
 
 
