@@ -26,6 +26,32 @@ def test_rest_frame_detected_exactly_where_the_data_has_one(path):
     np.testing.assert_array_equal(dropped.values, motion.values[int(expected):])
 
 
+@pytest.mark.parametrize("path", real_bvh_params())
+@pytest.mark.parametrize("seconds", [10.0, 3.0, 1.0, 0.5])
+def test_rest_frame_found_in_the_first_seconds_of_a_file_too(path, seconds):
+    """A short excerpt from a file's start keeps its verdict (the salsa T-pose swings into the
+    take over 3-4 frames, which in a short clip the percentile test alone missed)."""
+    motion = hhtsim.read_bvh(path)
+    head = motion.with_values(motion.values[: max(8, int(seconds * motion.fps))])
+    expected = any(key in path.as_posix() for key in REST_FAMILIES)
+    assert hhtsim.detect_rest_frame(head) == expected, rest_frame_score(head)
+
+
+def test_a_t_pose_that_swings_into_the_take_is_a_rest_frame():
+    motion = hhtsim.demo_motion(seconds=2.0, fps=120.0)
+    vals = np.array(motion.values)
+    rot = motion.skeleton.rotation_columns[motion.skeleton.has_rotation].ravel()
+    # frame 0 a calibration pose 30 deg off on every rotation, frames 1-3 swinging into the
+    # take in ever smaller steps, as the CMU salsa captures do
+    take = vals[4, rot].copy()
+    for k, w in enumerate((0.0, 0.3, 0.55, 0.8)):
+        vals[k, rot] = take + (1.0 - w) * 30.0
+    swing = motion.with_values(vals)
+    assert rest_frame_score(swing) < 1.5  # the percentile test alone misses it
+    assert hhtsim.detect_rest_frame(swing)
+    assert not hhtsim.detect_rest_frame(motion)
+
+
 def test_drop_rest_frame_on_a_constructed_t_pose():
     motion = hhtsim.demo_motion(seconds=3.0)
     assert not hhtsim.detect_rest_frame(motion)

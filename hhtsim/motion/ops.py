@@ -12,6 +12,9 @@ from .rotations import euler_to_quat, quat_to_euler, slerp_quats
 __all__ = ["rest_frame_score", "detect_rest_frame", "drop_rest_frame", "trim", "resample", "sample_at"]
 
 REST_SCORE_THRESHOLD = 1.5
+#: Frame 0's change against the clip's median change above which a frame 0 that is also the
+#: largest change of the clip counts as a rest pose (see :func:`detect_rest_frame`).
+REST_MEDIAN_RATIO = 8.0
 
 
 def _frame_jumps_deg(motion: Motion) -> np.ndarray:
@@ -31,20 +34,37 @@ def rest_frame_score(motion: Motion) -> float:
     rest of the clip. A calibration T-pose prepended to a take (Perfume, CMU salsa) scores
     2.3-8.2 on the shared data; ordinary first frames score at most 0.51.
     """
+    return _rest_scores(motion)[0]
+
+
+def _rest_scores(motion: Motion) -> tuple[float, float]:
+    """(rest_frame_score, frame 0's change / the median per-frame change of the rest)."""
     if motion.n_frames < 4:
-        return 0.0
+        return 0.0, 0.0
     ang = _frame_jumps_deg(motion)
     moving = ang[1:].max(axis=0) > 1e-3
     if not moving.any():
-        return 0.0
+        return 0.0, 0.0
     per_frame = ang[:, moving].mean(axis=1)
-    typical = np.percentile(per_frame[1:], 99.9)
-    return float(per_frame[0] / typical) if typical > 0 else float("inf") * (per_frame[0] > 0)
+    first = float(per_frame[0])
+    typical, median = np.percentile(per_frame[1:], 99.9), np.median(per_frame[1:])
+    return (first / typical if typical > 0 else float("inf") * (first > 0),
+            first / median if median > 0 else float("inf") * (first > 0))
 
 
 def detect_rest_frame(motion: Motion, threshold: float = REST_SCORE_THRESHOLD) -> bool:
-    """True when frame 0 is a rest (calibration) pose: ``rest_frame_score > threshold``."""
-    return rest_frame_score(motion) > threshold
+    """True when frame 0 is a rest (calibration) pose.
+
+    Either ``rest_frame_score > threshold``, or frame 0's change is the largest of the clip
+    (score >= 1) and more than ``REST_MEDIAN_RATIO`` times its median change: a T-pose whose
+    next frames still swing into the take (the CMU salsa files change 11, 9 and 6 degrees in
+    their first three frames), which in a clip of a few seconds leaves frame 0 no more than
+    1.2-1.4 times the percentile. On the shared data this finds the T-pose of the salsa files
+    cut to 0.5-10 s; over 2000 windows cut from the middle of every shared file it adds 3
+    detections to the percentile rule's 3.
+    """
+    score, ratio = _rest_scores(motion)
+    return score > threshold or (score >= 1.0 and ratio > REST_MEDIAN_RATIO)
 
 
 def drop_rest_frame(motion: Motion, *, force: bool = False) -> Motion:
