@@ -142,7 +142,10 @@ def test_corrupt_cache_entry_is_detected_and_recomputed_and_videos_are_linked(cl
     outcome = run_batch(jobs, settings, out, client=client, progress=False)
     (row,) = outcome.rows
     assert (out / row["outputs"]["video"]).stat().st_size > 1000
-    assert f'href="{row["outputs"]["video"]}"' in (out / "report.html").read_text()
+    page = (out / "report.html").read_text()
+    assert f'href="{row["outputs"]["video"]}"' in page
+    assert (out / row["outputs"]["findings"]).stat().st_size > 10_000  # the findings, drawn
+    assert f'href="{row["outputs"]["findings"]}">findings plot</a>' in page
     assert row["cache"]["recomputed_corrupt"] == 1 and row["cache"]["hits"] == 0
     before = read_bvh(out1 / f"scenarios/{row['scenario']}/blend.bvh").values
     assert np.array_equal(read_bvh(out / row["outputs"]["blend_bvh"]).values, before)  # same blend

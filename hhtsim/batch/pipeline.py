@@ -163,8 +163,12 @@ def render(job: Job, settings: BatchSettings, delivered: Delivered) -> dict:
     out = Path(job.out_dir)
     clip = prepare_clip(delivered.motion, humanoid=delivered.humanoid, report=delivered.report, progress=False)
     files = {"thumbnail": str(render_thumbnail(clip, out / "thumbnail.png"))}
-    if settings.render == "video":
+    if settings.render == "video":  # the full preview: video and the findings frame by frame
+        from ..render.quality_plot import plot_quality
+
         files["video"] = str(render_video(clip, out / "preview.mp4", report=delivered.report, progress=False))
+        what = "repaired blend" if delivered.repaired else "blend"
+        files["findings"] = str(plot_quality(delivered.report, out / "quality.png", title=f"{job.name}: {what}"))
     return files
 
 
