@@ -62,6 +62,7 @@ def test_unreachable_scheduler_on_loopback(scenario, tmp_path, capsys):
     (["--render", "gif"], "argument --render: invalid choice"),
     (["--data", "/no/such/data"], "--data /no/such/data: no such folder"),
     (["--connect-timeout", "0"], "argument --connect-timeout: 0: must be > 0"),
+    (["--lock-sliding", "--repair", "never"], "--lock-sliding needs a repair"),
 ])
 def test_bad_arguments(scenario, tmp_path, capsys, extra, needle):
     assert main(["batch", str(scenario), "-o", str(tmp_path / "out"), *extra]) == 2

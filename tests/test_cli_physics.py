@@ -213,3 +213,25 @@ def test_check_draws_its_findings(blend_dances, tmp_path, capsys):
     assert f"wrote {tmp_path / 'q.png'}" in capsys.readouterr().out
     _one_line(capsys, main(["check", a, "--plot", str(tmp_path / "q.jpg")]), "--plot", ".png")
     _one_line(capsys, main(["check", a, "--plot", str(tmp_path / "none" / "q.png")]), "--plot")
+
+
+def test_repair_names_lock_sliding_when_feet_slide_on_the_floor(tmp_path, capsys):
+    """The demo dance swept sideways at up to 0.94 m/s: its feet shuffle over the floor too fast
+    to be contacts, the plain repair leaves the skate ratio over its limit and says what treats it."""
+    import numpy as np
+
+    import hhtsim
+    from hhtsim.io.bvh import write_bvh
+
+    planted = hhtsim.demo_motion(seconds=6.0)
+    sk = planted.skeleton
+    values = np.array(planted.values)
+    values[:, sk.position_columns[sk.moving_roots[0]][0]] += 10.0 * np.sin(2 * np.pi * 1.5 * planted.times_s)
+    path = write_bvh(planted.with_values(values), tmp_path / "shuffle.bvh")
+    argv = ["repair", str(path), "--no-self", "--no-dynamics", "-q"]
+    assert main(argv + ["-o", str(tmp_path / "a.bvh")]) == 0
+    plain = capsys.readouterr().out
+    assert "over limit   skate_ratio" in plain and "hint" in plain and "--lock-sliding" in plain
+    assert main(argv + ["-o", str(tmp_path / "b.bvh"), "--lock-sliding"]) == 0
+    locked = capsys.readouterr().out
+    assert "over limit   skate_ratio" not in locked and "hint" not in locked

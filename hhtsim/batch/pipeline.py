@@ -143,7 +143,8 @@ def repair(job: Job, settings: BatchSettings, scenario, blended: Blended, checke
     from ..io.jsonio import write_json
     from ..physics.repair import repair as repair_motion
 
-    fixed, info = repair_motion(blended.motion, body, report.thresholds, progress=False)
+    fixed, info = repair_motion(blended.motion, body, report.thresholds, lock_sliding=settings.lock_sliding,
+                                progress=False)
     fixed_report = info["report"]  # the repaired motion's check, same humanoid and thresholds
     info = {k: v for k, v in info.items() if k != "report"}
     write_bvh(fixed, out / "repaired.bvh")

@@ -97,12 +97,16 @@ class BatchSettings:
     render : {"thumbnails", "video", "none"}
     repair : {"auto", "always", "never"}
         ``auto`` repairs a blend only when its check fails.
+    lock_sliding : bool
+        The repair also locks feet that stay on the floor while sliding too fast to count as
+        contacts (``hhtsim repair --lock-sliding``); off by default, since a glide may be the dance.
     """
 
     data_root: str | None = None
     cache_dir: str | None = None
     render: str = "thumbnails"
     repair: str = "auto"
+    lock_sliding: bool = False
 
     def __post_init__(self):
         if self.render not in RENDER_MODES:

@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 from ..errors import HHTSimError
-from ._common import add_quiet, check_input_file, check_output_dir, number
+from ._common import UsageError, add_quiet, check_input_file, check_output_dir, number
 
 __all__ = ["register"]
 
@@ -37,6 +37,8 @@ def register(sub) -> None:
                    help="previews to render (default thumbnails)")
     b.add_argument("--repair", choices=("auto", "always", "never"), default="auto",
                    help="repair blends: auto = only those that fail the check (default)")
+    b.add_argument("--lock-sliding", action="store_true",
+                   help="the repair also locks feet that slide on the floor too fast to count as contacts")
     b.add_argument("--resume", action="store_true",
                    help="continue a batch in OUTDIR: skip scenarios it already finished")
     b.add_argument("--retries", type=number(int, lo=0), default=2, metavar="N",
@@ -71,6 +73,8 @@ def _data_root(value) -> str | None:
 
 
 def _cmd_batch(args) -> int:
+    if args.lock_sliding and args.repair == "never":
+        raise UsageError("hhtsim batch: --lock-sliding needs a repair (--repair auto or always)")
     from ..batch.cluster import check_scheduler_address, parse_memory
     from ..batch.jobs import find_scenarios, make_jobs
     from ..batch.results import RESULTS_NAME, SUMMARY_NAME
@@ -92,7 +96,7 @@ def _cmd_batch(args) -> int:
     check_output_dir(cache, "--cache" if args.cache else "cache folder", create=False)
     jobs = make_jobs(files, out)
     settings = BatchSettings(data_root=data_root, cache_dir=str(cache.resolve()), render=args.render,
-                             repair=args.repair)
+                             repair=args.repair, lock_sliding=args.lock_sliding)
     outcome = run_batch(jobs, settings, out, workers=args.workers, scheduler=args.scheduler,
                         memory_per_worker=memory, retries=args.retries, resume=args.resume,
                         connect_timeout_s=args.connect_timeout, progress=not args.quiet)

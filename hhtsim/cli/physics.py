@@ -159,10 +159,18 @@ def _cmd_repair(args) -> int:
         print(f"wrote {args.output}")
         report = info["report"]
         print(report.format_summary())
+        _hint_lock_sliding(report, args.lock_sliding)
         if args.report:
             report.write(args.report)
             print(f"wrote {args.report}")
     return 0
+
+
+def _hint_lock_sliding(report, locked: bool) -> None:
+    """After a repair that left the skate ratio over its limit: the option that treats it."""
+    if not locked and any(f["metric"] == "skate_ratio" for f in report.failures):
+        print("hint         feet on the floor slide too fast to count as contacts, so no plant was "
+              "locked there; --lock-sliding locks them too")
 
 
 def _format_repair(info: dict) -> str:
@@ -269,6 +277,7 @@ def blend_check_step(args, result, written) -> None:
         written["quality"] = delivered.write(out / BLEND_REPAIRED_QUALITY)
         print("\n" + _format_repair(info))
         print(delivered.format_summary())
+        _hint_lock_sliding(delivered, getattr(args, "lock_sliding", False))
         print(f"wrote {written['repaired_bvh']} and {written['quality']}")
     else:
         print(f"wrote {written['quality']}")
