@@ -732,7 +732,8 @@ def decompose_prepared(prep: PreparedBlend, *, cache_dir=None, progress_on: bool
         keys.append(cache_key_digest(key))
         hit = cache is not None and key in cache
         label = f"blend: decompose {', '.join(group)} ({d.method}, {sum(c.values.shape[1] for c in part.values())} channels)"
-        note(label + (": cached" if hit else ""))
+        if progress_on:
+            note(label + (": cached" if hit else ""))
 
         def compute(part=part):
             return _decompose(part, d.method, opts, progress_on)

@@ -14,6 +14,7 @@ _EXPORTS = {
     "plot_hilbert_spectrum": "plots",
     "plot_imf_stack": "plots",
     "plot_marginal_spectra": "plots",
+    "plot_quality": "quality_plot",
     "render_video": "video",
     "render_contact_sheet": "video",
     "render_comparison": "video",
@@ -25,7 +26,7 @@ _EXPORTS = {
 
 __all__ = [  # the names of _EXPORTS
     "BACKENDS", "VIEWS", "plot_hht_vs_stft", "plot_hilbert_spectrum", "plot_imf_stack",
-    "plot_marginal_spectra", "prepare_clip", "render_comparison", "render_contact_sheet",
+    "plot_marginal_spectra", "plot_quality", "prepare_clip", "render_comparison", "render_contact_sheet",
     "render_thumbnail", "render_video",
 ]
 
