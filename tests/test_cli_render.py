@@ -120,6 +120,7 @@ def test_blend_render_previews_the_checked_blend(blend_dances, blend_cache_dir, 
     assert tuple(meta["size"]) == (96, 72)
     assert sum(1 for _ in reader) == report.fingerprint["n_frames"]
     assert Image.open(out / "contact_sheet.png").size == (6 * 240 + 5 * 4, 320)
+    assert Image.open(out / "spectrum.png").size == (900, 450)  # the blend's Hilbert spectrum
     assert "preview.mp4" in capsys.readouterr().out
     err = _error(capsys, ["blend", str(scen), "--data", str(blend_dances), "-o", str(out),
                           "--render", "--render-size", "95x72"])

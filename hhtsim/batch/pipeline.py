@@ -36,16 +36,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from .stages import BatchSettings, Job, Pipeline, Stage
 
-__all__ = ["SPECTRUM_FMAX_HZ", "Blended", "Delivered", "default_pipeline"]
+__all__ = ["Blended", "Delivered", "default_pipeline"]
 
 #: Summary entries that describe the clip and body rather than judge the motion.
 _NOT_METRICS = ("penalty", "n_frames", "duration_s", "height_m", "mass_kg")
-#: Top of the report's Hilbert spectra: dance rhythm lives well below this.
-SPECTRUM_FMAX_HZ = 8.0
 
 
 @dataclass(frozen=True)
@@ -97,24 +93,14 @@ def decompose(job: Job, settings: BatchSettings, scenario) -> dict:
     return info
 
 
-def _spectrum_png(dec, path: Path) -> Path:
-    from ..hht.spectra import hilbert_spectrum
-    from ..render.plots import plot_hilbert_spectrum
-
-    # as `hhtsim analyze` does: the channel whose IMFs carry the most energy
-    ch = int(np.argmax(np.sum(np.asarray(dec.imfs) ** 2, axis=(0, 1))))
-    fmax = min(SPECTRUM_FMAX_HZ, dec.fps / 2)
-    spec = hilbert_spectrum(dec, fmax=fmax, n_freqs=64, time_bin_s=max(1.0 / dec.fps, 0.05), channels=[ch])
-    return plot_hilbert_spectrum(spec, path, title=f"Hilbert spectrum: {dec.channel_names[ch]}",
-                                 figsize=(6.0, 3.0), dpi=64)
-
-
 def blend(job: Job, settings: BatchSettings, scenario, decomposed: dict) -> Blended:
     from ..edit.blend import run_blend, write_blend
 
     result = run_blend(scenario, data_root=settings.data_root, cache_dir=settings.cache_dir, progress=False)
     files = write_blend(result, job.out_dir)
-    spectrum = _spectrum_png(result.result, Path(job.out_dir) / "spectrum.png")
+    from ..render.plots import plot_decomposition_spectrum
+
+    spectrum = plot_decomposition_spectrum(result.result, Path(job.out_dir) / "spectrum.png")
     from ..physics.check import humanoid_for_blend
 
     return Blended(result.motion, {"blend_bvh": str(files["bvh"]), "blend_json": str(files["json"]),

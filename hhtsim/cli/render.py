@@ -178,13 +178,15 @@ def render_outputs(motion, out: Path, args, *, report=None, humanoid=None, ghost
 #: What ``hhtsim blend --render`` writes into the blend's output folder.
 BLEND_PREVIEW = "preview.mp4"
 BLEND_SHEET = "contact_sheet.png"
+BLEND_SPECTRUM = "spectrum.png"  # the edited decomposition's Hilbert spectrum
 
 
 def add_blend_render_arguments(b) -> None:
     """``hhtsim blend``'s ``--render`` flags."""
     b.add_argument("--render", action="store_true",
                    help=f"also write OUTDIR/{BLEND_PREVIEW} and OUTDIR/{BLEND_SHEET} of the result "
-                        "(checked and repaired when those steps ran), the base dance as a ghost")
+                        "(checked and repaired when those steps ran), the base dance as a ghost, "
+                        f"and OUTDIR/{BLEND_SPECTRUM}, the blend's Hilbert spectrum")
     b.add_argument("--render-size", type=parse_size, default=None, metavar="WxH",
                    help="preview video size (default 640x480; the sheet's shots are 240x320)")
 
@@ -210,7 +212,8 @@ def blend_render_step(args, result, written) -> None:
     MJCF humanoid) is the model it was checked on. A report matches the BVH as read back (the
     fingerprint allows for the 10 digits the file holds); one that does not describe the
     delivered motion is replaced by a check of it on the same model, with a note. Adds
-    ``written["preview"]`` and ``written["contact_sheet"]``.
+    ``written["preview"]``, ``written["contact_sheet"]`` and ``written["spectrum"]`` (the Hilbert
+    spectrum of the edited decomposition).
     """
     from .._progress import note
     from ..io.bvh import read_bvh
@@ -238,4 +241,8 @@ def blend_render_step(args, result, written) -> None:
     written["preview"] = v.render_video(clip, out_dir / BLEND_PREVIEW, ghost=ghost, progress=progress,
                                         size=getattr(args, "render_size", None) or (640, 480))
     written["contact_sheet"] = v.render_contact_sheet(clip, out_dir / BLEND_SHEET, progress=progress)
-    print(f"wrote {written['preview']} and {written['contact_sheet']}")
+    from ..render.plots import plot_decomposition_spectrum
+
+    written["spectrum"] = plot_decomposition_spectrum(result.result, out_dir / BLEND_SPECTRUM,
+                                                      figsize=(9.0, 4.5), dpi=100)
+    print(f"wrote {written['preview']}, {written['contact_sheet']} and {written['spectrum']}")

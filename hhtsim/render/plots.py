@@ -35,7 +35,13 @@ __all__ = [
     "plot_hht_vs_stft",
     "plot_imf_stack",
     "plot_marginal_spectra",
+    "plot_decomposition_spectrum",
+    "SPECTRUM_FMAX_HZ",
 ]
+
+#: Top of a blend's Hilbert spectrum (:func:`plot_decomposition_spectrum`): dance rhythm lives
+#: well below this.
+SPECTRUM_FMAX_HZ = 8.0
 
 _WEAK_BEAT = "white"
 _STRONG_BEAT = "red"
@@ -559,3 +565,19 @@ def plot_marginal_spectra(spectra: Mapping[str, MarginalSpectrum], path: str | o
     ax.legend(fontsize=9)
     ax.set_title(title or "Marginal Hilbert spectra", fontsize=10)
     return _save(fig, p, dpi)
+
+
+def plot_decomposition_spectrum(decomposition: Decomposition, path: str | os.PathLike, *,
+                                fmax: float = SPECTRUM_FMAX_HZ, figsize=(6.0, 3.0),
+                                dpi: float = 64) -> Path:
+    """The Hilbert spectrum of a decomposition's channel whose IMFs carry the most energy (as
+    ``hhtsim analyze`` picks it), up to ``fmax`` Hz (or Nyquist): a blend's or a batch row's
+    picture of its rhythm. Defaults: a 384 x 192 pixel thumbnail."""
+    from ..hht.spectra import hilbert_spectrum
+
+    dec = decomposition
+    ch = int(np.argmax(np.sum(np.asarray(dec.imfs) ** 2, axis=(0, 1))))
+    spec = hilbert_spectrum(dec, fmax=min(float(fmax), dec.fps / 2), n_freqs=64,
+                            time_bin_s=max(1.0 / dec.fps, 0.05), channels=[ch])
+    return plot_hilbert_spectrum(spec, path, title=f"Hilbert spectrum: {dec.channel_names[ch]}",
+                                 figsize=figsize, dpi=dpi)
