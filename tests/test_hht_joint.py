@@ -112,3 +112,18 @@ def test_frame_times_rounded_in_the_file_are_one_rate():
         else:
             with pytest.raises(ParameterError, match="needs one frame rate"):
                 decompose_together([s, other])
+
+
+def test_a_short_clip_of_a_large_rig_is_not_taken_for_a_transposed_array():
+    """Signals carry their time axis: 40 frames of 66 channels decompose without the
+    transpose warning, which a plain (C > T) array still gets."""
+    import warnings
+
+    s = hhtsim.to_signals(hhtsim.demo_motion(seconds=40 / 30, fps=30.0), "rotvec")
+    assert s.values.shape[1] > s.values.shape[0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        (d,) = decompose_together([s], noise_ratio=0.1, seed=0)
+    assert d.imfs.shape[1:] == s.values.shape
+    with pytest.warns(UserWarning, match="more channels .* than samples"):
+        decompose_together([s.values], fps=30.0, noise_ratio=0.1, seed=0)

@@ -699,12 +699,8 @@ def _decompose(inputs: Mapping[str, _Channels], method: str, options: Mapping,
                progress_on: bool) -> tuple[Decomposition, ...]:
     from ..hht.joint import decompose_together
 
-    with warnings.catch_warnings():
-        # the channels are time-first by construction; a short clip of a large rig simply has
-        # more channels than frames, which NA-MEMD handles (it warns in case of a transpose)
-        warnings.filterwarnings("ignore", message="signals have more channels", category=UserWarning)
-        return decompose_together(list(inputs.values()), method=method, labels=list(inputs),
-                                  progress=progress_on, **options)
+    return decompose_together(list(inputs.values()), method=method, labels=list(inputs),
+                              progress=progress_on, **options)
 
 
 def decompose_prepared(prep: PreparedBlend, *, cache_dir=None, progress_on: bool = True

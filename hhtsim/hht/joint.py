@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import warnings
 from collections.abc import Sequence
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -45,12 +45,23 @@ def _check_options(method: str, options: dict) -> None:
                              f"valid options are {valid}")
 
 
+@dataclass(frozen=True)
+class _TimeFirst:
+    """Checked (T, C) channels with their rate and names: a time axis the method need not
+    guess, so a short clip of a large rig (more channels than frames) is not taken for a
+    transposed array."""
+
+    values: np.ndarray
+    fps: float
+    channel_names: tuple[str, ...]
+
+
 def _run(method: str, x: np.ndarray, fps: float, names: tuple[str, ...], progress: bool,
          options: dict) -> Decomposition:
     f = _method_function(method)
     if f.__name__ == "emd":
         options = {**options, "method": method}
-    return f(x, fps=fps, channel_names=names, progress=progress, **options)
+    return f(_TimeFirst(x, fps, names), progress=progress, **options)
 
 
 def _fmt_len(n: int, fps: float) -> str:
