@@ -102,3 +102,46 @@ def test_demo_feet_and_hands():
     g = joint_groups(hhtsim.demo_skeleton())
     assert g["feet"] == ("LeftFoot", "LeftToe", "RightFoot", "RightToe")
     assert g["hands"] == ("LeftHand", "RightHand")
+
+
+def _named_skeleton(pairs):
+    """A skeleton of (name, parent) pairs (unit offsets along -Y for legs, +Y otherwise)."""
+    import numpy as np
+
+    from hhtsim.motion.skeleton import Skeleton
+
+    names = [n for n, _ in pairs]
+    parents = np.array([-1 if p is None else names.index(p) for _, p in pairs])
+    offsets = np.array([[0.0, 0.0, 0.0]] + [[0.0, 1.0, 0.0]] * (len(pairs) - 1))
+    rot = ("Zrotation", "Yrotation", "Xrotation")
+    channels = tuple((("Xposition", "Yposition", "Zposition") + rot) if p is None else rot for _, p in pairs)
+    return Skeleton(tuple(names), parents, offsets, channels, np.zeros(0, dtype=int), np.zeros((0, 3)))
+
+
+# Bruce Hahne's cgspeed BVH release of the CMU database (the most common CMU BVH download)
+CGSPEED = [("Hips", None), ("LHipJoint", "Hips"), ("LeftUpLeg", "LHipJoint"), ("LeftLeg", "LeftUpLeg"),
+           ("LeftFoot", "LeftLeg"), ("LeftToeBase", "LeftFoot"), ("RHipJoint", "Hips"),
+           ("RightUpLeg", "RHipJoint"), ("RightLeg", "RightUpLeg"), ("RightFoot", "RightLeg"),
+           ("RightToeBase", "RightFoot"), ("LowerBack", "Hips"), ("Spine", "LowerBack"),
+           ("Spine1", "Spine"), ("Neck", "Spine1"), ("Neck1", "Neck"), ("Head", "Neck1"),
+           ("LeftShoulder", "Spine1"), ("LeftArm", "LeftShoulder"), ("LeftForeArm", "LeftArm"),
+           ("LeftHand", "LeftForeArm"), ("LeftFingerBase", "LeftHand"), ("LeftHandIndex1", "LeftFingerBase"),
+           ("LThumb", "LeftHand"), ("RightShoulder", "Spine1"), ("RightArm", "RightShoulder"),
+           ("RightForeArm", "RightArm"), ("RightHand", "RightForeArm"), ("RightFingerBase", "RightHand"),
+           ("RightHandIndex1", "RightFingerBase"), ("RThumb", "RightHand")]
+
+
+def test_cgspeed_mixamo_and_biped_rigs_are_named_and_grouped():
+    sk = _named_skeleton(CGSPEED)
+    assert detect_naming(sk) == "cmu_cgspeed"
+    g = joint_groups(sk)
+    assert g["left_leg"] == ("LHipJoint", "LeftUpLeg", "LeftLeg", "LeftFoot", "LeftToeBase")
+    assert g["spine"] == ("LowerBack", "Spine", "Spine1") and g["head"] == ("Neck", "Neck1", "Head")
+    assert g["right_arm"][0] == "RightShoulder" and "RThumb" in g["right_arm"]
+    mixamo = _named_skeleton([("mixamorig:" + n, None if p is None else "mixamorig:" + p)
+                              for n, p in CGSPEED[:11]])
+    assert detect_naming(mixamo) == "mixamo"
+    biped = _named_skeleton([("Bip001 Pelvis", None), ("Bip001 L Thigh", "Bip001 Pelvis"),
+                             ("Bip001 L Calf", "Bip001 L Thigh"), ("Bip001 R Thigh", "Bip001 Pelvis")])
+    assert detect_naming(biped) == "biped"
+    assert joint_groups(biped)["left_leg"] == ("Bip001 L Thigh", "Bip001 L Calf")

@@ -3,8 +3,10 @@
 Every joint gets a *side* (left, right, centre) and a *part* (root, spine, head, arm, leg) from
 its name; joints whose name says nothing (fingers named ``Index1``, twist bones, helpers)
 inherit from their parent, so a whole limb follows its first named joint. Naming presets
-add the few names the generic rules cannot read (Perfume, CMU cgspeed, CMU DAZ/SecondLife,
-iClone CC_Base, Bandai Namco); users can override any joint or group.
+add the few names the generic rules cannot read (Perfume, CMU in ASF names and in the cgspeed
+release, CMU DAZ/SecondLife, iClone CC_Base, Bandai Namco); Mixamo and 3ds Max biped rigs are
+read by the generic rules once their name prefix is stripped. Users can override any joint or
+group.
 
 Groups: ``root``, ``spine``, ``head``, ``left_arm``, ``right_arm``, ``left_leg``,
 ``right_leg``, ``arms``, ``legs``, ``upper`` (spine + head + arms), ``lower`` (root + legs),
@@ -52,10 +54,14 @@ PRESETS: dict[str, dict] = {
         "markers": {"Hips", "Chest4", "RightCollar", "LeftHip", "RightToe"},
         "parts": {"LeftHip": "leg", "RightHip": "leg"},
     },
-    "cmu": {  # CMU cgspeed / bvh11 conversions
+    "cmu": {  # CMU conversions in ASF joint names (LeftHip, lowerback: 131_01)
         "markers": {"LHipJoint", "lowerback", "lowerneck", "LeftHip"},
         "parts": {"lowerback": "spine", "lowerneck": "head", "LHipJoint": "leg", "RHipJoint": "leg",
                   "LeftHip": "leg", "RightHip": "leg"},
+    },
+    "cmu_cgspeed": {  # Bruce Hahne's cgspeed BVH release of CMU (LeftUpLeg, LowerBack, Neck1)
+        "markers": {"LHipJoint", "LeftUpLeg", "LowerBack", "LeftToeBase"},
+        "parts": {"LowerBack": "spine", "LHipJoint": "leg", "RHipJoint": "leg"},
     },
     "cmu_daz": {  # CMU in DAZ / SecondLife naming (e.g. the salsa 60/61 files)
         "markers": {"hip", "abdomen", "rButtock", "lShldr"},
@@ -72,17 +78,27 @@ PRESETS: dict[str, dict] = {
 }
 
 
+#: Rig families known by a joint-name prefix only (their names need no preset: the generic rules
+#: read them once the prefix is stripped); reported by :func:`detect_naming`.
+PREFIX_FAMILIES = {"mixamo": ("mixamorig",), "biped": ("Bip01", "Bip001")}
+
+
 def detect_naming(skeleton: Skeleton) -> str | None:
-    """The preset whose marker joints all occur in the skeleton, or None (generic rules)."""
+    """The preset whose marker joints all occur in the skeleton, else a family whose name
+    prefix every joint but the root carries (Mixamo, 3ds Max biped), else None (generic)."""
     names = set(skeleton.joint_names)
     for preset, spec in PRESETS.items():
         if spec["markers"] <= names:
             return preset
+    inner = skeleton.joint_names[1:] or skeleton.joint_names
+    for family, prefixes in PREFIX_FAMILIES.items():
+        if inner and all(n.startswith(prefixes) for n in inner):
+            return family
     return None
 
 
 def _strip(name: str) -> str:
-    for prefix in ("CC_Base_", "mixamorig:", "mixamorig_", "Bip01 ", "Bip01_", "RL_"):
+    for prefix in ("CC_Base_", "mixamorig:", "mixamorig_", "Bip01 ", "Bip01_", "Bip001 ", "Bip001_", "RL_"):
         if name.startswith(prefix):
             name = name[len(prefix):]
     return name
