@@ -95,14 +95,12 @@ def decompose(job: Job, settings: BatchSettings, scenario) -> dict:
 
 def blend(job: Job, settings: BatchSettings, scenario, decomposed: dict) -> Blended:
     from ..edit.blend import run_blend, write_blend
+    from ..physics.check import humanoid_for_blend
+    from ..render.plots import plot_decomposition_spectrum
 
     result = run_blend(scenario, data_root=settings.data_root, cache_dir=settings.cache_dir, progress=False)
     files = write_blend(result, job.out_dir)
-    from ..render.plots import plot_decomposition_spectrum
-
     spectrum = plot_decomposition_spectrum(result.result, Path(job.out_dir) / "spectrum.png")
-    from ..physics.check import humanoid_for_blend
-
     return Blended(result.motion, {"blend_bvh": str(files["bvh"]), "blend_json": str(files["json"]),
                                    "spectrum": str(spectrum)},
                    dict(result.fidelity), dict(decomposed), humanoid_for_blend(result),

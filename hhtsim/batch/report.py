@@ -26,8 +26,7 @@ __all__ = ["IMAGE_OUTPUTS", "render_report", "write_report"]
 #: Outputs shown as embedded pictures, in this column order; other outputs become links.
 IMAGE_OUTPUTS = ("thumbnail", "spectrum")
 _LINK_LABELS = {"video": "video", "findings": "findings plot", "result": "JSON", "quality": "quality",
-                "blend_bvh": "BVH",
-                "repaired_bvh": "repaired BVH", "blend_json": "blend JSON"}
+                "blend_bvh": "BVH", "repaired_bvh": "repaired BVH", "blend_json": "blend JSON"}
 
 _CSS = """
 body{font:14px/1.4 system-ui,sans-serif;margin:1.5em;color:#222;background:#fff}

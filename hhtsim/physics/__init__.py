@@ -17,8 +17,8 @@ _LAZY = {
     "optimise_blend": "optimise",
 }
 __all__ = ["Humanoid", "QualityReport", "Replay", "Thresholds", "build_model", "check_motion", "find_model",
-           "humanoid_for_blend", "load_model", "optimise_blend", "read_report", "read_thresholds", "relative_thresholds", "repair",
-           "replay", "root_wrench", "save_model"]
+           "humanoid_for_blend", "load_model", "optimise_blend", "read_report", "read_thresholds",
+           "relative_thresholds", "repair", "replay", "root_wrench", "save_model"]
 
 
 __getattr__, __dir__ = lazy_exports(__name__, {k: f".{m}" for k, m in _LAZY.items()}, globals())

@@ -88,13 +88,13 @@ def check_motion(motion: Motion, humanoid: Humanoid | None = None,
     th = thresholds if thresholds is not None else Thresholds()
     if not isinstance(th, Thresholds):
         raise ParameterError(f"thresholds must be a Thresholds, got {type(th).__name__}")
-    body = humanoid_for(motion, humanoid)
-    motion = motion.replace(skeleton=body.skeleton)
-    if not joint_plan(body.skeleton).free:
-        roots = ", ".join(repr(body.skeleton.joint_names[r]) for r in body.skeleton.roots)
+    if not joint_plan(motion.skeleton).free:  # before any body is built for it
+        roots = ", ".join(repr(motion.skeleton.joint_names[r]) for r in motion.skeleton.roots)
         # without the root's path the body hangs at its OFFSET: floor contact means nothing
         raise ParameterError(f"root {roots} has no position channels (an in-place clip): the physics "
                              "check needs the root's path over the floor; export the clip with root translation")
+    body = humanoid_for(motion, humanoid)
+    motion = motion.replace(skeleton=body.skeleton)
     rep = replay(motion, body, progress=progress)
     wrench = root_wrench(motion, body, cutoff_hz=th.dynamics_cutoff_hz, progress=progress) if dynamics else None
     if progress:
