@@ -12,9 +12,10 @@ metric's margin (``hhtsim.physics.thresholds.DEFAULT_MARGINS``), rounded up to t
 significant digits. A limit
 is set per rig family (``hhtsim.motion.groups.detect_naming``) where that family's own
 limit is more than ``FAMILY_FACTOR`` times the pooled one (with at least ``FAMILY_MIN_CLIPS``
-calibration clips) or less than its inverse (with at least ``FAMILY_MIN_CLIPS_TIGHTER``: a
+calibration clips) or less than the pooled one over ``FAMILY_FACTOR_TIGHTER`` (with at least ``FAMILY_MIN_CLIPS_TIGHTER``: a
 tighter limit from a handful of clips would be their maximum, no 1 % quantile); the pooled
-limit serves every other rig, including rigs hhtsim has never seen.
+limit serves every other rig, including rigs hhtsim has never seen, and is set on the clips
+of the families that have no looser limit of their own.
 
 Then the false alarms: per metric and for the whole gate (a clip fails when any gated metric
 is over its limit), on the held-out clips (which the calibration never saw) and, in sample, on
@@ -45,6 +46,7 @@ MARGIN = 1.2
 FAMILY_FACTOR = 2.0
 FAMILY_MIN_CLIPS = 5          # to loosen a limit for a family
 FAMILY_MIN_CLIPS_TIGHTER = 20  # to tighten one: a few clips' maximum would be no 1 % quantile
+FAMILY_FACTOR_TIGHTER = 1.5   # ...by this factor at least
 
 
 def held_out(path: Path) -> bool:
@@ -101,25 +103,35 @@ def _limit(values: np.ndarray, key: str) -> float:
 
 
 def calibrate(rows: list[dict], keys) -> tuple[dict, dict]:
-    """Pooled limits {key: value} and per-family limits {family: {key: value}}."""
-    pooled = {}
+    """Pooled limits {key: value} and per-family limits {family: {key: value}}.
+
+    A family whose own limit is more than ``FAMILY_FACTOR`` times the limit of all clips gets
+    it, and the pooled limit is then set on the other clips only: it serves every other rig,
+    so one loose family does not loosen it for all of them."""
+    def values(sub, k):
+        return np.array([r["values"][k] for r in sub if math.isfinite(r["values"][k])])
+
+    by_family = {fam: [r for r in rows if r["family"] == fam] for fam in sorted({r["family"] for r in rows})}
+    by_family = {f: sub for f, sub in by_family.items() if len(sub) >= FAMILY_MIN_CLIPS}
+    pooled, families = {}, {}
     for k in keys:
-        v = np.array([r["values"][k] for r in rows if math.isfinite(r["values"][k])])
-        pooled[k] = _limit(v, k) if v.size else 0.0
-    families = {}
-    for fam in sorted({r["family"] for r in rows}):
-        sub = [r for r in rows if r["family"] == fam]
-        if len(sub) < FAMILY_MIN_CLIPS:
-            continue
-        for k in keys:
-            v = np.array([r["values"][k] for r in sub if math.isfinite(r["values"][k])])
-            if not v.size:
+        v = values(rows, k)
+        everyone = _limit(v, k) if v.size else 0.0
+        looser = {}
+        for fam, sub in by_family.items():
+            fv = values(sub, k)
+            if fv.size and everyone > 0 and _limit(fv, k) > FAMILY_FACTOR * everyone:
+                looser[fam] = _limit(fv, k)
+        rest = values([r for r in rows if r["family"] not in looser], k)
+        pooled[k] = _limit(rest, k) if rest.size else everyone
+        for fam, lim in looser.items():
+            families.setdefault(fam, {})[k] = lim
+        for fam, sub in by_family.items():
+            fv = values(sub, k)
+            if fam in looser or len(fv) < FAMILY_MIN_CLIPS_TIGHTER or not pooled[k] > 0:
                 continue
-            lim = _limit(v, k)
-            p = pooled[k]
-            looser = lim > FAMILY_FACTOR * p
-            tighter = lim < p / FAMILY_FACTOR and len(v) >= FAMILY_MIN_CLIPS_TIGHTER
-            if p > 0 and (looser or tighter):
+            lim = _limit(fv, k)
+            if lim < pooled[k] / FAMILY_FACTOR_TIGHTER:
                 families.setdefault(fam, {})[k] = lim
     return pooled, families
 

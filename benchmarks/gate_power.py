@@ -44,7 +44,7 @@ def injections():
     for cm in (-5, -2, -1, 1, 2, 5):
         out.append(("floor shift", f"{cm:+d} cm", lambda m, b, cm=cm: A.shift_floor(m, cm / 100)))
     for mm in (1, 2, 3, 4, 8):  # 3: the acceptance size
-        out.append(("root drift", f"{mm} mm/fr@30", lambda m, b, mm=mm: A.drift_root(m, mm)))
+        out.append(("root drift", f"{mm} mm/fr@30", lambda m, b, mm=mm: A.drift_root(m, mm, humanoid=b)))
     for deg in (0.5, 1, 2, 4):
         out.append(("leg jitter 5 Hz", f"{deg:g} deg", lambda m, b, deg=deg: A.leg_jitter(m, deg)))
     for mm in (20, 30, 40, 60):  # 30: the acceptance size

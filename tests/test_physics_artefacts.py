@@ -83,6 +83,23 @@ def test_drift_only_while_planted_at_the_stated_rate(demo):
     assert np.array_equal(demo.values, before)
 
 
+def test_drift_while_the_gate_sees_a_foot_down(demo):
+    """With a humanoid, "a foot is down" is the gate's own label (sole height, any speed), so
+    every frame the gate judges as a contact carries the drift."""
+    from hhtsim.physics import check_motion
+    from hhtsim.physics.mjcf import build_model
+
+    body = build_model(demo.skeleton, reference=demo)
+    down = A.feet_down(demo, body)
+    rep = check_motion(demo, body, progress=False)
+    assert np.array_equal(down, rep.series["contact_left"] | rep.series["contact_right"])
+    assert 0 < down.sum()
+    out = A.drift_root(demo, 3.0, direction=(0.0, 1.0), humanoid=body)
+    assert out.meta["artefact"]["frames"] == (np.flatnonzero(down[1:]) + 1).tolist()
+    step = np.diff((forward_kinematics(out) - forward_kinematics(demo))[:, 0], axis=0)
+    np.testing.assert_allclose(step[:, 1], np.where(down[1:], 3.0e-3 * 30.0 / demo.fps, 0.0), atol=1e-12)
+
+
 def test_drift_scales_with_the_frame_rate():
     m = demo_motion(3.0, fps=60, seed=1)
     out = A.drift_root(m, 2.0, seed=5)

@@ -22,7 +22,7 @@ CLIPS = ("bandai2/walk_active_001.bvh", "cmu_salsa/60_02_scaled.bvh")
 RELATIVE = {
     "lowered 2 cm": lambda m, b: A.shift_floor(m, -0.02),
     "raised 2 cm": lambda m, b: A.shift_floor(m, 0.02),
-    "drift 3 mm per frame at 30 fps": lambda m, b: A.drift_root(m, 3.0),
+    "drift 3 mm per frame at 30 fps": lambda m, b: A.drift_root(m, 3.0, humanoid=b),
     "leg jitter 2 deg": lambda m, b: A.leg_jitter(m, 2.0),
     "hand 30 mm into the chest for 0.5 s": lambda m, b: A.hand_into_chest(m, 0.03, 0.5, humanoid=b),
 }
@@ -59,6 +59,7 @@ def test_the_relative_gate_catches_artefacts_of_the_acceptance_sizes(clean, kind
 @pytest.mark.parametrize("kind, make", [
     ("lowered 5 cm", lambda m, b: A.shift_floor(m, -0.05)),
     ("leg jitter 2 deg", lambda m, b: A.leg_jitter(m, 2.0)),
+    ("drift 8 mm per frame at 30 fps", lambda m, b: A.drift_root(m, 8.0, humanoid=b)),
 ])
 def test_the_absolute_gate_catches_what_clean_capture_never_shows(clean, kind, make):
     name, m, body = clean

@@ -40,6 +40,7 @@ __all__ = [
     "CALIBRATION_TOL",
     "RAMP_S",
     "drift_root",
+    "feet_down",
     "foot_plants",
     "forearms_through_each_other",
     "hand_into_chest",
@@ -278,9 +279,28 @@ def foot_plants(motion: Motion, *, height_m: float = PLANT_HEIGHT_M,
     return out
 
 
+def feet_down(motion: Motion, humanoid=None) -> np.ndarray:
+    """(T,) bool: a foot is down, as the gate labels it (its sole within the contact height of
+    the clip's floor level, with hysteresis; :mod:`hhtsim.physics.footwork`), on ``humanoid``
+    (default: one built for the skeleton)."""
+    from .contacts import foot_spheres
+    from .metrics import foot_labels
+    from .replay import replay
+    from .thresholds import Thresholds
+
+    body = _body(motion, humanoid)
+    rep = replay(motion, body, collisions=False, progress=False)
+    feet = foot_spheres(body, rep.geom_xpos, rep.geom_xmat)
+    down = np.zeros(motion.n_frames, dtype=bool)
+    for contact in foot_labels(body, feet, Thresholds(), motion.fps).contacts.values():
+        down |= contact
+    return down
+
+
 def drift_root(motion: Motion, mm_per_frame_at_30fps: float, *, direction=None, seed: int = 0,
-               height_m: float = PLANT_HEIGHT_M, speed_m_s: float = PLANT_SPEED_M_S) -> Motion:
-    """The body drifts horizontally while a foot is planted, so planted feet slide.
+               humanoid=None, height_m: float = PLANT_HEIGHT_M,
+               speed_m_s: float = PLANT_SPEED_M_S) -> Motion:
+    """The body drifts horizontally while a foot is down, so feet on the floor slide.
 
     Parameters
     ----------
@@ -291,14 +311,17 @@ def drift_root(motion: Motion, mm_per_frame_at_30fps: float, *, direction=None, 
     direction : array-like [shape=(2,)], optional
         World horizontal direction (X, Y; normalised). Default: a direction drawn from ``seed``.
     seed : int
+    humanoid : Humanoid, optional
+        With it, a foot is down as the gate labels it (:func:`feet_down`: by the height of its
+        sole, whatever its speed); without it, by :func:`foot_plants` on the joints.
     height_m, speed_m_s : float
-        Plant detection on the original clip (see :func:`foot_plants`).
+        Plant detection on the original clip without ``humanoid`` (see :func:`foot_plants`).
 
     Returns
     -------
     Motion
         The roots' position channels carry the accumulated offset: from frame t - 1 to t the
-        body moves by the drift step when frame t has a planted foot (any side), else stays.
+        body moves by the drift step when a foot is down at frame t (any side), else stays.
         ``meta["artefact"]["frames"]`` lists those drifted frames.
     """
     _check_motion(motion)
@@ -312,10 +335,12 @@ def drift_root(motion: Motion, mm_per_frame_at_30fps: float, *, direction=None, 
             raise ParameterError(f"direction={direction!r} must be a non-zero (x, y) pair (world "
                                  "horizontal axes), or None for a seeded direction")
         u = u / np.linalg.norm(u)
-    plants = foot_plants(motion, height_m=height_m, speed_m_s=speed_m_s)
-    planted = np.zeros(motion.n_frames, dtype=bool)
-    for down in plants.values():
-        planted |= down
+    if humanoid is not None:
+        planted = feet_down(motion, humanoid)
+    else:
+        planted = np.zeros(motion.n_frames, dtype=bool)
+        for down in foot_plants(motion, height_m=height_m, speed_m_s=speed_m_s).values():
+            planted |= down
     step_m = rate / 1000.0 * 30.0 / motion.fps
     inc = np.zeros(motion.n_frames)
     inc[1:] = np.where(planted[1:], step_m, 0.0)

@@ -10,7 +10,9 @@ world floor (z = 0, or the floor height the user declares).
 
 Skating is the horizontal displacement of the body point a planted foot stands on (rolling
 over the sole does not count, sliding does) per contact frame, per plant (how far it slid and
-how fast) and per window (a short slide is not averaged away by a long clip).
+how fast), per window (a short slide is not averaged away by a long clip) and per stance core
+(the slowest tenth of a second of each plant: what a drifting body moves and a low swing
+does not).
 
 Metres, seconds, Z up; arrays are time-first.
 """
@@ -24,6 +26,7 @@ import numpy as np
 __all__ = [
     "PLANT_SPEED_M_S",
     "SKATE_WINDOW_S",
+    "STANCE_WINDOW_S",
     "FeetSummary",
     "floor_offset",
     "foot_contacts",
@@ -40,6 +43,8 @@ SKATE_WINDOW_S = 0.5
 #: Plants at least this long (seconds) make ``slide_speed_long_plants_m_s``: a stance of a walk
 #: or a stand, not the brief touchdown of a run or a dash, whose foot brakes as it lands.
 LONG_PLANT_S = 0.4
+#: Window (seconds) of a plant's stance core: its slowest stretch of this length.
+STANCE_WINDOW_S = 0.1
 #: Below this share of planted frames the floor level is the lower soles' 5th percentile.
 _MIN_PLANTED_SHARE = 0.05
 
@@ -176,6 +181,7 @@ class FeetSummary:
     slide_speed_long_plants_m_s: float
     slide_speed_window_p95_m_s: float
     plant_slide_max_mm: float
+    slide_speed_stance_m_s: float
     total_m: float
     contact_pairs: int
     n_plants: int
@@ -206,10 +212,16 @@ def skating_summary(slips_xy_m: dict, contacts: dict, fps: float, *,
         not; ``slide_speed_window_p95_m_s``: the same net speed within ``window_s`` windows
         (hop half a window, per foot, windows with at least a quarter of their frames in
         contact), 95th percentile over the clip: a short slide is not averaged away;
-        ``plant_slide_max_mm``: the longest net slide within one plant; ``total_m``: the
+        ``plant_slide_max_mm``: the longest net slide within one plant;
+        ``slide_speed_stance_m_s``: over the plants of at least ``STANCE_WINDOW_S`` (weighted by
+        length), the median of each plant's stance core, its slowest ``STANCE_WINDOW_S`` of net
+        slide: a foot that shuffles low before landing counts as down but its stance is still
+        still, while a body drifting during its plants moves every core; ``total_m``: the
         summed slide lengths; ``contact_pairs``, ``n_plants``.
     """
     lengths, speeds, weights, windows = [], [], [], []
+    cores, core_weights = [], []
+    cw_n = max(2, round(STANCE_WINDOW_S * fps))
     long_min = max(2, round(LONG_PLANT_S * fps))
     plant_slide, total, n_plants, pairs = 0.0, 0.0, 0, 0
     w = max(2, round(window_s * fps))
@@ -230,6 +242,11 @@ def skating_summary(slips_xy_m: dict, contacts: dict, fps: float, *,
                 plant_slide = max(plant_slide, net)
                 speeds.append(net * fps / (b - a))
                 weights.append(b - a)
+            if b - a >= cw_n:
+                cp = np.concatenate([np.zeros((1, 2)), np.cumsum(s[a + 1: b + 1], axis=0)])
+                core = np.linalg.norm(cp[cw_n:] - cp[:-cw_n], axis=1).min() * fps / cw_n
+                cores.append(float(core))
+                core_weights.append(b - a)
         T = len(c)
         cs = np.concatenate([np.zeros((1, 2)), np.cumsum(s, axis=0)])
         cb = np.concatenate([[0], np.cumsum(both)])
@@ -242,7 +259,9 @@ def skating_summary(slips_xy_m: dict, contacts: dict, fps: float, *,
     long = [(v, w) for v, w in zip(speeds, weights) if w >= long_min]
     median_long = _weighted_median([v for v, _ in long], [w for _, w in long])
     p95 = float(np.percentile(windows, 95)) if windows else 0.0
-    return FeetSummary(per, median, median_long, p95, 1000.0 * plant_slide, total, pairs, n_plants)
+    stance = _weighted_median(cores, core_weights)
+    return FeetSummary(per, median, median_long, p95, 1000.0 * plant_slide, stance, total, pairs,
+                       n_plants)
 
 
 def _weighted_median(values, weights) -> float:

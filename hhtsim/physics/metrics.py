@@ -7,15 +7,19 @@ where the literature does.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .contacts import foot_spheres, lowest_points, self_penetration
 from .thresholds import Thresholds
 
 __all__ = [
+    "FootLabels",
     "PFC_CLIP_S",
     "PFC_FPS",
     "PFC_STILL_M_S2",
+    "foot_labels",
     "foot_steps",
     "measure",
     "pfc",
@@ -195,6 +199,51 @@ def _site_index(humanoid, end_site: int) -> int:
     return int(np.flatnonzero(order == end_site)[0])
 
 
+@dataclass(frozen=True)
+class FootLabels:
+    """Where the feet of a replay stand (see :func:`foot_labels`); metres, time-first."""
+
+    floor_z_m: float
+    soles_m: dict          # side -> (T,) sole height above floor_z_m
+    lowest: dict           # side -> (T,) index of the foot's lowest sphere
+    offset_m: float        # the clip's floor level above floor_z_m (NaN without feet)
+    planted: np.ndarray    # (T,) frames the offset was estimated from
+    contacts: dict         # side -> (T,) bool, the foot is down
+
+
+def foot_labels(humanoid, feet: dict, thresholds: Thresholds, fps: float) -> FootLabels:
+    """The gate's reading of the feet: the world floor under this body's calibrated soles
+    (``models/`` humanoids: the reads of their reference clip; a body with the rig's own feet:
+    0), the clip's own floor level (:func:`hhtsim.physics.footwork.floor_offset`) and each
+    foot's contacts by sole height (:func:`hhtsim.physics.footwork.foot_contacts`).
+
+    Parameters
+    ----------
+    humanoid : Humanoid
+    feet : dict side -> FootSpheres (:func:`hhtsim.physics.contacts.foot_spheres`)
+    thresholds : Thresholds
+    fps : float
+    """
+    from .footwork import floor_offset, foot_contacts, lower_soles
+
+    th = thresholds
+    s = th.scale(humanoid.height_m)
+    floor_z = th.floor_height_m + float(humanoid.build.get("sole_offset_m", 0.0))
+    sides = [side for side in ("left", "right") if side in feet]
+    lower, points, lowest = lower_soles({k: feet[k] for k in sides})
+    T = lower.shape[0] if sides else 0
+    if sides:
+        offset_m, planted = floor_offset(lower - floor_z, points, fps,
+                                         plant_speed_m_s=th.plant_speed_m_s * s)
+    else:
+        offset_m, planted = float("nan"), np.zeros(T, dtype=bool)
+    soles = {side: lower[:, i] - floor_z for i, side in enumerate(sides)}
+    contacts = {side: foot_contacts(soles[side], offset_m, height_m=th.contact_height_m * s,
+                                    hysteresis=th.hysteresis) for side in sides}
+    return FootLabels(floor_z, soles, {side: lowest[:, i] for i, side in enumerate(sides)},
+                      offset_m, planted, contacts)
+
+
 def measure(replay, humanoid, thresholds: Thresholds, wrench=None, *, with_table: bool = False):
     """Every metric of a replay.
 
@@ -218,26 +267,17 @@ def measure(replay, humanoid, thresholds: Thresholds, wrench=None, *, with_table
         Only with ``with_table``: depth per frame and body pair
         (:func:`hhtsim.physics.contacts.self_penetration_table`).
     """
-    from .footwork import floor_offset, foot_contacts, lower_soles, skating_summary
+    from .footwork import skating_summary
 
     th = thresholds
     s = th.scale(humanoid.height_m)
     fps = replay.fps
     T = replay.n_frames
-    # the world floor, and where this body's calibrated soles stand on it (models/ humanoids:
-    # the reads of their reference clip; a body with the rig's own feet: 0)
-    floor_z = th.floor_height_m + float(humanoid.build.get("sole_offset_m", 0.0))
     series: dict[str, np.ndarray] = {}
     feet = foot_spheres(humanoid, replay.geom_xpos, replay.geom_xmat)
-    sides = [side for side in ("left", "right") if side in feet]
-    lower, points, lowest = lower_soles({k: feet[k] for k in sides})
-    soles = {side: lower[:, i] - floor_z for i, side in enumerate(sides)}
-    lowest_of = {side: lowest[:, i] for i, side in enumerate(sides)}
-    if sides:
-        offset_m, planted = floor_offset(lower - floor_z, points, fps,
-                                         plant_speed_m_s=th.plant_speed_m_s * s)
-    else:
-        offset_m, planted = float("nan"), np.zeros(T, dtype=bool)
+    labels = foot_labels(humanoid, feet, th, fps)
+    floor_z, soles, lowest_of = labels.floor_z_m, labels.soles_m, labels.lowest
+    offset_m, planted = labels.offset_m, labels.planted
     series["planted"] = planted
     contact_any = np.zeros(T, dtype=bool)
     skate_any = np.zeros(T, dtype=bool)
@@ -250,8 +290,7 @@ def measure(replay, humanoid, thresholds: Thresholds, wrench=None, *, with_table
             series[f"sole_{side}_mm"] = np.full(T, np.nan)
             continue
         sole = soles[side]
-        contact = foot_contacts(sole, offset_m, height_m=th.contact_height_m * s,
-                                hysteresis=th.hysteresis)
+        contact = labels.contacts[side]
         slip = feet[side].horizontal_slips(lowest_of[side])
         step = np.linalg.norm(slip, axis=1)
         skate = skating_m(step, contact)
@@ -331,6 +370,7 @@ def measure(replay, humanoid, thresholds: Thresholds, wrench=None, *, with_table
         "slide_speed_long_plants_m_s": skating.slide_speed_long_plants_m_s,
         "slide_speed_window_p95_m_s": skating.slide_speed_window_p95_m_s,
         "plant_slide_max_mm": skating.plant_slide_max_mm,
+        "slide_speed_stance_m_s": skating.slide_speed_stance_m_s,
         "n_plants": skating.n_plants,
         "skating_total_m": skating.total_m,
         "skate_ratio": float(skate_any[1:].mean()) if T > 1 else 0.0,
@@ -348,7 +388,7 @@ def measure(replay, humanoid, thresholds: Thresholds, wrench=None, *, with_table
         # the worst event's integral of depth / smaller radius over time (ratio-seconds)
         "self_penetration_severity": max((e["severity"] for e in events), default=0.0),
         **{f"self_penetration_severity_{c}": max((e["severity"] for e in events if e["class"] == c),
-                                                 default=0.0) for c in ("arm_chest_head", "limbs")},
+                                                 default=0.0) for c in ("arm_chest_head", "arm_abdomen", "limbs")},
         "self_penetration_depth_ratio_max": float(self_table.depth_ratio.max(initial=0.0)),
         "pfc": pfc_value,
         "root_residual_bw_p95": residual_p95,

@@ -35,8 +35,9 @@ __all__ = ["DEFAULT_FAMILY_LIMITS", "DEFAULT_MARGINS", "DEFAULT_WEIGHTS", "FPS_S
 #: limit has penalty 1).
 DEFAULT_WEIGHTS = MappingProxyType({
     "skating_mm_per_contact_frame": 0.025,
-    "slide_speed_median_m_s": 0.05,
-    "slide_speed_long_plants_m_s": 0.10,
+    "slide_speed_median_m_s": 0.025,
+    "slide_speed_long_plants_m_s": 0.05,
+    "slide_speed_stance_m_s": 0.075,
     "slide_speed_window_p95_m_s": 0.025,
     "plant_slide_max_mm": 0.05,
     "skate_ratio": 0.05,
@@ -61,6 +62,7 @@ LIMIT_KEYS = MappingProxyType({k: f"max_{k}" for k in DEFAULT_WEIGHTS})
 SCALING = MappingProxyType({
     "skating_mm_per_contact_frame": 1, "slide_speed_median_m_s": 1, "slide_speed_long_plants_m_s": 1,
     "slide_speed_window_p95_m_s": 1, "plant_slide_max_mm": 1, "skate_ratio": 0,
+    "slide_speed_stance_m_s": 1,
     "floor_sink_mm": 1, "floor_lift_mm": 1,
     "ground_penetration_max_mm": 1, "ground_penetration_mean_mm": 1, "floating_mean_mm": 1,
     "self_penetration_max_mm": 1, "self_penetration_frame_ratio": 0,
@@ -85,6 +87,7 @@ DEFAULT_MARGINS = MappingProxyType({
     "slide_speed_median_m_s": 0.015,
     "slide_speed_long_plants_m_s": 0.015,
     "slide_speed_window_p95_m_s": 0.03,
+    "slide_speed_stance_m_s": 0.015,
     "plant_slide_max_mm": 40.0,
     "skate_ratio": 0.03,
     "floor_sink_mm": 5.0,
@@ -104,14 +107,15 @@ DEFAULT_MARGINS = MappingProxyType({
     "self_penetration_added_severity": 0.15,
 })
 #: Limits of rig families whose clean clips sit far from the pooled distribution (more than 2x
-#: or less than half its limit; ``benchmarks/calibrate_physics.py``), by the family
+#: its limit, or less than 1/1.5 of it for a family of 20 clips or more;
+#: ``benchmarks/calibrate_physics.py``), by the family
 #: :func:`hhtsim.motion.groups.detect_naming` reads from the joint names; every other rig,
 #: including rigs hhtsim has never seen, gets the pooled limits.
 DEFAULT_FAMILY_LIMITS = MappingProxyType({
     "bandai": MappingProxyType({
-        "skating_mm_per_contact_frame": 15.0, "floor_lift_mm": 17.0,
-        "ground_penetration_mean_mm": 2.7, "floating_mean_mm": 18.0,
-        "self_penetration_severity_arm_chest_head": 0.1,
+        "skating_mm_per_contact_frame": 15.0, "plant_slide_max_mm": 1600.0, "floor_sink_mm": 5.7,
+        "floor_lift_mm": 17.0, "ground_penetration_mean_mm": 2.7, "floating_mean_mm": 18.0,
+        "self_penetration_max_mm": 76.0, "self_penetration_severity_arm_chest_head": 0.1,
         "self_penetration_severity_limbs": 2.1, "root_residual_bw_p95": 0.95,
         "root_residual_torque_bw_m_p95": 0.38, "support_violation_ratio": 0.2}),
     "iclone_cmu": MappingProxyType({
@@ -216,15 +220,16 @@ class Thresholds:
     max_slide_speed_median_m_s: float = 0.53
     max_slide_speed_long_plants_m_s: float = 0.53
     max_slide_speed_window_p95_m_s: float = 2.3
+    max_slide_speed_stance_m_s: float = 0.076
     max_plant_slide_max_mm: float = 2700.0
     max_skate_ratio: float = 0.57
     max_floor_sink_mm: float = 11.0
-    max_floor_lift_mm: float = 56.0
+    max_floor_lift_mm: float = 30.0
     max_ground_penetration_mean_mm: float = 11.0
     max_floating_mean_mm: float = 74.0
     max_self_penetration_max_mm: float = 130.0
     max_self_penetration_frame_ratio: float = 0.87
-    max_self_penetration_severity_arm_chest_head: float = 0.59
+    max_self_penetration_severity_arm_chest_head: float = 0.24
     max_self_penetration_severity_limbs: float = 5.4
     max_pfc: float = 20.0
     max_root_residual_bw_p95: float = 2.6
