@@ -7,7 +7,7 @@ import functools
 import hashlib
 from pathlib import Path
 
-__version__ = "0.3.0"
+__version__ = "0.3.1"
 
 _PACKAGE = Path(__file__).resolve().parent
 
