@@ -11,16 +11,20 @@ from conftest import real_bvh
 import hhtsim
 from hhtsim.edit.retarget import (
     CORE_ROLES,
+    END_EFFECTOR_WARN_DEG,
     RestPose,
     bone_agreement,
+    end_effector_agreement,
     joint_map,
     leg_length_m,
     missing_core_roles,
     rest_pose,
     retarget,
     skeleton_roles,
+    twist_joints,
 )
 from hhtsim.errors import ParameterError
+from hhtsim.motion.kinematics import global_transforms, local_rotations
 from hhtsim.motion.ops import drop_rest_frame, trim
 from hhtsim.motion.rotations import euler_to_quat, geodesic_deg
 from hhtsim.motion.skeleton import Skeleton
@@ -183,3 +187,176 @@ def test_bad_arguments():
         rest_pose(m, "tpose")
     with pytest.raises(ParameterError, match="frames"):
         bone_agreement(m, m.with_values(m.values[:5]), {"Hips": "Hips"})
+
+
+# ------------------------------------------------- childless joints, twist bones, end effectors
+
+def _angle_deg(a, b):
+    cos = np.sum(a * b, axis=-1) / (np.linalg.norm(a, axis=-1) * np.linalg.norm(b, axis=-1))
+    return np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
+
+
+def _rotation_deg(R):
+    return np.degrees(np.arccos(np.clip((np.trace(R, axis1=-2, axis2=-1) - 1.0) / 2.0, -1.0, 1.0)))
+
+
+def _demo_variant(*, face_end_site=False, forearm_twist=False):
+    """The demo skeleton with its head End Site in front of the face (not on top of the head)
+    and/or a twist bone on the left forearm (a sibling of the hand at the elbow, as iClone's)."""
+    sk = hhtsim.demo_skeleton()
+    names, parents, offsets = list(sk.joint_names), list(sk.parents), list(sk.offsets)
+    channels = list(sk.channels)
+    ends_p, ends_o = list(sk.end_site_parents), [np.array(o) for o in sk.end_site_offsets]
+    if face_end_site:
+        ends_o[ends_p.index(names.index("Head"))] = np.array([0.0, 4.0, 12.0])
+    if forearm_twist:  # inserted after LeftForeArm: file order, parents first
+        i = names.index("LeftForeArm") + 1
+        names.insert(i, "LeftForeArmTwist")
+        parents = [p + (p >= i) for p in parents]
+        parents.insert(i, i - 1)
+        offsets.insert(i, np.zeros(3))
+        channels.insert(i, channels[i - 1])
+        ends_p = [p + (p >= i) for p in ends_p] + [i]
+        ends_o.append(np.array([12.0, 0.0, 0.0]))  # half-way down the forearm, along it
+    return Skeleton(tuple(names), np.array(parents), np.array(offsets), tuple(channels), np.array(ends_p),
+                    np.array(ends_o), None, sk.length_unit_m, sk.up_axis)
+
+
+def _tpose(sk):
+    """The demo rig's zero pose is a T-pose: a captured-like rest (the head looks ahead)."""
+    return RestPose(sk, RestPose.zero(sk).values, "first frame", captured=True)
+
+
+def test_a_head_without_mapped_child_keeps_its_relation_to_the_neck_on_a_synthetic_rig():
+    # The target's only difference: its head End Site is a face point in front of the head.
+    # Aiming it at the source's head-top End Site (what retarget did with a zero-pose rest)
+    # tilted the head back by some 70 degrees.
+    src = hhtsim.demo_motion(4.0, fps=30)
+    tgt_sk = _demo_variant(face_end_site=True)
+    out = retarget(src, tgt_sk, source_rest=_tpose(src.skeleton), target_rest=RestPose.zero(tgt_sk))
+    h = src.skeleton.index("Head")
+    La, Lb = local_rotations(src)[:, h], local_rotations(out)[:, tgt_sk.index("Head")]
+    assert _rotation_deg(np.swapaxes(La, -1, -2) @ Lb).max() < 1e-4  # arccos rounding near 0
+    ends = out.meta["retarget"]["end_effectors"]
+    assert ends["head_facing"]["how"] == "rest forward / face points"
+    # the face point (off the chest's up in the target rest) against the chest's forward of
+    # the source's T-pose carried by the head: the same head turn, measured two ways
+    assert ends["head_facing"]["max_deg"] < 10.0
+    assert out.meta["retarget"]["warnings"] == []
+
+
+def test_twist_bone_takes_half_of_the_hand_twist_and_the_hand_keeps_its_world_rotation():
+    src = hhtsim.demo_motion(4.0, fps=30, noise_deg=0.0)  # the hand turns about X only
+    sk = src.skeleton
+    t = np.arange(src.n_frames) / src.fps
+    twist = 50.0 * np.sin(2.0 * np.pi * 0.5 * t)  # pronation: about the left forearm's X axis
+    values = np.array(src.values, copy=True)
+    cols = sk.rotation_columns[sk.index("LeftHand")]
+    values[:, cols[list(sk.rotation_orders[sk.index("LeftHand")]).index("X")]] = twist
+    src = src.with_values(values)
+    tgt_sk = _demo_variant(forearm_twist=True)
+    assert twist_joints(tgt_sk, sk.joint_names) == {"LeftForeArmTwist": {"bone": "LeftForeArm->LeftHand", "share": 0.5}}
+    out = retarget(src, tgt_sk, source_rest=RestPose.zero(sk), target_rest=RestPose.zero(tgt_sk))
+    assert out.meta["retarget"]["twist_joints"] == {"LeftForeArmTwist": 0.5}
+    k = tgt_sk.index("LeftForeArmTwist")
+    Lk = local_rotations(out)[:, k]
+    angle = np.degrees(np.arctan2(Lk[:, 2, 1], Lk[:, 1, 1]))  # a turn about the bone's X axis
+    assert np.abs(angle - 0.5 * twist).max() < 1e-6
+    Ra, Rb = global_transforms(src)[0], global_transforms(out)[0]
+    for name in sk.joint_names:  # split, not added: every mapped joint turns as in the source
+        rel = np.swapaxes(Ra[:, sk.index(name)], -1, -2) @ Rb[:, tgt_sk.index(name)]
+        assert _rotation_deg(rel).max() < 1e-4, name
+
+
+def test_end_effector_agreement_sees_a_turned_head_and_warns():
+    src = hhtsim.demo_motion(2.0, fps=30)
+    sk = src.skeleton
+    values = np.array(src.values, copy=True)
+    head = sk.rotation_columns[sk.index("Head")]
+    values[:, head[list(sk.rotation_orders[sk.index("Head")]).index("Y")]] += 45.0  # looks aside
+    turned = src.with_values(values)
+    ident = {n: n for n in sk.joint_names}
+    rest = _tpose(sk)
+    same = end_effector_agreement(src, src, ident, rest, rest)
+    assert same["warnings"] == [] and same["head_facing"]["max_deg"] < 1e-6
+    assert {"left_palm", "right_palm", "left_sole", "right_sole"} <= set(same)
+    off = end_effector_agreement(src, turned, ident, rest, rest)
+    assert off["head_facing"]["median_deg"] == pytest.approx(45.0, abs=1.0)
+    assert off["left_palm"]["max_deg"] < 1e-6
+    assert len(off["warnings"]) == 1 and "head facing" in off["warnings"][0]
+    assert END_EFFECTOR_WARN_DEG == 20.0
+    with pytest.raises(ParameterError, match="frames"):
+        end_effector_agreement(src, src.with_values(src.values[:5]), ident)
+
+
+def _face_vs_chest_deg(m):
+    """(T,) angle between the face (head -> mean of the eyes) and the chest's forward
+    (shoulder line x chest -> neck), degrees: what the user measured on iClone takes."""
+    sk = m.skeleton
+    r = skeleton_roles(sk)
+    P = FK(m)
+    eyes = [j for j, n in enumerate(sk.joint_names) if "eye" in n.lower()]
+    face = P[:, eyes].mean(axis=1) - P[:, sk.index(r["head"])]
+    up = P[:, sk.index(r.get("neck", r["head"]))] - P[:, sk.index(r["chest"])]
+    side = P[:, sk.index(r["left_upperarm"])] - P[:, sk.index(r["right_upperarm"])]
+    return _angle_deg(face, np.cross(side, up))
+
+
+@cache
+def _perfume_on(rel: str):
+    import warnings
+
+    raw_p, raw_t = _raw("perfume/aachan.bvh"), _raw(rel)
+    p = _clip("perfume/aachan.bvh", 20.0)
+    with warnings.catch_warnings():  # the report's warnings list is checked instead
+        warnings.simplefilter("ignore", UserWarning)
+        out = retarget(p, raw_t.skeleton, source_rest=rest_pose(raw_p), target_rest=rest_pose(raw_t))
+    return p, out
+
+
+@pytest.mark.parametrize("rel", ["cmu/005_02.bvh", "cmu/007_01.bvh"])
+def test_perfume_on_the_iclone_rig_looks_ahead_as_native_takes_do(rel):
+    raw_t = _raw(rel)
+    native = float(np.median(_face_vs_chest_deg(raw_t)))
+    p, out = _perfume_on(rel)
+    got = float(np.median(_face_vs_chest_deg(out)))
+    print(f"\n{rel}: face vs chest forward, median: native {native:.1f}, Perfume retargeted {got:.1f}")
+    # before: 84 degrees (the head aimed at Perfume's head-top End Site, the face bones at
+    # their zero pose); native takes 19 (walk) and 31 (dance); Perfume's own head is about
+    # 20 degrees off her T-pose in this part
+    assert abs(got - native) < 25.0
+    rep = out.meta["retarget"]
+    assert rep["end_effectors"]["head_facing"]["median_deg"] < END_EFFECTOR_WARN_DEG  # before: 152
+    assert not any("head facing" in w for w in rep["warnings"])
+    assert rep["end_effectors"]["left_sole"]["median_deg"] < 5.0
+    # the arms and legs point as in the source in every frame (the twist bones move no joint)
+    limbs = {a: b for a, b in joint_map(p.skeleton, raw_t.skeleton).items() if a != "Hips" and any(
+        k in a for k in ("Shoulder", "Elbow", "Wrist", "Hip", "Knee", "Ankle"))}
+    assert bone_agreement(p, out, limbs)["min_cos"] > 1 - 1e-9
+
+
+def test_iclone_twist_bones_move_and_the_limbs_stay_exact():
+    p, out = _perfume_on("cmu/005_02.bvh")
+    sk = out.skeleton
+    twists = out.meta["retarget"]["twist_joints"]
+    for side in ("L", "R"):
+        for part in ("Upperarm", "Forearm", "Thigh", "Calf"):
+            assert f"CC_Base_{side}_{part}Twist01" in twists
+    assert "CC_Base_NeckTwist02" in twists and "CC_Base_L_RibsTwist" not in twists  # off the bone
+    L = local_rotations(out)
+    for name in ("CC_Base_L_UpperarmTwist01", "CC_Base_R_ForearmTwist01", "CC_Base_L_ThighTwist01"):
+        j = sk.index(name)
+        moved = _rotation_deg(np.swapaxes(L[:1, j], -1, -2) @ L[:, j]).max()
+        assert moved > 5.0, (name, moved)  # before: 0 (still)
+    # the face bones hold the rig's constant rotation of the native take, not the zero pose's
+    f = sk.index("CC_Base_FacialBone")
+    assert np.allclose(out.values[:, sk.rotation_columns[f]], _raw("cmu/005_02.bvh").values[0, sk.rotation_columns[f]])
+
+
+def test_perfume_on_salsa_head_facing_agrees_with_the_source():
+    p, out = _perfume_on("cmu/60_01_scaled.bvh")
+    rep = out.meta["retarget"]
+    assert rep["end_effectors"]["head_facing"]["how"] == "rest forward / face points"
+    assert rep["end_effectors"]["head_facing"]["median_deg"] < END_EFFECTOR_WARN_DEG
+    assert rep["twist_joints"] == {}
+    assert rep["warnings"] == []

@@ -7,8 +7,25 @@ relative to the source rest pose, applied to the target's rest pose,
 
     W_t(f) = W_s(f) W_s_rest^-1 W_t_rest,
 
-unmapped target joints keep their rest rotation relative to their parent, and the root (the
-pelvis) moves along the source pelvis's world path scaled by the leg-length ratio.
+unmapped target joints keep their natural rotation relative to their parent (twist bones take
+a share of the twist of their bone, below), and the root (the pelvis) moves along the source
+pelvis's world path scaled by the leg-length ratio.
+
+Twist bones
+-----------
+Rigs made for skinning carry twist bones the source has no counterpart for (iClone's
+``UpperarmTwist01/02``, ``ForearmTwist01/02``, thigh, calf and neck twists). Each twist bone on a
+mapped bone a -> c (:func:`twist_joints`: on the bone and running along it, or named "twist")
+takes the share i / (n + 1) of the twist of c relative to a about the bone (the swing-twist
+split): an upper-arm twist bone a share of the forearm's, a forearm twist bone of the hand's. The
+mapped joints keep their world rotations, so the twist is split, not added.
+
+Checks
+------
+:func:`bone_agreement` compares mapped bones; :func:`end_effector_agreement` what they cannot
+see: the head's facing and the directions of the palms and soles, each in its rig's chest
+frame. :func:`retarget` records both kinds in ``meta["retarget"]`` and warns when an end
+effector differs from the source by more than :data:`END_EFFECTOR_WARN_DEG` (median).
 
 Rest poses that mean the same posture
 -------------------------------------
@@ -18,10 +35,16 @@ its parent's X axis and the iClone zero pose along Y (no T-pose frame at all). S
 rest is *re-aimed* before the transfer: top-down, each mapped target joint is turned so that the
 bones from it to its nearest mapped descendants point where the source rest's corresponding
 bones point (the minimal rotation for one bone, the best-fit (Kabsch) rotation for joints with
-several, such as the pelvis and the chest). A joint with no mapped descendant (a hand without
-mapped fingers, a foot without mapped toes) keeps its rest relation to its parent when both
-rests are captured postures (T-pose frames: feet flat on the floor in both), and is aimed by the
-mean of its children and End Sites when either rest is a zero pose. Then every mapped bone of the result points exactly where
+several, such as the pelvis and the chest). A joint with no mapped descendant (a head, a hand
+without mapped fingers, a foot without mapped toes) is not aimed: its children and End Sites need
+not correspond to the source's (Perfume's head-top End Site against iClone's face bones in front
+of the head turned iClone's head by 112 degrees). It keeps the target rig's natural relation to its
+nearest mapped ancestor, turned by what turns the source's joint from its natural relation to
+its rest (nothing when the source rest is a T-pose frame). A captured rest is its own natural
+posture; for a zero pose read from a take, :func:`rest_pose` records the take's mean relation
+of every joint to its parent (:attr:`RestPose.natural`), which unmapped joints keep as well:
+iClone's zero pose turns the face bones 90 degrees away from the face and lays the feet along
+the shins. Then every mapped bone of the result points exactly where
 the source's does, in every frame, whatever the rigs' zero poses are; only the roll of a bone
 about its own axis (which moves no mapped joint) still comes from the target's own rest. Each
 rest is :func:`rest_pose`: the file's first frame when it is a detected calibration pose,
@@ -39,10 +62,12 @@ skeletons (or, for skeletons with the same joint names, the names), plus a user 
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from ..errors import ParameterError
 from ..motion.groups import joint_groups
@@ -54,7 +79,7 @@ from ..motion.kinematics import (
 )
 from ..motion.motion import Motion
 from ..motion.ops import detect_rest_frame
-from ..motion.rotations import matrix_to_euler
+from ..motion.rotations import euler_to_quat, matrix_to_euler, quat_mean, quat_to_euler
 from ..motion.skeleton import Skeleton, readonly
 
 __all__ = [
@@ -62,12 +87,14 @@ __all__ = [
     "ROLES",
     "RestPose",
     "bone_agreement",
+    "end_effector_agreement",
     "joint_map",
     "leg_length_m",
     "lowest_point_m",
     "rest_pose",
     "retarget",
     "skeleton_roles",
+    "twist_joints",
 ]
 
 _SIDE_ROLES = ("collar", "upperarm", "forearm", "hand", "thigh", "shin", "foot", "toe")
@@ -98,21 +125,39 @@ class RestPose:
     captured : bool
         True for a posture a performer took (a calibration frame), False for a rig's zero pose,
         which may be no posture at all (every bone along its parent's X or Y axis).
+    natural : np.ndarray [shape=(C,)] or None
+        A natural posture of the rig (file units, degrees) when the rest is none: each joint's
+        mean rotation relative to its parent over a take on the rig (:func:`rest_pose` of a
+        take without calibration frame). Joints without a mapped bone below them and unmapped
+        joints take their relation to their parent from it: an iClone zero pose, for one, has
+        the face bones turned 90 degrees from the face and the feet along the shins. None: the
+        rest itself.
     """
 
     skeleton: Skeleton
     values: np.ndarray
     label: str
     captured: bool = False
+    natural: np.ndarray | None = None
 
     def __post_init__(self):
         v = readonly(self.values)
         if v.shape != (self.skeleton.n_channels,):
             raise ParameterError(f"rest values have shape {v.shape}; expected ({self.skeleton.n_channels},)")
         object.__setattr__(self, "values", v)
+        if self.natural is not None:
+            n = readonly(self.natural)
+            if n.shape != v.shape:
+                raise ParameterError(f"natural values have shape {n.shape}; expected ({self.skeleton.n_channels},)")
+            object.__setattr__(self, "natural", n)
 
     def motion(self) -> Motion:
         return Motion(self.skeleton, self.values[None], 1.0)
+
+    def natural_motion(self) -> Motion:
+        """One frame of the rig's natural posture: :attr:`natural`, or the rest itself when
+        there is none (a captured rest is a natural posture)."""
+        return Motion(self.skeleton, (self.values if self.natural is None else self.natural)[None], 1.0)
 
     @classmethod
     def zero(cls, skeleton: Skeleton) -> RestPose:
@@ -134,13 +179,43 @@ def rest_pose(motion: Motion, which: str = "auto") -> RestPose:
     which : {"auto", "zero", "first"}
         "first": the first frame; "zero": :meth:`RestPose.zero`; "auto": the first frame when
         :func:`hhtsim.motion.ops.detect_rest_frame` finds it is a calibration pose (Perfume,
-        CMU salsa), else the zero pose.
+        CMU salsa), else the zero pose. A zero pose carries the take's natural posture
+        (:func:`natural_values`) for the joints that keep their relation to their parent.
     """
     if which not in ("auto", "zero", "first"):
         raise ParameterError(f"rest pose {which!r} must be 'auto', 'zero' or 'first'")
     if which == "first" or (which == "auto" and motion.n_frames >= 4 and detect_rest_frame(motion)):
         return RestPose(motion.skeleton, motion.values[0], "first frame", captured=True)
-    return RestPose.zero(motion.skeleton)
+    zero = RestPose.zero(motion.skeleton)
+    return RestPose(motion.skeleton, zero.values, zero.label, natural=natural_values(motion, zero.values))
+
+
+def natural_values(motion: Motion, base: np.ndarray) -> np.ndarray:
+    """One frame of channel values: every joint at its mean rotation relative to its parent
+    over ``motion`` (chordal mean), other channels as in ``base``.
+
+    Parameters
+    ----------
+    motion : Motion
+    base : np.ndarray [shape=(C,)]
+        Values of the channels that are not rotations (file units).
+
+    Returns
+    -------
+    np.ndarray [shape=(C,)]
+        File units, degrees. A joint held still in the take (iClone's face bones) keeps exactly
+        its constant rotation.
+    """
+    sk = motion.skeleton
+    out = np.array(base, dtype=float, copy=True)
+    for j in np.flatnonzero(sk.has_rotation):
+        cols, order = sk.rotation_columns[j], sk.rotation_orders[j]
+        e = motion.values[:, cols]
+        if np.ptp(e, axis=0).max() <= 0.0:  # still: the mean would only add rounding
+            out[cols] = e[0]
+            continue
+        out[cols] = quat_to_euler(quat_mean(euler_to_quat(e, order)), order)
+    return out
 
 
 # ---------------------------------------------------------------------------------- roles
@@ -319,15 +394,6 @@ def _aim_points(sk: Skeleton, P: np.ndarray, R: np.ndarray, j: int, mapped: set[
     return out
 
 
-def _child_mean(sk: Skeleton, P: np.ndarray, R: np.ndarray, j: int) -> np.ndarray | None:
-    pts = [P[c] for c in sk.children[j]]
-    pts += [P[j] + R[j] @ o for o, e in zip(sk.end_site_offsets, sk.end_site_parents) if e == j]
-    if not pts:
-        return None
-    v = R[j].T @ (np.mean(pts, axis=0) - P[j])
-    return v if np.linalg.norm(v) > 1e-9 else None
-
-
 def _unit(v: np.ndarray) -> np.ndarray | None:
     n = np.linalg.norm(v)
     return v / n if n > 1e-12 else None
@@ -355,19 +421,40 @@ def _best_rotation(a: list[np.ndarray], b: list[np.ndarray]) -> np.ndarray:
     return Vt.T @ np.diag([1.0, 1.0, d]) @ U.T
 
 
+def _posed_rest(rest: RestPose, mapped: set[int]) -> np.ndarray:
+    """(C,) values of the posture the transfer starts from: the rest for mapped joints (they are
+    re-aimed anyway), the natural posture for the others (they keep it relative to their parent)."""
+    if rest.natural is None:
+        return np.array(rest.values, copy=True)
+    sk = rest.skeleton
+    out = np.array(rest.values, copy=True)
+    for j in np.flatnonzero(sk.has_rotation):
+        if j not in mapped:
+            out[sk.rotation_columns[j]] = rest.natural[sk.rotation_columns[j]]
+    return out
+
+
+def _nearest_mapped_ancestor(sk: Skeleton, j: int, mapped: set[int]) -> int | None:
+    a = int(sk.parents[j])
+    while a >= 0 and a not in mapped:
+        a = int(sk.parents[a])
+    return a if a >= 0 else None
+
+
 def _aligned_target_rest(src_rest: RestPose, tgt_rest: RestPose, pairs: dict[int, int]) -> np.ndarray:
-    """(J_t, 3, 3) target rest world rotations re-aimed at the source rest (module notes)."""
+    """(J_t, 3, 3) target rest world rotations re-aimed at the source rest (module notes).
+
+    Unmapped joints are in the target's natural relation to their parent (:func:`_posed_rest`).
+    """
     ss, st = src_rest.skeleton, tgt_rest.skeleton
-    Rs_file, Ps_file = (x[0] for x in global_transforms(src_rest.motion()))
-    Rt_file, Pt_file = (x[0] for x in global_transforms(tgt_rest.motion()))
-    As, At = _axes(ss), _axes(st)
-    Lt = local_rotations(tgt_rest.motion())[0]
     mapped = set(pairs)
-    # Two captured rests (T-pose frames) mean the same posture where no mapped bone says
-    # otherwise: a hand, a head or a foot without mapped toes keeps its own rest relation to its
-    # parent (the two rigs' feet are flat on the floor in both, though their "foot bones" run
-    # between points that do not correspond). A zero pose has no such meaning: aim those too.
-    both_captured = src_rest.captured and tgt_rest.captured
+    posed = Motion(st, _posed_rest(tgt_rest, mapped)[None], 1.0)
+    Rs_file, Ps_file = (x[0] for x in global_transforms(src_rest.motion()))
+    Ns_file = global_transforms(src_rest.natural_motion())[0][0]
+    Rt_file, Pt_file = (x[0] for x in global_transforms(posed))
+    Nt = local_rotations(tgt_rest.natural_motion())[0]
+    As, At = _axes(ss), _axes(st)
+    Lt = local_rotations(posed)[0]
     W = np.empty((st.n_joints, 3, 3))
     for j in range(st.n_joints):
         p = st.parents[j]
@@ -383,14 +470,140 @@ def _aligned_target_rest(src_rest: RestPose, tgt_rest: RestPose, pairs: dict[int
             if a is not None and b is not None and pairs[c] in below and pairs[c] != s:
                 va.append(a)
                 vb.append(b)
-        if not va and not both_captured:  # no mapped bone below: aim by the children and End Sites
-            lt = _child_mean(st, Pt_file, Rt_file, j)
-            ls = _child_mean(ss, Ps_file, Rs_file, s)
-            if lt is not None and ls is not None:
-                va, vb = [_unit(W[j] @ lt)], [_unit(As @ Rs_file[s] @ ls)]
         if va:
             W[j] = _best_rotation(va, vb) @ W[j]
+            continue
+        # No mapped bone below (a head, a hand without fingers, a foot without toes): the joint
+        # keeps the target's natural relation to its nearest mapped ancestor, placed where the
+        # source's natural relation is. Its children and End Sites are not aimed at the
+        # source's: they need not correspond (a head-top End Site against face bones in front
+        # of the head turned iClone's face by 110 degrees).
+        a_t = _nearest_mapped_ancestor(st, j, mapped)
+        a_s = pairs.get(a_t) if a_t is not None else None
+        if a_s is None or s not in ss.descendants(a_s):
+            W[j] = (W[p] if p >= 0 else At) @ Nt[j]
+            continue
+        # The world turn taking the source joint from its natural relation to the ancestor
+        # to its rest: identity when the source rest is natural (a T-pose frame); a source zero
+        # pose (a foot along the shin) turns the target's natural foot the same way.
+        natural_s = Rs_file[a_s] @ Ns_file[a_s].T @ Ns_file[s]
+        turn = As @ Rs_file[s] @ natural_s.T @ As.T
+        W[j] = turn @ (W[p] if p >= 0 else At) @ Nt[j]
     return W
+
+
+#: A twist bone's own bone (to its child) runs within this angle of the bone it twists.
+_TWIST_ALONG_DEG = 10.0
+#: ... and it lies on that bone: off its line by at most this fraction of the bone's length.
+_ON_BONE = 0.05
+
+
+def _twist_specs(sk: Skeleton, rest: np.ndarray, posed: np.ndarray, mapped: set[int]) -> list[tuple]:
+    """Twist bones of a skeleton and the mapped bone each one twists with.
+
+    A twist bone is an unmapped joint with rotation channels lying on a mapped bone a -> c (a
+    mapped joint and its nearest mapped descendant) whose own bone runs along it, or whose name
+    says "twist": iClone's ``CC_Base_L_UpperarmTwist01`` (a sibling of the forearm at the
+    shoulder, its child half-way down the upper arm) or ``NeckTwist02`` (between the neck and
+    the head). Branch joints (a pelvis above both thighs) are none.
+
+    Parameters
+    ----------
+    sk : Skeleton
+    rest : np.ndarray [shape=(C,)]
+        Values of the rig's rest (file units, degrees): the rig's construction, where bones
+        that continue one another are straight (a natural posture bends the neck).
+    posed : np.ndarray [shape=(C,)]
+        Values of the posture the transfer starts from (:func:`_posed_rest`): the axes are
+        measured in it.
+    mapped : set of int
+        The target joints the joint map drives.
+
+    Returns
+    -------
+    list of (k, a, c, axis_a, axis_k, share)
+        Joint k takes ``share`` (i / (n + 1) for the i-th of n twist bones along a -> c) of the
+        twist of c relative to a about the bone; ``axis_a`` (3,) is the bone's unit direction
+        in a's frame, ``axis_k`` (3,) the axis k turns about in its own frame (towards c when k
+        is between a and c, so c does not move). In joint order (parents first).
+    """
+    cos_along = np.cos(np.radians(_TWIST_ALONG_DEG))
+    R, P = (x[0] for x in global_transforms(Motion(sk, np.asarray(rest)[None], 1.0)))
+    Rp, Pp = (x[0] for x in global_transforms(Motion(sk, np.asarray(posed)[None], 1.0)))
+    out = []
+    for a in sorted(mapped):
+        for c, _ in _aim_points(sk, P, R, a, mapped):
+            length = float(np.linalg.norm(P[c] - P[a]))
+            if length < 1e-9:
+                continue
+            u = (P[c] - P[a]) / length
+            up = _unit(Pp[c] - Pp[a])  # the bone in the posture the transfer starts from
+            path = set(_ancestors(sk, c))
+            found = []
+            stack = [k for k in sk.children[a] if k not in mapped]
+            while stack:
+                k = stack.pop(0)
+                stack.extend(x for x in sk.children[k] if x not in mapped)
+                inline = k in path
+                others = [m for m in sk.descendants(k) if m in mapped and m != c]
+                if not sk.has_rotation[k] or others or (not inline and c in sk.descendants(k)):
+                    continue
+                rel = P[k] - P[a]
+                t = float(rel @ u) / length
+                off = float(np.linalg.norm(rel - (rel @ u) * u)) / length
+                # on the bone; a joint between a and c must be off a's own position (else it
+                # is a's helper, e.g. a pelvis at the hips)
+                if off > _ON_BONE or not (-_ON_BONE <= t < 1.0 - _ON_BONE) or (inline and t <= _ON_BONE):
+                    continue
+                ahead = [x for x in sk.children[k] if x in path or not inline]
+                dirs = [_unit(P[x] - P[k]) for x in ahead]
+                along = any(d is not None and float(d @ u) > cos_along for d in dirs)
+                if along or "twist" in sk.joint_names[k].lower():
+                    found.append((t, k, inline))
+            found.sort(key=lambda x: (x[0], x[1]))
+            for i, (t, k, inline) in enumerate(found, start=1):
+                to_c = _unit(Pp[c] - Pp[k]) if inline else up
+                axis_k = Rp[k].T @ (to_c if to_c is not None else up)
+                out.append((k, a, c, Rp[a].T @ up, axis_k, i / (len(found) + 1)))
+    return sorted(out, key=lambda x: x[0])
+
+
+def twist_joints(skeleton: Skeleton, mapping_targets, rest: RestPose | None = None) -> dict[str, dict]:
+    """The twist bones :func:`retarget` turns on ``skeleton`` for a map onto these joints.
+
+    Parameters
+    ----------
+    skeleton : Skeleton
+        The target skeleton.
+    mapping_targets : iterable of str
+        The target joints of a joint map (its values).
+    rest : RestPose, optional
+        The target rest (default the zero pose).
+
+    Returns
+    -------
+    dict joint -> {"bone": "a->c", "share": float}
+    """
+    rest = RestPose.zero(skeleton) if rest is None else rest
+    mapped = {skeleton.index(n) for n in mapping_targets}
+    names = skeleton.joint_names
+    return {names[k]: {"bone": f"{names[a]}->{names[c]}", "share": float(sh)}
+            for k, a, c, _, _, sh in _twist_specs(skeleton, rest.values, _posed_rest(rest, mapped), mapped)}
+
+
+def _twist_angle(Q: np.ndarray, axis: np.ndarray) -> np.ndarray:
+    """(T,) radians in (-pi, pi]: the twist of rotations Q (T, 3, 3) about a unit axis (3,)
+    (swing-twist split, Q = swing @ twist)."""
+    q = Rotation.from_matrix(Q).as_quat()  # x, y, z, w
+    theta = 2.0 * np.arctan2(q[:, :3] @ axis, q[:, 3])
+    return np.angle(np.exp(1j * theta))  # q and -q are one rotation: 2 pi apart
+
+
+def _axis_rotation(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """(T, 3, 3) rotations by ``angle`` (T,) radians about a unit ``axis`` (3,) (Rodrigues)."""
+    K = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    s, c = np.sin(angle)[:, None, None], np.cos(angle)[:, None, None]
+    return np.eye(3) + s * K + (1.0 - c) * (K @ K)
 
 
 def retarget(
@@ -419,8 +632,9 @@ def retarget(
         when ``motion`` no longer holds its calibration frame.
     target_rest : RestPose, optional
         Default: ``source_rest`` when ``target`` equals the source skeleton, else the target's
-        zero pose. Unmapped target joints keep its rotations; target position channels other
-        than the root's keep its values.
+        zero pose. Unmapped target joints keep its natural rotations (:attr:`RestPose.natural`;
+        pass :func:`rest_pose` of a take on the target rig so they are natural); target
+        position channels other than the root's keep its values.
     scale : float, optional
         Factor on the source pelvis's world path; default the leg-length ratio target / source
         (:func:`leg_length_m`), 1 when either skeleton has no legs.
@@ -436,8 +650,9 @@ def retarget(
     Returns
     -------
     Motion
-        On ``target``, same frames and fps; ``meta["retarget"]`` records the map, the scale
-        and the rest poses used.
+        On ``target``, same frames and fps; ``meta["retarget"]`` records the map, the scale,
+        the rest poses used, the twist bones turned (joint -> share), ``end_effectors``
+        (:func:`end_effector_agreement`) and ``warnings`` (also issued as ``UserWarning``).
     """
     if not isinstance(motion, Motion):
         raise ParameterError(f"retarget needs a Motion, got {type(motion).__name__}")
@@ -460,23 +675,32 @@ def retarget(
     W0t = _aligned_target_rest(source_rest, target_rest, pairs)
     Ws, Ps = _world(motion)
     W0s = _world(source_rest.motion())[0][0]
-    L0t = local_rotations(target_rest.motion())[0]
+    posed = _posed_rest(target_rest, set(pairs))
+    L0t = local_rotations(Motion(target, posed[None], 1.0))[0]
+    twists = _twist_specs(target, target_rest.values, posed, set(pairs))
     A = _axes(target)
     T = motion.n_frames
     W = np.empty((T, target.n_joints, 3, 3))
+    for j in range(target.n_joints):
+        p = target.parents[j]
+        Wp = W[:, p] if p >= 0 else np.broadcast_to(A, (T, 3, 3))
+        W[:, j] = Ws[:, pairs[j]] @ (W0s[pairs[j]].T @ W0t[j]) if j in pairs else Wp @ L0t[j]
+    # twist bones take their share of the twist of the mapped joint at the end of their bone
+    # (mapped joints, and so that joint, keep their world rotation: the twist is split)
+    for k, a, c, axis_a, axis_k, share in twists:
+        Q = np.swapaxes(W[:, a], -1, -2) @ W[:, c] @ (W0t[c].T @ W0t[a])
+        W[:, k] = W[:, a] @ (W0t[a].T @ W0t[k]) @ _axis_rotation(axis_k, share * _twist_angle(Q, axis_a))
+    twisted = {t[0] for t in twists}
     L = np.empty_like(W)
     for j in range(target.n_joints):
         p = target.parents[j]
         Wp = W[:, p] if p >= 0 else np.broadcast_to(A, (T, 3, 3))
-        if j in pairs:
-            s = pairs[j]
-            W[:, j] = Ws[:, s] @ (W0s[s].T @ W0t[j])
-        else:
+        if j not in pairs and j not in twisted:  # below a twist bone: follows it
             W[:, j] = Wp @ L0t[j]
         L[:, j] = np.swapaxes(Wp, -1, -2) @ W[:, j]
     # channels not set below (position channels of joints other than the root) keep the
     # target rest's values, or the motion's own on its own skeleton
-    values = np.array(motion.values, copy=True) if target == ss else np.repeat(target_rest.values[None], T, axis=0)
+    values = np.array(motion.values, copy=True) if target == ss else np.repeat(posed[None], T, axis=0)
     for j in np.flatnonzero(target.has_rotation):
         values[:, target.rotation_columns[j]] = matrix_to_euler(L[:, j], target.rotation_orders[j])
     # the root: the target pelvis follows the source pelvis's (scaled) world path
@@ -506,9 +730,16 @@ def retarget(
         "target_rest": target_rest.label,
         "translated_joint": moved,
         "floor_shift_m": floor_shift,
+        "twist_joints": {target.joint_names[k]: float(sh) for k, _, _, _, _, sh in twists},
     }
+    out = Motion(target, values, motion.fps)
+    ends = end_effector_agreement(motion, out, info["map"], source_rest, target_rest)
+    info["end_effectors"] = {k: v for k, v in ends.items() if k != "warnings"}
+    info["warnings"] = ends["warnings"]
+    for w in ends["warnings"]:
+        warnings.warn(w, UserWarning, stacklevel=2)
     meta = {k: v for k, v in motion.meta.items() if k != "retarget"}
-    return Motion(target, values, motion.fps, {**meta, "retarget": info})
+    return out.replace(meta={**meta, "retarget": info})
 
 
 def _place_pelvis(sk: Skeleton, values: np.ndarray, fps: float, mover: int, pelvis: int,
@@ -620,3 +851,162 @@ def bone_agreement(a: Motion, b: Motion, mapping: Mapping[str, str]) -> dict:
         "worst_bone_median_cos": float(per_bone[wb]),
         "n_bones": len(bones),
     }
+
+
+#: Median angle (degrees) between an end effector's direction in the source and in the target
+#: above which :func:`retarget` warns: a head turned this far looks elsewhere.
+END_EFFECTOR_WARN_DEG = 20.0
+
+
+def _body_frames(sk: Skeleton, roles: Mapping[str, str], P: np.ndarray) -> np.ndarray | None:
+    """(T, 3, 3) chest frames, columns left, up, forward: up along the chest -> neck (or head)
+    bone, left along the shoulders. None without a chest, a head or both upper arms."""
+    need = ("chest", "head", "left_upperarm", "right_upperarm")
+    if not all(r in roles for r in need):
+        return None
+    c, n = sk.index(roles["chest"]), sk.index(roles.get("neck", roles["head"]))
+    up = P[:, n] - P[:, c]
+    side = P[:, sk.index(roles["left_upperarm"])] - P[:, sk.index(roles["right_upperarm"])]
+    fwd = np.cross(side, up)
+    up = up / np.maximum(np.linalg.norm(up, axis=-1, keepdims=True), 1e-12)
+    fwd = fwd / np.maximum(np.linalg.norm(fwd, axis=-1, keepdims=True), 1e-12)
+    return np.stack([np.cross(up, fwd), up, fwd], axis=-1)
+
+
+def _tip_directions(sk: Skeleton, P: np.ndarray, j: int) -> np.ndarray | None:
+    """(T, 3) from joint j to the mean of its children and End Sites (P has them, (T, J + E, 3));
+    None without any, or when they sit on the joint."""
+    pts = list(sk.children[j]) + [sk.n_joints + e for e in np.flatnonzero(sk.end_site_parents == j)]
+    if not pts:
+        return None
+    v = P[:, pts].mean(axis=1) - P[:, j]
+    return v if np.median(np.linalg.norm(v, axis=-1)) > 1e-6 else None
+
+
+def _face_directions(motion: Motion, rest: RestPose | None, roles: Mapping[str, str],
+                     P: np.ndarray, R: np.ndarray) -> tuple[np.ndarray | None, str]:
+    """(T, 3) world direction the face looks, and how it was found.
+
+    "face points": the head's descendants (eyes, jaw, face bones) sit in front of it: the mean
+    of their positions off the chest's up axis in the rig's natural posture
+    (:meth:`RestPose.natural_motion`), carried by the head's rotation, is the face.
+    "rest forward": a head with nothing in front (a head-top End Site only) looks where the
+    chest faces in a captured rest (a T-pose), carried by the head's rotation.
+    """
+    sk = motion.skeleton
+    h = sk.index(roles["head"])
+    below = [d for d in sk.descendants(h) if d != h]
+    pts = below + [sk.n_joints + e for e in np.flatnonzero(np.isin(sk.end_site_parents, [h] + below))]
+    if pts:
+        # The face's direction in the head's frame, from the rig's natural posture: the mean
+        # of the face points off the chest's up axis there (eyes sit above the head joint).
+        pose = (rest or RestPose.zero(sk)).natural_motion()
+        R0, P0 = _world(pose)[0][0], forward_kinematics(pose, end_sites=True)
+        F0 = _body_frames(sk, roles, P0)
+        if F0 is not None:
+            v0 = P0[0, pts].mean(axis=0) - P0[0, h]
+            up0 = F0[0, :, 1]
+            front0 = v0 - (v0 @ up0) * up0
+            # more than 30 degrees off the up axis: in front (a head-top End Site is above)
+            if np.linalg.norm(front0) > 0.5 * np.linalg.norm(v0):
+                return R[:, h] @ (R0[h].T @ front0), "face points"
+    if rest is not None and rest.captured:
+        R0, _ = _world(rest.motion())
+        F0 = _body_frames(sk, roles, forward_kinematics(rest.motion()))
+        if F0 is not None:
+            local = R0[0, h].T @ F0[0, :, 2]
+            return R[:, h] @ local, "rest forward"
+    return None, "none"
+
+
+def _tip_in_chest(motion: Motion, roles: Mapping[str, str], role: str) -> np.ndarray | None:
+    """(3,) unit direction of :func:`_tip_directions` in the chest frame, first frame."""
+    sk = motion.skeleton
+    P = forward_kinematics(motion, end_sites=True)
+    F, d = _body_frames(sk, roles, P), _tip_directions(sk, P, sk.index(roles[role]))
+    return None if F is None or d is None else _unit(F[0].T @ d[0])
+
+
+def _angle_stats(a: np.ndarray, b: np.ndarray) -> dict:
+    na, nb = np.linalg.norm(a, axis=-1), np.linalg.norm(b, axis=-1)
+    cos = np.sum(a * b, axis=-1) / np.maximum(na * nb, 1e-12)
+    d = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
+    return {"median_deg": float(np.median(d)), "p95_deg": float(np.percentile(d, 95)), "max_deg": float(d.max())}
+
+
+def end_effector_agreement(a: Motion, b: Motion, mapping: Mapping[str, str],
+                           rest_a: RestPose | None = None, rest_b: RestPose | None = None) -> dict:
+    """How differently the head, hands and feet of two motions face, frame by frame.
+
+    Bone cosines (:func:`bone_agreement`) see only mapped bones; the orientation of a joint at
+    the end of a chain (a head without mapped face, a hand without mapped fingers) moves no
+    mapped joint, so they cannot see it. Each direction is taken in its rig's chest frame
+    (:func:`_body_frames`: left along the shoulders, up along the chest -> neck bone), so a
+    difference of the chests does not count twice.
+
+    * ``head_facing``: where the face looks (:func:`_face_directions`: face points in front of
+      the head, else the chest's forward in a captured rest carried by the head).
+    * ``left_palm``/``right_palm``: from the hand to the mean of its children and End Sites
+      (fingers or the hand's End Site).
+    * ``left_sole``/``right_sole``: from the foot to the mean of its children and End Sites
+      (the toes).
+
+    Parameters
+    ----------
+    a, b : Motion
+        Same number of frames (the source and the retargeted motion).
+    mapping : mapping joint of a -> joint of b
+    rest_a, rest_b : RestPose, optional
+        Their rests; a head without face points needs a captured one.
+
+    Returns
+    -------
+    dict
+        Per measured effector ``{"median_deg", "p95_deg", "max_deg", "joints", "how"}``
+        (angles between the two directions, degrees); ``"warnings"``: a sentence per effector
+        whose median exceeds :data:`END_EFFECTOR_WARN_DEG`. Effectors missing in either rig or
+        unmapped are left out.
+    """
+    if a.n_frames != b.n_frames:
+        raise ParameterError(f"motions have {a.n_frames} and {b.n_frames} frames; compare equal lengths")
+    sa, sb = a.skeleton, b.skeleton
+    ra, rb = skeleton_roles(sa), skeleton_roles(sb)
+    Pa, Pb = forward_kinematics(a, end_sites=True), forward_kinematics(b, end_sites=True)
+    Fa, Fb = _body_frames(sa, ra, Pa), _body_frames(sb, rb, Pb)
+    out: dict = {}
+    warn: list[str] = []
+    if Fa is None or Fb is None:
+        return {"warnings": warn}
+    Ra, Rb = _world(a)[0], _world(b)[0]
+    effectors = [("head_facing", "head")] + [(f"{s}_{k}", f"{s}_{r}") for s in ("left", "right")
+                                              for k, r in (("palm", "hand"), ("sole", "foot"))]
+    for key, role in effectors:
+        if role not in ra or role not in rb or mapping.get(ra[role]) != rb[role]:
+            continue
+        if role == "head":
+            da, how_a = _face_directions(a, rest_a, ra, Pa, Ra)
+            db, how_b = _face_directions(b, rest_b, rb, Pb, Rb)
+            how = f"{how_a} / {how_b}"
+        else:
+            da, db = _tip_directions(sa, Pa, sa.index(ra[role])), _tip_directions(sb, Pb, sb.index(rb[role]))
+            how = "to children and End Sites"
+        if da is None or db is None:
+            continue
+        # in each rig's chest frame
+        la, lb = np.einsum("tab,ta->tb", Fa, da), np.einsum("tab,ta->tb", Fb, db)
+        if role.endswith("foot") and rest_a is not None and rest_b is not None and rest_a.captured and rest_b.captured:
+            # Two T-poses stand with flat feet, but the feet's tip points need not correspond
+            # (an ankle -> toe joint slopes down, a foot End Site may not): only the turn away
+            # from the rest counts. (A T-pose's hands are not posed alike: not for them.)
+            ra0, rb0 = (_tip_in_chest(r.motion(), rr, role) for r, rr in ((rest_a, ra), (rest_b, rb)))
+            if ra0 is not None and rb0 is not None:
+                lb = lb @ _minimal_rotation(rb0, ra0).T
+                how += ", relative to the rests"
+        out[key] = {**_angle_stats(la, lb), "joints": f"{ra[role]}->{rb[role]}", "how": how}
+        if out[key]["median_deg"] > END_EFFECTOR_WARN_DEG:
+            warn.append(f"retarget: {key.replace('_', ' ')} ({ra[role]} -> {rb[role]}) differs from the "
+                        f"source by {out[key]['median_deg']:.0f} degrees (median over frames; "
+                        f"{out[key]['p95_deg']:.0f} at the 95th percentile); check the rest poses "
+                        f"or map that joint's children")
+    out["warnings"] = warn
+    return out
