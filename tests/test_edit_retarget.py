@@ -360,3 +360,22 @@ def test_perfume_on_salsa_head_facing_agrees_with_the_source():
     assert rep["end_effectors"]["head_facing"]["median_deg"] < END_EFFECTOR_WARN_DEG
     assert rep["twist_joints"] == {}
     assert rep["warnings"] == []
+
+
+@pytest.mark.parametrize("src, tgt", [("cmu/60_01_scaled.bvh", "bandai/dataset-1_walk_normal_001.bvh"),
+                                      ("perfume/aachan.bvh", "bandai/dataset-1_walk_normal_001.bvh")])
+def test_feet_without_mapped_toes_point_where_the_source_feet_point(src, tgt):
+    """The salsa rig has no toe joint: its foot took the Bandai take's mean relation to the shin
+    and pointed backwards (cos -0.85 with the hips' facing, the source +0.95); a foot is aimed by
+    its toes and End Sites, which run along the sole on every rig."""
+    import warnings
+
+    raw_s, raw_t = _raw(src), _raw(tgt)
+    s = _clip(src, 10.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)
+        out = retarget(s, raw_t.skeleton, source_rest=rest_pose(raw_s), target_rest=rest_pose(raw_t))
+    rep = out.meta["retarget"]
+    for side in ("left_sole", "right_sole"):
+        assert rep["end_effectors"][side]["median_deg"] < END_EFFECTOR_WARN_DEG, (side, rep["end_effectors"][side])
+    assert not any("sole" in w for w in rep["warnings"])

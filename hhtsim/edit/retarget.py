@@ -35,8 +35,10 @@ its parent's X axis and the iClone zero pose along Y (no T-pose frame at all). S
 rest is *re-aimed* before the transfer: top-down, each mapped target joint is turned so that the
 bones from it to its nearest mapped descendants point where the source rest's corresponding
 bones point (the minimal rotation for one bone, the best-fit (Kabsch) rotation for joints with
-several, such as the pelvis and the chest). A joint with no mapped descendant (a head, a hand
-without mapped fingers, a foot without mapped toes) is not aimed: its children and End Sites need
+several, such as the pelvis and the chest). A foot without mapped toes is aimed by its toes and
+End Sites when either rest is a zero pose (they run along the sole on every rig; two T-pose
+frames keep the rest relation). Any other joint with no mapped descendant (a head, a hand
+without mapped fingers) is not aimed: its children and End Sites need
 not correspond to the source's (Perfume's head-top End Site against iClone's face bones in front
 of the head turned iClone's head by 112 degrees). It keeps the target rig's natural relation to its
 nearest mapped ancestor, turned by what turns the source's joint from its natural relation to
@@ -434,6 +436,16 @@ def _posed_rest(rest: RestPose, mapped: set[int]) -> np.ndarray:
     return out
 
 
+def _child_mean(sk: Skeleton, P: np.ndarray, R: np.ndarray, j: int) -> np.ndarray | None:
+    """Mean of joint j's children and End Sites in j's frame (None when degenerate)."""
+    pts = [P[c] for c in sk.children[j]]
+    pts += [P[j] + R[j] @ o for o, e in zip(sk.end_site_offsets, sk.end_site_parents) if e == j]
+    if not pts:
+        return None
+    v = R[j].T @ (np.mean(pts, axis=0) - P[j])
+    return v if np.linalg.norm(v) > 1e-9 else None
+
+
 def _nearest_mapped_ancestor(sk: Skeleton, j: int, mapped: set[int]) -> int | None:
     a = int(sk.parents[j])
     while a >= 0 and a not in mapped:
@@ -455,6 +467,8 @@ def _aligned_target_rest(src_rest: RestPose, tgt_rest: RestPose, pairs: dict[int
     Nt = local_rotations(tgt_rest.natural_motion())[0]
     As, At = _axes(ss), _axes(st)
     Lt = local_rotations(posed)[0]
+    roles = skeleton_roles(st)
+    feet = {st.index(roles[r]) for r in ("left_foot", "right_foot") if r in roles}
     W = np.empty((st.n_joints, 3, 3))
     for j in range(st.n_joints):
         p = st.parents[j]
@@ -473,6 +487,15 @@ def _aligned_target_rest(src_rest: RestPose, tgt_rest: RestPose, pairs: dict[int
         if va:
             W[j] = _best_rotation(va, vb) @ W[j]
             continue
+        if j in feet and not (src_rest.captured and tgt_rest.captured):
+            # a foot without mapped toes is aimed by its children and End Sites: on every rig
+            # they run along the sole to the toes (a natural relation taken from a take turned
+            # a salsa foot backwards on the Bandai rig); two captured rests need no aiming
+            lt = _child_mean(st, Pt_file, Rt_file, j)
+            ls = _child_mean(ss, Ps_file, Rs_file, s)
+            if lt is not None and ls is not None:
+                W[j] = _best_rotation([_unit(W[j] @ lt)], [_unit(As @ Rs_file[s] @ ls)]) @ W[j]
+                continue
         # No mapped bone below (a head, a hand without fingers, a foot without toes): the joint
         # keeps the target's natural relation to its nearest mapped ancestor, placed where the
         # source's natural relation is. Its children and End Sites are not aimed at the

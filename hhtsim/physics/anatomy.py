@@ -120,6 +120,21 @@ def rest_positions(skeleton: Skeleton) -> tuple[np.ndarray, np.ndarray]:
     return p, e
 
 
+def _body_rest(skeleton: Skeleton) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`rest_positions` without the moving roots' OFFSETs: those place the body in the
+    world (a Bandai file's hips sit 4.5 m from their parent), they are no bone, and a body's
+    extent or a limb's length read with them would be the room's."""
+    roots = list(skeleton.moving_roots)
+    if not roots or not np.any(skeleton.offsets[roots]):
+        return rest_positions(skeleton)
+    offsets = skeleton.offsets.copy()
+    offsets[roots] = 0.0
+    p = np.zeros((skeleton.n_joints, 3))
+    for j, par in enumerate(skeleton.parents):
+        p[j] = offsets[j] + (p[par] if par >= 0 else 0.0)
+    return p, p[skeleton.end_site_parents] + skeleton.end_site_offsets
+
+
 def _ancestor_at_distance(sk: Skeleton, start: int, rest: np.ndarray, min_len: float) -> int:
     """Nearest ancestor of ``start`` at least ``min_len`` away in the zero pose (skips helpers)."""
     j = int(sk.parents[start])
@@ -153,8 +168,8 @@ def anatomy(skeleton: Skeleton) -> Anatomy:
     cls = classify_joints(sk)
     parts = tuple(cls[n] for n in sk.joint_names)
     groups = joint_groups(sk)
-    rest, _ = rest_positions(sk)
-    extent = float(np.ptp(np.vstack([rest, rest_positions(sk)[1]]), axis=0).max()) or 1.0
+    rest, ends = _body_rest(sk)
+    extent = float(np.ptp(np.vstack([rest, ends]), axis=0).max()) or 1.0
     feet = {sk.index(n) for n in groups["feet"]}
     hands = {sk.index(n) for n in groups["hands"]}
 
