@@ -25,7 +25,8 @@ from conftest import DATA_DIR, HAVE_DATA, MISSING_DATA_REASON
 REPO = Path(__file__).resolve().parents[1]
 FIG2 = REPO / "scenarios" / "perfume_upper_on_salsa_steps.toml"
 OUTPUTS = ("blend.bvh", "blend.json", "humanoid.xml", "quality.json", "quality.png", "repaired.bvh",
-           "repaired_quality.json", "preview.mp4", "contact_sheet.png", "spectrum.png")
+           "repaired_quality.json", "preview.mp4", "contact_sheet.png", "contact_sheet_stacked.png",
+           "spectrum.png")
 
 
 def _short_fig2(folder: Path, salsa_s: float, perfume_s: float) -> Path:

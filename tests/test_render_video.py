@@ -71,6 +71,26 @@ def test_contact_sheet_has_six_labelled_shots_in_a_row(clip, tmp_path):
     assert frames[0] == 0 and frames[-1] == clip.n_frames - 1 and len(frames) == 6
 
 
+def test_stacked_sheet_shows_each_motion_in_its_row_at_the_same_times(motion, tmp_path):
+    """source | blend | base, one row each, the columns one instant; a shorter motion holds
+    its last frame; wrong labels are refused and leave no file."""
+    still = motion.replace(values=np.repeat(motion.values[:1], motion.n_frames, axis=0))
+    shorter = demo_motion(0.5, fps=30.0, bpm=90.0)
+    out = video.render_stacked_sheet([motion, still, shorter], ["source", "result", "base"],
+                                     tmp_path / "stack.png", n_shots=4, size=(60, 80), progress=False)
+    img = np.asarray(Image.open(out))
+    gap = 4
+    assert img.shape == (3 * 80 + 2 * gap, 4 * 60 + 3 * gap, 3)
+    rows = [img[r * (80 + gap): r * (80 + gap) + 80] for r in range(3)]
+    shot = [[row[:, k * (60 + gap): k * (60 + gap) + 60].astype(int) for k in range(4)] for row in rows]
+    # the moving dance changes along its row; the still one does not
+    assert np.abs(shot[0][0] - shot[0][3]).mean() > 1.0
+    assert np.abs(shot[1][0][:60] - shot[1][3][:60]).mean() < np.abs(shot[0][0][:60] - shot[0][3][:60]).mean()
+    with pytest.raises(ParameterError, match="labels"):
+        video.render_stacked_sheet([motion], ["a", "b"], tmp_path / "bad.png", progress=False)
+    assert not (tmp_path / "bad.png").exists()
+
+
 def test_thumbnail_and_comparison(motion, clip, tmp_path):
     thumb = video.render_thumbnail(clip, tmp_path / "t.png", size=(64, 48))
     assert Image.open(thumb).size == (64, 48)

@@ -228,6 +228,7 @@ def render_outputs(motion, out: Path, args, *, report=None, humanoid=None, ghost
 BLEND_PREVIEW = "preview.mp4"
 BLEND_SHEET = "contact_sheet.png"
 BLEND_SPECTRUM = "spectrum.png"  # the edited decomposition's Hilbert spectrum
+BLEND_STACKED = "contact_sheet_stacked.png"  # the dances, the result and the base at the same times
 
 
 def add_blend_render_arguments(b) -> None:
@@ -235,6 +236,7 @@ def add_blend_render_arguments(b) -> None:
     b.add_argument("--render", action="store_true",
                    help=f"also write OUTDIR/{BLEND_PREVIEW} and OUTDIR/{BLEND_SHEET} of the result "
                         "(checked and repaired when those steps ran), the base dance as a ghost, "
+                        f"OUTDIR/{BLEND_STACKED} (the dances, the result and the base at the same times), "
                         f"and OUTDIR/{BLEND_SPECTRUM}, the blend's Hilbert spectrum")
     b.add_argument("--render-size", type=parse_size, default=None, metavar="WxH",
                    help=f"preview video size, each {MIN_SIZE_PX} to {MAX_SIZE_PX} pixels (default "
@@ -291,8 +293,19 @@ def blend_render_step(args, result, written) -> None:
     written["preview"] = v.render_video(clip, out_dir / BLEND_PREVIEW, ghost=ghost, progress=progress,
                                         size=getattr(args, "render_size", None) or (640, 480))
     written["contact_sheet"] = v.render_contact_sheet(clip, out_dir / BLEND_SHEET, progress=progress)
+    if getattr(result, "sources", None):
+        # the dances it is made of above, the base below: what went where, at the same instants
+        others = [n for n in result.sources if n != result.base]
+        rows = [result.sources[n] for n in others] + [clip]
+        labels = others + ["result"]
+        if result.base in result.sources:
+            rows.append(result.sources[result.base])
+            labels.append(f"{result.base} (base)")
+        written["contact_sheet_stacked"] = v.render_stacked_sheet(
+            rows, labels, out_dir / BLEND_STACKED, humanoid=clip.humanoid, progress=progress)
     from ..render.plots import plot_decomposition_spectrum
 
     written["spectrum"] = plot_decomposition_spectrum(result.result, out_dir / BLEND_SPECTRUM,
                                                       figsize=(9.0, 4.5), dpi=100)
-    print(f"wrote {written['preview']}, {written['contact_sheet']} and {written['spectrum']}")
+    sheets = ", ".join(str(written[k]) for k in ("contact_sheet", "contact_sheet_stacked") if k in written)
+    print(f"wrote {written['preview']}, {sheets} and {written['spectrum']}")

@@ -18,6 +18,7 @@ _EXPORTS = {
     "render_video": "video",
     "render_contact_sheet": "video",
     "render_comparison": "video",
+    "render_stacked_sheet": "video",
     "render_thumbnail": "video",
     "prepare_clip": "video",
     "VIEWS": "camera",
@@ -27,7 +28,7 @@ _EXPORTS = {
 __all__ = [  # the names of _EXPORTS
     "BACKENDS", "VIEWS", "plot_hht_vs_stft", "plot_hilbert_spectrum", "plot_imf_stack",
     "plot_marginal_spectra", "plot_quality", "prepare_clip", "render_comparison", "render_contact_sheet",
-    "render_thumbnail", "render_video",
+    "render_stacked_sheet", "render_thumbnail", "render_video",
 ]
 
 

@@ -34,6 +34,7 @@ __all__ = [
     "render_comparison",
     "render_contact_sheet",
     "render_frames",
+    "render_stacked_sheet",
     "render_thumbnail",
     "render_video",
 ]
@@ -445,6 +446,57 @@ def render_contact_sheet(motion, out_png, *, n_shots: int = 6, report=None, ghos
                    ghost=_ghost_clip(ghost, clip.humanoid, progress))
     labels = [f"t = {f / clip.fps:.2f} s" for f in frames]
     return _write_png(compose.sheet(shots, labels, columns=columns), out)
+
+
+def render_stacked_sheet(motions, labels, out_png, *, n_shots: int = 6, reports=None,
+                         humanoid=None, size=(240, 320), start_s=None, end_s=None,
+                         view: str = "follow", backend: str = "pyrender",
+                         progress: bool = True) -> Path:
+    """A PNG of motions one above the other, shot at the same times (source | blend | base).
+
+    Parameters
+    ----------
+    motions : sequence of Motion or Clip
+        1 to 6 motions on one clock (a blend and its dances aligned onto its frames); the
+        shots are spread over the first one's span, a shorter motion shows its last frame.
+    labels : sequence of str
+        One per motion, written on each of its shots beside the time.
+    n_shots : int
+        Shots per row (1 to ``MAX_SHOTS``).
+    reports : sequence of QualityReport or None, optional
+        Overlays per motion.
+    humanoid : Humanoid, optional
+        One body for all (they share a skeleton); default built for the first motion.
+    size : (int, int)
+        One shot's (width, height) in pixels.
+
+    Other parameters as in :func:`render_contact_sheet`. Each row has its own camera (a
+    dance that travels stays in frame); the shots of one column are the same instant.
+    """
+    out = _suffix(out_png, (".png",), "out_png")
+    motions = list(motions)
+    if not 1 <= len(motions) <= 6:
+        raise ParameterError(f"stack 1 to 6 motions, got {len(motions)}")
+    labels = list(labels)
+    if len(labels) != len(motions):
+        raise ParameterError(f"{len(labels)} labels for {len(motions)} motions")
+    if not (isinstance(n_shots, (int, np.integer)) and 1 <= n_shots <= MAX_SHOTS):
+        raise ParameterError(f"n_shots={n_shots} must be an integer from 1 to {MAX_SHOTS}")
+    reports = list(reports) if reports is not None else [None] * len(motions)
+    size = check_size(size)
+    _check_options(view, backend)
+    clips = []
+    for m, r in zip(motions, reports):
+        clip = m if isinstance(m, Clip) else prepare_clip(m, humanoid=humanoid, report=r, progress=progress)
+        humanoid = humanoid if humanoid is not None else clip.humanoid
+        clips.append(clip)
+    times = _shot_frames(clips[0], int(n_shots), start_s, end_s) / clips[0].fps
+    shots, shot_labels = [], []
+    for clip, label in zip(clips, labels):
+        frames = np.minimum(np.round(times * clip.fps).astype(int), clip.n_frames - 1)
+        shots += _still(clip, frames, size=size, view=view, backend=backend)
+        shot_labels += [f"{label}, t = {t:.2f} s" for t in times]
+    return _write_png(compose.sheet(shots, shot_labels, columns=len(times)), out)
 
 
 def _worst_frame(clip: Clip) -> int:
