@@ -9,6 +9,7 @@ import hhtsim
 from hhtsim.edit.align import (
     beat_time_map,
     crossfade,
+    dropped_anchors_warning,
     ground_transform,
     heading_rad,
     loop,
@@ -86,6 +87,21 @@ def test_beat_time_map_puts_beats_on_the_reference_beats():
         beat_time_map(ref, src[:1], ref)
     with pytest.raises(ParameterError, match="max_stretch"):
         beat_time_map(ref, np.arange(12) * 0.35, ref, max_stretch=1.2)  # 0.7x, or 1.4x at every 2nd
+
+
+def test_many_dropped_anchors_give_a_warning():
+    ref = np.arange(20) * 0.5
+    _, clean = beat_time_map(ref, ref * 1.1, ref)
+    assert clean["n_dropped"] == 0 and clean["dropped_fraction"] == 0.0
+    assert dropped_anchors_warning(clean) is None
+    # every third source beat a third of a beat late: too many pairs are dropped to follow the beats
+    src = ref + np.where(np.arange(20) % 3 == 1, 0.17, 0.0)
+    _, info = beat_time_map(ref, src, ref, max_stretch=1.2)
+    assert info["dropped_fraction"] == pytest.approx(info["n_dropped"] / (info["n_dropped"] + info["n_pairs"]))
+    assert info["dropped_fraction"] > 0.25
+    msg = dropped_anchors_warning(info, "the warp of b onto a")
+    assert msg.startswith("the warp of b onto a dropped") and f"{info['n_dropped']} of 20" in msg
+    assert dropped_anchors_warning({"n_pairs": 3, "n_dropped": 1}) is None  # exactly a quarter
 
 
 def test_beat_time_map_folds_an_octave_and_drops_a_jittered_beat():

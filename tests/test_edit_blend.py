@@ -357,6 +357,68 @@ def test_too_few_beats_keep_the_dances_speed_with_a_warning(dances, blend_cache_
     assert "keeps its own speed" in r.report["inputs"]["b"]["time_map"]["fallback"]
 
 
+def test_like_accents_take_the_base_dances_joints():
+    from hhtsim.edit.blend import like_accent_options
+
+    written = {"a": {"joints": "feet", "tempo_range_bpm": (120, 240)}, "b": {}, "c": {"joints": "arms"},
+               "m": {"source": "audio", "audio": "x.ogg"}, "f": {"source": "fixed", "bpm": 100.0}}
+    before = {k: dict(v) for k, v in written.items()}
+    opts, unlike = like_accent_options(written, "a")
+    assert written == before  # the scenario's tables are not changed
+    assert opts["b"]["joints"] == "feet" and "tempo_range_bpm" not in opts["b"]  # accents, not the tempo
+    assert opts["c"]["joints"] == "arms" and set(unlike) == {"c", "m"}  # named otherwise / music
+    assert "unlike accents" in unlike["c"] and "motion:feet/rise" in unlike["c"]
+    assert like_accent_options({"a": {}, "b": {}}, "a")[1] == {}
+
+
+def test_blend_json_reports_the_beat_alignment(dances, blend_cache_dir, tmp_path):
+    d = {"description": "bas", "inputs": {
+        "a": {"file": str(dances / "a.bvh"), "span": [0.1, 0.9], "beats": {"joints": "lower"}},
+        "b": {"file": str(dances / "b.bvh")}},
+        "align": {"beats": True}, "decomposition": {"seed": 0},
+        "operations": [{"op": "replace", "from": "b", "joints": "arms"}], "output": {"skeleton": "a"}}
+    r = _run(write_scenario(d, tmp_path / "bas.toml"), blend_cache_dir)
+    a, b = r.report["inputs"]["a"]["beats"], r.report["inputs"]["b"]["beats"]
+    # like accents: b tracks a's joint group; a (the base) is tracked on its part, b on its take
+    assert a["settings"]["joints"] == b["settings"]["joints"] and a["accents"] == b["accents"]
+    assert a["settings"]["tracked_on"] == "part" and b["settings"]["tracked_on"] == "take"
+    assert r.report["inputs"]["b"]["time_map"]["dropped_fraction"] <= 0.25
+    assert np.all(np.diff(a["output_beat_times_s"]) > 0)
+    ba = r.report["beat_alignment"]
+    assert ba["enabled"] and ba["bas_sigma_s"] == pytest.approx(0.05) and ba["music_given"] is False
+    assert ba["accent_joints"] and "Head" not in ba["accent_joints"]  # the arms the operation changes
+    base = ba["against"]["base"]
+    assert set(base["scores"]) == {"blend", "a", "b"} and base["grid"]["of"] == "a"
+    for sc in base["scores"].values():
+        assert {"bas", "bas_null_p95", "resultant", "resultant_null_p95", "locked", "sigma_s"} <= set(sc)
+        assert 0.0 <= sc["bas"] <= 1.0
+    assert base["bas_blend_minus_base"] == pytest.approx(base["scores"]["blend"]["bas"] - base["scores"]["a"]["bas"])
+    js = write_blend(r, tmp_path / "out")["json"]
+    again = read_json(js)  # strict: NaN would raise
+    assert again["beat_alignment"]["against"]["base"]["scores"]["blend"] == base["scores"]["blend"]
+
+
+def test_beat_alignment_is_off_without_beats(dances, blend_cache_dir):
+    r = _run(_scenario(dances, "nobeats", [{"op": "gain", "gain": 1.1}], inputs=("a",)), blend_cache_dir)
+    assert r.report["beat_alignment"] == {"enabled": False}
+
+
+@pytest.mark.skipif(not HAVE_DATA, reason=MISSING_DATA_REASON)
+def test_fig2_beats_are_measured(blend_cache_dir):
+    """Issue 17.5 on Fig. 2: like accents (Perfume takes the salsa's feet), the salsa's beats
+    from its 10 s part, few warp anchors dropped, and the blend's arms on the salsa's foot beats
+    at least as well as the salsa's own arms (BAS within 0.02)."""
+    path = SCENARIOS[[p.stem for p in SCENARIOS].index("perfume_upper_on_salsa_steps")]
+    r = run_blend(load_scenario(path), data_root=DATA_DIR, cache_dir=blend_cache_dir, progress=False)
+    salsa, perfume = r.report["inputs"]["salsa"], r.report["inputs"]["perfume"]
+    assert perfume["beats"]["accents"] == salsa["beats"]["accents"] == "motion:feet/rise"
+    assert salsa["beats"]["settings"]["tracked_on"] == "part"
+    assert perfume["time_map"]["dropped_fraction"] <= 0.25 and "warning" not in perfume["time_map"]
+    base = r.report["beat_alignment"]["against"]["base"]
+    assert base["bas_blend_minus_base"] >= -0.02
+    assert base["scores"]["perfume"]["locked"]  # the warped Perfume's arms lock onto the salsa's steps
+
+
 def test_a_band_without_imfs_changes_nothing_with_a_warning(dances, blend_cache_dir):
     path = _scenario(dances, "empty_band", [{"op": "gain", "gain": 2.0, "joints": "arms",
                                              "imfs": {"min_hz": 14.5, "max_hz": 14.6}}], inputs=("a",))

@@ -51,7 +51,8 @@ from .audio import beats_from_envelope
 from .._validate import check_positive
 from .segment import Beats
 
-__all__ = ["ENVELOPE_RATE_HZ", "ENVELOPE_KINDS", "motion_onset_envelope", "beats_from_motion"]
+__all__ = ["ENVELOPE_RATE_HZ", "ENVELOPE_KINDS", "KINEMATIC_SMOOTH_S", "beats_from_motion", "kinematic_beats_s",
+           "motion_onset_envelope"]
 
 #: The motion envelope is resampled to this rate (tracker sr = 100, hop = 1): independent of the
 #: capture fps, and fine enough that the estimated tempo (quantised to 6000 / lag BPM) is within
@@ -81,6 +82,21 @@ def _joint_indices(skeleton, joints) -> list[int]:
     if names:
         idx |= {skeleton.index(n) for n in select_joints(skeleton, names)}
     return sorted(idx)
+
+
+def _joint_speed(motion, joints, relative_to_root: bool) -> np.ndarray:
+    """(T, J_sel) speed of each selected joint, m/s, horizontally relative to the root if asked."""
+    from ..motion.kinematics import forward_kinematics
+
+    p = forward_kinematics(motion)  # (T, J, 3) metres
+    if relative_to_root:
+        # travel across the floor is no accent: horizontal positions relative to the body's root
+        root = p[:, motion.skeleton.moving_roots[0], :2]
+        p = np.concatenate([p[..., :2] - root[:, None], p[..., 2:]], axis=-1)
+    if joints is not None:
+        p = p[:, _joint_indices(motion.skeleton, joints)]
+    # Central differences keep speed on the frame clock (no half-frame shift).
+    return np.linalg.norm(np.gradient(p, axis=0), axis=-1) * motion.fps
 
 
 def motion_onset_envelope(
@@ -126,7 +142,6 @@ def motion_onset_envelope(
     rate_hz : float
         Its frame rate, Hz.
     """
-    from ..motion.kinematics import forward_kinematics
     from ..motion.motion import Motion
 
     if not isinstance(motion, Motion):
@@ -139,16 +154,7 @@ def motion_onset_envelope(
         raise ParameterError(f"smooth_s={smooth_s} must be a finite number of seconds >= 0")
     rate_hz = check_positive("rate_hz", rate_hz)
     fps = motion.fps
-    p = forward_kinematics(motion)  # (T, J, 3) metres
-    if relative_to_root:
-        # travel across the floor is no accent: horizontal positions relative to the body's root
-        root = p[:, motion.skeleton.moving_roots[0], :2]
-        p = np.concatenate([p[..., :2] - root[:, None], p[..., 2:]], axis=-1)
-    if joints is not None:
-        p = p[:, _joint_indices(motion.skeleton, joints)]
-    # Central differences keep speed on the frame clock (no half-frame shift).
-    speed = np.linalg.norm(np.gradient(p, axis=0), axis=-1).sum(axis=1) * fps  # (T,) m/s
-    speed = _smooth(speed, smooth_s * fps)
+    speed = _smooth(_joint_speed(motion, joints, relative_to_root).sum(axis=1), smooth_s * fps)
     if kind == "stillness":
         env = speed.max() - speed
     else:
@@ -227,3 +233,48 @@ def beats_from_motion(
     settings = {**beats.settings, "kind": kind, "smooth_s": float(smooth_s), "joints": joints,
                 "relative_to_root": bool(relative_to_root)}
     return replace(beats, settings=settings)
+
+
+#: Bailando's smoothing of the mean joint speed before its minima are taken: 5 frames at
+#: 60 fps, seconds (so any capture rate finds the same minima).
+KINEMATIC_SMOOTH_S = 5.0 / 60.0
+
+
+def kinematic_beats_s(motion, *, joints=None, smooth_s: float = KINEMATIC_SMOOTH_S,
+                      relative_to_root: bool = True) -> np.ndarray:
+    """A motion's own accents: local minima of its mean joint speed (Bailando's motion beats).
+
+    Where the selected joints come to a stop before changing direction - the hit of an arm,
+    a foot set down. These are what :func:`hhtsim.beats.score.beat_alignment_score` compares
+    with music or another dance's beats; unlike :func:`beats_from_motion` no tempo is assumed,
+    so accents off the beat stay off it.
+
+    Parameters
+    ----------
+    motion : Motion
+        Any frame rate (>= 3 frames).
+    joints : str or sequence of str or int, optional
+        Joints whose speeds are averaged (default all), as in :func:`motion_onset_envelope`.
+    smooth_s : float
+        Standard deviation of the Gaussian smoothing of the mean speed, seconds (>= 0);
+        default Bailando's 5 frames at 60 fps.
+    relative_to_root : bool
+        Horizontal positions relative to the body's root (default True): travel is no accent.
+
+    Returns
+    -------
+    np.ndarray [shape=(M,)]
+        Times of the strict local minima, seconds from frame 0 (on frames: ``k / fps``),
+        increasing; the first and last frames are never minima.
+    """
+    from ..motion.motion import Motion
+
+    if not isinstance(motion, Motion):
+        raise ParameterError(f"motion must be a hhtsim Motion, got {type(motion).__name__}")
+    if motion.n_frames < 3:
+        raise ParameterError(f"motion has {motion.n_frames} frames; accents need at least 3")
+    if not (np.isfinite(smooth_s) and smooth_s >= 0):
+        raise ParameterError(f"smooth_s={smooth_s} must be a finite number of seconds >= 0")
+    speed = _smooth(_joint_speed(motion, joints, relative_to_root).mean(axis=1), smooth_s * motion.fps)
+    k = np.flatnonzero((speed[1:-1] < speed[:-2]) & (speed[1:-1] < speed[2:])) + 1
+    return k / motion.fps

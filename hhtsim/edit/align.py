@@ -40,8 +40,10 @@ from ..motion.rotations import (
 from ..motion.skeleton import Skeleton
 
 __all__ = [
+    "MAX_DROPPED_FRACTION",
     "beat_time_map",
     "crossfade",
+    "dropped_anchors_warning",
     "ground_transform",
     "heading_rad",
     "loop",
@@ -116,7 +118,8 @@ def beat_time_map(times_s: np.ndarray, beats_s: np.ndarray, reference_beats_s: n
     source_times_s : np.ndarray [shape=(T,)]
         Where in the source each output frame is taken from (may fall outside the clip).
     info : dict
-        ``n_pairs`` (anchors used), ``n_dropped`` (pairs dropped as anchors), ``pairing``
+        ``n_pairs`` (anchors used), ``n_dropped`` (pairs dropped as anchors),
+        ``dropped_fraction`` (of all pairs; see :func:`dropped_anchors_warning`), ``pairing``
         ("1:1", "every 2nd source beat" or "every 2nd reference beat"), ``speed_min``,
         ``speed_max``, ``mean_speed`` (source seconds per output second).
 
@@ -168,8 +171,40 @@ def beat_time_map(times_s: np.ndarray, beats_s: np.ndarray, reference_beats_s: n
     out = np.interp(t, r, b)
     out = np.where(t < r[0], b[0] + (t - r[0]) * mean, out)
     out = np.where(t > r[-1], b[-1] + (t - r[-1]) * mean, out)
-    return out, {"n_pairs": int(b.size), "n_dropped": int(n_pairs - b.size), "pairing": pairing,
+    return out, {"n_pairs": int(b.size), "n_dropped": int(n_pairs - b.size),
+                 "dropped_fraction": float((n_pairs - b.size) / n_pairs), "pairing": pairing,
                  "speed_min": float(speed.min()), "speed_max": float(speed.max()), "mean_speed": mean}
+
+
+#: More than this fraction of the beat pairs dropped as warp anchors and the warp no longer
+#: follows the beats: the grids disagree (unlike accents, a tempo that changes in one dance),
+#: and between the kept anchors time runs straight across the accents.
+MAX_DROPPED_FRACTION = 0.25
+
+
+def dropped_anchors_warning(info: dict, what: str = "the beat warp") -> str | None:
+    """A warning when a beat warp dropped more than :data:`MAX_DROPPED_FRACTION` of its anchors.
+
+    Parameters
+    ----------
+    info : dict
+        The ``info`` of :func:`beat_time_map` (``n_pairs`` kept, ``n_dropped``).
+    what : str
+        Names the warp in the message.
+
+    Returns
+    -------
+    str or None
+        The message, or None when few enough were dropped.
+    """
+    kept, dropped = int(info["n_pairs"]), int(info["n_dropped"])
+    total = kept + dropped
+    if total == 0 or dropped / total <= MAX_DROPPED_FRACTION:
+        return None
+    return (f"{what} dropped {dropped} of {total} beat pairs as anchors (more than "
+            f"{MAX_DROPPED_FRACTION:.0%}): the two beat grids disagree, so accents between the kept "
+            "anchors are not aligned; track like accents in both dances (the same joints, or "
+            "their music) or fix the tempo with bpm")
 
 
 # ------------------------------------------------------------------------ cross-fades

@@ -6,8 +6,9 @@
    parse, time ranges fit the clips, frame rates agree when alignment is off, every skeleton
    maps onto the output skeleton, the joint groups and IMF numbers of the operations make
    sense, the decomposition options belong to the method.
-2. **Align**: each dance is cut to its part, beat-tracked if asked, time-mapped onto the base
-   dance's clock (resample, uniform stretch or piecewise-linear beat warp, in one
+2. **Align**: each dance is cut to its part, beat-tracked if asked (the base on its part, the
+   others on their whole take, all on like accents: :func:`like_accent_options`), time-mapped
+   onto the base dance's clock (resample, uniform stretch or piecewise-linear beat warp, in one
    interpolation), looped if short, retargeted onto the base skeleton
    (:func:`hhtsim.edit.retarget.retarget`) and placed on the floor where the base dance starts
    (:func:`hhtsim.edit.align.place_root`).
@@ -25,6 +26,9 @@
 6. **Fidelity** (:mod:`hhtsim.edit.fidelity`): how much of each operation's target band comes
    from the intended source, posture distances for trend operations, the deviation of joints
    no operation touched, and the BVH round trip.
+7. **Beat alignment** (:func:`beat_alignment_report`, with beat warping): how the accents of the
+   joints the operations change fall on the base dance's beats (and any music), in the blend
+   and in each aligned dance: Bailando's BAS and the circular phase lock against seeded nulls.
 """
 
 from __future__ import annotations
@@ -53,7 +57,14 @@ from ..motion.groups import select_joints
 from ..motion.motion import Motion
 from ..motion.represent import Signals, from_signals, to_signals
 from . import ops as _ops
-from .align import beat_time_map, ground_transform, loop, place_root, stretch_time_map
+from .align import (
+    beat_time_map,
+    dropped_anchors_warning,
+    ground_transform,
+    loop,
+    place_root,
+    stretch_time_map,
+)
 from .retarget import (
     RestPose,
     bone_agreement,
@@ -71,8 +82,10 @@ __all__ = [
     "BlendResult",
     "PreparedBlend",
     "PreparedDance",
+    "beat_alignment_report",
     "decompose_prepared",
     "decomposition_cache_key",
+    "like_accent_options",
     "prepare_blend",
     "run_blend",
     "write_blend",
@@ -335,25 +348,83 @@ def _check_imf_numbers(scenario: Scenario, bound: int, n_frames: int, fps: float
                            f"min_hz = {s.min_hz} is at or above the Nyquist frequency {fps / 2:g} Hz")
 
 
-def _beats_cached(scenario: Scenario, name: str, performance: Motion, span: tuple[float, float],
-                  data_root, cache):
+#: Beat options a dance without its own takes from the base dance, so both dances' grids mark
+#: like accents: the base's feet paired with the other dance's whole body put a salsa's steps
+#: against Perfume's arm hits (Fig. 2: 11 of 26 warp anchors dropped).
+_ACCENT_KEYS = ("joints", "kind")
+
+
+def _accent_of(opts: Mapping) -> str:
+    """What a dance's beats mark: "audio" (its music), "fixed" (a stated tempo) or
+    "motion:<joints>/<kind>"."""
+    source = opts.get("source", "motion")
+    if source != "motion":
+        return source
+    joints = opts.get("joints")
+    joints = "all" if joints is None else (joints if isinstance(joints, str) else ",".join(map(str, joints)))
+    return f"motion:{joints}/{opts.get('kind', 'rise')}"
+
+
+def like_accent_options(beats: Mapping[str, Mapping], base: str) -> tuple[dict[str, dict], dict[str, str]]:
+    """Beat-tracker options per dance, with like accents on both sides of every warp.
+
+    A dance whose beats come from its motion and that names no ``joints`` (or ``kind``) of its
+    own tracks the same joint group (and envelope kind) as the base dance, when the base's
+    beats come from its motion too; beats from music pair with music.
+
+    Parameters
+    ----------
+    beats : Mapping[str, Mapping]
+        Each dance's ``[inputs.<name>.beats]`` table, as written.
+    base : str
+        The base dance's name.
+
+    Returns
+    -------
+    options : dict[str, dict]
+        Per dance, the options the tracker runs with (new dicts: the inputs are not changed).
+    unlike : dict[str, str]
+        Per dance whose accents still differ from the base's, why (a warning to show).
+    """
+    ref = dict(beats[base])
+    ref_src = ref.get("source", "motion")
+    options, unlike = {base: ref}, {}
+    for n, b in beats.items():
+        if n == base:
+            continue
+        o = dict(b)
+        src = o.get("source", "motion")
+        if src == "motion" and ref_src == "motion":
+            for k in _ACCENT_KEYS:
+                if k not in o and k in ref:
+                    o[k] = ref[k]
+        if "fixed" not in (src, ref_src) and _accent_of(o) != _accent_of(ref):
+            unlike[n] = (f"the beats of {n} ({_accent_of(o)}) and of {base} ({_accent_of(ref)}) mark unlike "
+                         f"accents, so the warp pairs unlike events; give both the same joints (and kind), "
+                         "or both their music")
+        options[n] = o
+    return options, unlike
+
+
+def _beats_cached(scenario: Scenario, name: str, opts: Mapping, performance: Motion, span: tuple[float, float],
+                  on_part: bool, data_root, cache):
     """:func:`_beats_for`, through the cache's records when there is a cache (beat tracking
     loads librosa, which costs more than a cached decomposition)."""
     if cache is None:
-        return _beats_for(scenario, name, performance, span, data_root)
+        return _beats_for(scenario, name, opts, performance, span, on_part, data_root)
     from ..beats import Beats
     from ..hht.cache import array_sha256
 
-    opts = dict(scenario.inputs[name].beats)
-    if "audio" in opts:
-        opts["audio_sha256"] = _sha256_file(scenario.resolve_file(opts["audio"], data_root))
+    key_opts = dict(opts)
+    if "audio" in key_opts:
+        key_opts["audio_sha256"] = _sha256_file(scenario.resolve_file(key_opts["audio"], data_root))
     key = {"what": "hhtsim beats", "hhtsim": __version__, "code": source_digest("beats", "motion"),
            "values": array_sha256(performance.values),
-           "fps": performance.fps, "joints": list(performance.skeleton.joint_names), "options": opts,
-           "span_s": list(span)}
+           "fps": performance.fps, "joints": list(performance.skeleton.joint_names), "options": key_opts,
+           "span_s": list(span), "on_part": bool(on_part)}
 
     def compute():
-        b = _beats_for(scenario, name, performance, span, data_root)
+        b = _beats_for(scenario, name, opts, performance, span, on_part, data_root)
         return {"tempo_bpm": b.tempo_bpm, "beat_times_s": b.beat_times_s, "strong": b.strong,
                 "beats_per_bar": b.beats_per_bar, "source": b.source, "duration_s": b.duration_s,
                 "settings": dict(b.settings), "note": b.note}
@@ -366,16 +437,19 @@ def _beats_cached(scenario: Scenario, name: str, performance: Motion, span: tupl
                  r["settings"], r["note"])
 
 
-def _beats_for(scenario: Scenario, name: str, performance: Motion, span: tuple[float, float], data_root):
+def _beats_for(scenario: Scenario, name: str, opts: Mapping, performance: Motion, span: tuple[float, float],
+               on_part: bool, data_root):
     """Beats of a dance's part ``span`` (seconds of the performance, after its rest frame).
 
-    Tracked over the whole performance (or its music), then cut to the part: a tempo from a
-    few seconds of motion is far less certain than one from the whole dance.
+    ``on_part``: motion beats tracked on the part alone (the base dance: the grid the blend is
+    warped onto must be the part's own - CMU salsa 60_01 reads 153.8 BPM over the take, 150.0 on
+    its 10 s Fig. 2 part). Otherwise tracked over the whole performance and cut to the part: a
+    warped dance's tempo from its whole take is more certain (Perfume aachan: 127.7 BPM over the
+    take, 111.1 on its 14 s part, against about 130 for the song). Music is always tracked whole.
     """
     from ..beats import beats_from_audio, beats_from_motion, fixed_beats
 
-    spec = scenario.inputs[name]
-    opts = dict(spec.beats)
+    opts = dict(opts)
     source = opts.pop("source", "motion")
     t = f"inputs.{name}.beats"
     start, end = span
@@ -388,12 +462,38 @@ def _beats_for(scenario: Scenario, name: str, performance: Motion, span: tuple[f
         else:
             if "joints" in opts:
                 opts["joints"] = list(select_joints(performance.skeleton, opts["joints"]))
+            if on_part:
+                b = beats_from_motion(_cut(performance, start, end), **opts)
+                return replace(b, settings={**b.settings, "tracked_on": "part"})
             b = beats_from_motion(performance, **opts)
+            b = replace(b, settings={**b.settings, "tracked_on": "take"})
     except ParameterError as exc:
         raise _err(scenario, t, str(exc)) from None
     keep = (b.beat_times_s >= start - _EPS_S) & (b.beat_times_s < end - _EPS_S)
     return replace(b, beat_times_s=np.maximum(b.beat_times_s[keep] - start, 0.0), strong=b.strong[keep],
                    duration_s=end - start)
+
+
+def _on_output_clock(beats_s: np.ndarray, source_times_s: np.ndarray, fps: float) -> list[float]:
+    """A dance's beats on the output clock: where its (increasing) time map takes them to.
+
+    Parameters
+    ----------
+    beats_s : np.ndarray [shape=(B,)]
+        Beat times in the dance's part, seconds.
+    source_times_s : np.ndarray [shape=(T,)]
+        The time map on the output frames: the part's seconds shown at output frame ``k``.
+    fps : float
+        Output frame rate, Hz.
+
+    Returns
+    -------
+    list of float
+        Output seconds (0 = output frame 0) of the beats the output frames reach.
+    """
+    tau = np.arange(source_times_s.size) / fps
+    inside = (beats_s >= source_times_s[0] - _EPS_S) & (beats_s <= source_times_s[-1] + _EPS_S)
+    return np.interp(beats_s[inside], source_times_s, tau).tolist()
 
 
 def _sample(clip: Motion, times_s: np.ndarray, fps: float) -> Motion:
@@ -512,9 +612,12 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
         from ..hht.cache import DecompositionCache
 
         cache = DecompositionCache(cache_dir) if cache_dir is not None else None
+        beat_opts, unlike = like_accent_options({n: sc.inputs[n].beats for n in names}, base)
+        for n, why in unlike.items():
+            warnings.warn(why, UserWarning, stacklevel=2)
         with progress("blend: beats", total=len(names), unit="dance", show=progress_on) as bar:
             for n in names:
-                beats[n] = _beats_cached(sc, n, performances[n], spans[n], data_root, cache)
+                beats[n] = _beats_cached(sc, n, beat_opts[n], performances[n], spans[n], n == base, data_root, cache)
                 bar.set_postfix_str(f"{n} {beats[n].tempo_bpm:.1f} BPM")
                 bar.update(1)
     timings["beats_s"] = time.perf_counter() - t0
@@ -544,6 +647,10 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
                 raise _err(sc, "align", f"{n} onto {base} ({beats[n].tempo_bpm:.1f} vs "
                            f"{beats[base].tempo_bpm:.1f} BPM): {exc}") from None
             infos[n]["time_map"] = {"kind": "beats", **w}
+            why = dropped_anchors_warning(w, f"the beat warp of {n} onto {base}")
+            if why:
+                warnings.warn(why, UserWarning, stacklevel=2)
+                infos[n]["time_map"]["warning"] = why
         elif al.length == "stretch":
             maps_t[n] = stretch_time_map(n_out, fps, last[n], last[base])
             infos[n]["time_map"] = {"kind": "stretch", "factor": last[n] / last[base]}
@@ -559,6 +666,9 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
         end = min(int(np.sum(t <= last[n] + _EPS_S)) for n, t in maps_t.items())
     if end - first < 8:
         raise _err(sc, "align", f"the dances overlap in fewer than 8 frames at {fps:g} fps after alignment")
+    for n in beats:  # where output frame 0 is taken from, and each dance's beats on the output clock
+        infos[n]["time_map"]["output_start_s"] = float(maps_t[n][first])
+        infos[n]["output_beat_times_s"] = _on_output_clock(beats[n].beat_times_s, maps_t[n][first:end], fps)
 
     sampled = {}
     for n in names:
@@ -627,7 +737,11 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
         if n in beats:
             b = beats[n]
             infos[n]["beats"] = {"source": b.source, "tempo_bpm": b.tempo_bpm, "n_beats": b.n_beats,
-                                 "settings": dict(b.settings)}
+                                 "median_tempo_bpm": b.median_tempo_bpm, "accents": _accent_of(beat_opts[n]),
+                                 "settings": dict(b.settings),
+                                 "output_beat_times_s": infos[n].pop("output_beat_times_s")}
+            if n in unlike:
+                infos[n]["beats"]["warning"] = unlike[n]
         dances[n] = PreparedDance(n, paths[n], _sha256_file(paths[n]), raw[n], rests[n], performances[n], clips[n],
                                   beats.get(n), aligned[n], MappingProxyType(infos[n]))
     return PreparedBlend(sc, base, fps, MappingProxyType(dances), MappingProxyType(sig), mask, op_masks,
@@ -881,9 +995,84 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
                "total_s": time.perf_counter() - t_all}
     report = _report(prep, decs, dec_info, result, records, motion, fid, timings)
     report["output"]["floor"] = floor_info
+    report["beat_alignment"] = beat_alignment_report(prep, motion)
     performances = {n: d.performance for n, d in prep.dances.items()}
     return BlendResult(motion, MappingProxyType(sources), MappingProxyType(performances), prep.base, MappingProxyType(dict(decs)), result,
                        MappingProxyType(fid), MappingProxyType(report), MappingProxyType(timings))
+
+
+def _accent_joints(prep: PreparedBlend) -> tuple[str, ...] | None:
+    """Joints whose accents are measured: those the operations change (all: None)."""
+    target = prep.dances[prep.base].aligned.skeleton
+    joints: set[str] = set()
+    for op in prep.scenario.operations:
+        if op.op == "merge" or op.get("joints") is None:
+            return None
+        joints |= set(select_joints(target, op.get("joints")))
+    return tuple(j for j in target.joint_names if j in joints) or None
+
+
+def _grids_on_output_clock(prep: PreparedBlend) -> dict[str, dict]:
+    """The reference beat grids on the output clock (``beats.output_beat_times_s`` of the dances).
+
+    ``"base"``: the base dance's beats (the grid the others are warped onto). ``"music:<name>"``:
+    the beats of a dance's music, carried along that dance's time map.
+    """
+    grids = {}
+    for n, d in prep.dances.items():
+        b = d.info.get("beats")
+        if b is None:
+            continue
+        grid = {"source": b["source"], "of": n, "beat_times_s": np.asarray(b["output_beat_times_s"], dtype=np.float64)}
+        if n == prep.base:
+            grids["base"] = grid
+        if b["source"].startswith("audio"):
+            grids[f"music:{n}"] = grid
+    return grids
+
+
+def beat_alignment_report(prep: PreparedBlend, motion: Motion, *, seed: int = 0) -> dict:
+    """How the blend's accents, and each aligned dance's, fall on the reference beat grids.
+
+    Accents: :func:`hhtsim.beats.kinematic_beats_s` of the joints the operations change (the
+    arms of Fig. 2), in the blend and in every dance aligned onto the output frames, so the
+    blend's score reads against the base dance's own on the same grid (a dance scored against
+    beats tracked from its own feet is not trivially 1: its arms have accents of their own).
+    Per grid: Bailando's BAS and the circular phase lock, each with its seeded null
+    (:func:`hhtsim.beats.beat_alignment`); ``bas_blend_minus_base``.
+
+    Returns
+    -------
+    dict
+        Strict-JSON ready; ``{"enabled": False}`` without beat alignment.
+    """
+    from ..beats import BAS_SIGMA_S, beat_alignment, kinematic_beats_s
+    from ..beats.kinematic import KINEMATIC_SMOOTH_S
+
+    if not (prep.scenario.align.enabled and prep.scenario.align.beats):
+        return {"enabled": False}
+    joints = _accent_joints(prep)
+    window = (0.0, (motion.n_frames - 1) / motion.fps)
+    motions = {"blend": motion, **{n: d.aligned for n, d in prep.dances.items()}}
+    accents = {k: kinematic_beats_s(m, joints=joints) for k, m in motions.items()}
+    against = {}
+    for g, grid in _grids_on_output_clock(prep).items():
+        t = grid["beat_times_s"]
+        scores = {k: beat_alignment(a, t, window, seed=seed) for k, a in accents.items()}
+        iv = np.diff(t)
+        d_bas = (None if scores["blend"]["bas"] is None or scores[prep.base]["bas"] is None
+                 else scores["blend"]["bas"] - scores[prep.base]["bas"])
+        against[g] = {"grid": {"source": grid["source"], "of": grid["of"], "n_beats": int(t.size),
+                               "median_tempo_bpm": float(60.0 / np.median(iv)) if iv.size else None},
+                      "scores": scores, "bas_blend_minus_base": d_bas}
+    warn = [d.info["time_map"]["warning"] for d in prep.dances.values() if "warning" in d.info["time_map"]]
+    warn += [d.info["beats"]["warning"] for d in prep.dances.values() if "warning" in d.info.get("beats", {})]
+    return {"enabled": True, "accent_joints": None if joints is None else list(joints),
+            "accents": (f"local minima of the mean joint speed (horizontal relative to the root), "
+                        f"Gaussian-smoothed with sigma {KINEMATIC_SMOOTH_S:.4f} s"),
+            "bas_sigma_s": BAS_SIGMA_S, "window_s": list(window),
+            "music_given": any(k.startswith("music:") for k in against),
+            "against": against, "warnings": warn}
 
 
 #: A dance stands in a frame when its lowest point is within this fraction of its leg length
