@@ -56,7 +56,7 @@ def test_blend_writes_bvh_and_json_with_provenance(folder, blend_cache_dir, tmp_
     assert rep["scenario"]["resolved"]["decomposition"]["method_options"] == {"seed": 0}
     assert rep["decomposition"]["seed"] == 0 and rep["decomposition"]["config"]["noise_ratio"] == 0.1
     assert rep["provenance"]["hhtsim"] == hhtsim.__version__
-    assert rep["timings_s"]["total_s"] > 0 and rep["fidelity"]["operations"][0]["corr_source"] > 0.99
+    assert rep["timings_s"]["total_s"] > 0 and rep["fidelity"]["operations"][0]["band_energy_share_source"] > 0.98
     assert rep["decomposition"]["cache"]["dir"] == str(blend_cache_dir)
     m = hhtsim.read_bvh(out / "blend.bvh")
     assert m.skeleton == hhtsim.read_bvh(folder / "a.bvh").skeleton and m.n_frames == 241

@@ -56,7 +56,8 @@ def test_all_gains_zero_give_the_trends_motion(dances, blend_cache_dir):
     again = to_signals(r.motion, "rotvec", joints=list(r.motion.skeleton.joint_names), include_constant=True,
                        reference=sig).values[:, prep.mask]
     assert np.abs(again - r.decompositions["a"].trend).max() < 1e-9
-    assert r.fidelity["operations"][0]["achieved_gain"] == pytest.approx(0.0, abs=1e-12)
+    assert r.fidelity["operations"][0]["arrays_written"]["achieved_gain"] == pytest.approx(0.0, abs=1e-12)
+    assert r.fidelity["operations"][0]["band_gain_achieved"] == pytest.approx(0.0, abs=1e-6)  # on the motion
     # the trend alone is slow: it moves far less than the dance
     speed = lambda m: np.abs(np.diff(FK(m), axis=0)).mean()
     assert speed(r.motion) < 0.1 * speed(r.sources["a"])
@@ -74,8 +75,12 @@ def test_upper_body_transfer_leaves_the_lower_body_equal(dances, blend_cache_dir
     fid = r.fidelity
     assert fid["untouched_joints_max_dev_m"] < 1e-6 and {"LeftFoot", "RightToe", "Hips"} <= set(fid["untouched_joints"])
     op = fid["operations"][0]
-    assert op["corr_source"] > 0.999 and op["corr_intended"] > 0.999 and op["corr_before"] < 0.99
-    assert min(op["per_imf_corr_source"]) > 0.999
+    arrays = op["arrays_written"]
+    assert arrays["corr_source"] > 0.999 and arrays["corr_intended"] > 0.999 and arrays["corr_before"] < 0.99
+    assert min(arrays["per_imf_corr_source"]) > 0.999
+    # on the output motion: b's band, and b's hands and head as seen from the chest
+    assert op["band_energy_share_source"] > 0.999 and op["band_energy_share_base"] < 0.05
+    assert op["end_effector_corr_source"] > 0.9 and op["end_effector_corr_base"] < 0.3 and not op["warnings"]
     # arm swing relative to the chest now follows b: its hands' motion correlates with b's
     rel = lambda P: (P[:, upper] - P[:, [sk.index("Chest")]]).reshape(len(P), -1)
     c_b = np.corrcoef(rel(out).ravel() - rel(out).mean(), rel(other).ravel() - rel(other).mean())[0, 1]
@@ -94,7 +99,7 @@ def test_trend_swap_gives_the_other_dances_slow_posture(dances, blend_cache_dir)
     r = _run(_scenario(dances, "trend_swap", [{"op": "trend", "from": "lean"}], inputs=("a", "lean")),
              blend_cache_dir)
     op = r.fidelity["operations"][0]
-    assert op["trend_max_abs_error"] == 0.0
+    assert op["arrays_written"]["trend_max_abs_error"] == 0.0
     assert op["posture_rms_to_base_trend_m"] > 0.05 and op["root_path_rms_to_base_trend_m"] > 0.1  # they differ
     assert op["posture_rms_to_intended_trend_m"] < 0.5 * op["posture_rms_to_base_trend_m"]
     assert op["root_path_rms_to_intended_trend_m"] < 0.5 * op["root_path_rms_to_base_trend_m"]
@@ -116,7 +121,8 @@ def test_mixed_rates_separate_decompositions_loop_and_paste(dances, blend_cache_
     assert r.motion.fps == pytest.approx(a.fps) and r.motion.n_frames == a.n_frames  # c50 looped, resampled
     assert r.report["inputs"]["c50"]["looped_s"] > 5.0
     paste, gain = r.fidelity["operations"]
-    assert paste["corr_source"] > 0.99 and gain["achieved_gain"] == pytest.approx(1.4)
+    assert paste["band_energy_share_source"] > 0.98 and gain["band_gain_achieved"] == pytest.approx(1.4, rel=1e-4)
+    assert gain["arrays_written"]["achieved_gain"] == pytest.approx(1.4)
     assert r.report["operations"][0]["window_s"] == pytest.approx([0.3 * 8.0, 0.6 * 8.0], abs=0.05)
     assert r.report["decomposition"]["calls"] == 2
 
@@ -150,7 +156,8 @@ def _check_shipped(name: str, r) -> None:
         assert np.abs(FK(r.motion, end_sites=True) - FK(r.sources["dance"], end_sites=True)).max() < 1e-6
     elif name == "perfume_upper_on_salsa_steps":
         (op,) = ops.values()
-        assert op["corr_source"] > 0.99
+        assert op["band_energy_share_source"] > 0.99  # Perfume's bands, under the salsa's posture:
+        assert op["end_effector_corr_source"] > op["end_effector_corr_base"] + 0.5  # its hands, not quite (0.85)
         assert fid["untouched_joints_max_dev_m"] < 1e-6 and {"lFoot", "rShin", "hip"} <= set(fid["untouched_joints"])
         assert r.report["inputs"]["perfume"]["retarget"]["bone_agreement"]["median_cos"] > 0.99
         assert r.report["inputs"]["perfume"]["time_map"]["kind"] == "beats"
@@ -160,11 +167,11 @@ def _check_shipped(name: str, r) -> None:
         assert op["root_path_rms_to_intended_trend_m"] < 0.5 * op["root_path_rms_to_base_trend_m"]
     elif name == "perfume_trio_exchange":
         (op,) = ops.values()
-        assert op["corr_source"] > 0.99 and op["corr_before"] < 0.9
+        assert op["band_energy_share_source"] > 0.99 and op["band_energy_share_base"] < 0.81
         assert fid["untouched_joints_max_dev_m"] < 1e-6 and "LeftKnee" in fid["untouched_joints"]
     elif name == "exaggerate_fast_primitives":
         (op,) = ops.values()
-        assert op["achieved_gain"] == pytest.approx(1.5) and r.report["operations"][0]["imfs"]
+        assert op["band_gain_achieved"] == pytest.approx(1.5, rel=1e-4) and r.report["operations"][0]["imfs"]
     else:
         pytest.fail(f"no fidelity check written for the shipped scenario {name}")
 
@@ -194,7 +201,7 @@ def test_the_demo_blend_of_make_demo(tmp_path, blend_cache_dir):
     r = run_blend(path, cache_dir=blend_cache_dir, progress=False)
     assert r.motion.fps == 30.0 and r.base == "steps" and r.motion.n_frames > 150
     replace, gain = r.fidelity["operations"]
-    assert replace["corr_source"] > 0.95 and gain["achieved_gain"] == pytest.approx(1.3)
+    assert replace["band_energy_share_source"] > 0.9 and gain["band_gain_achieved"] == pytest.approx(1.3, rel=1e-4)
     assert r.fidelity["untouched_joints_max_dev_m"] < 1e-6
     assert r.report["inputs"]["arms"]["time_map"]["kind"] == "beats"
 
@@ -210,7 +217,7 @@ def test_euler_signals_and_uniform_stretch(dances, blend_cache_dir):
     lower = [sk.index(n) for n in joint_groups(sk)["lower"]]
     assert np.abs(FK(r.motion)[:, lower] - FK(r.sources["a"])[:, lower]).max() < 1e-6
     assert any(n.endswith("rotation_deg") for n in r.report["decomposition"]["channels"])
-    assert r.fidelity["operations"][0]["corr_source"] > 0.999
+    assert r.fidelity["operations"][0]["band_energy_share_source"] > 0.99
 
 
 def test_beats_from_music_and_a_fixed_grid(dances, blend_cache_dir, tmp_path):
@@ -313,11 +320,11 @@ def test_shipped_scenario_runs_on_other_rigs_under_its_names(path, other_root, b
         assert np.mean(np.abs(low - np.median(base_low)) < 0.02) >= floor["standing_frames"] - 1e-9
     elif path.stem in ("perfume_upper_on_salsa_steps", "perfume_trio_exchange"):
         (op,) = ops
-        assert op["corr_source"] > 0.99 and r.fidelity["untouched_joints_max_dev_m"] < 1e-6
+        assert op["band_energy_share_source"] > 0.98 and r.fidelity["untouched_joints_max_dev_m"] < 1e-6
         if path.stem == "perfume_upper_on_salsa_steps":
             assert r.report["inputs"]["perfume"]["time_map"]["kind"] == "beats"
     elif path.stem == "exaggerate_fast_primitives":
-        assert ops[0]["achieved_gain"] == pytest.approx(1.5)
+        assert ops[0]["band_gain_achieved"] == pytest.approx(1.5, rel=1e-4)
     elif path.stem == "identity":
         assert np.abs(FK(r.motion, end_sites=True) - FK(r.sources["dance"], end_sites=True)).max() < 1e-6
 
@@ -418,7 +425,8 @@ def test_fig2_with_bandai_as_perfume_and_iclone_as_salsa(blend_cache_dir, tmp_pa
     perfume = r.report["inputs"]["perfume"]
     assert perfume["rest_pose"] == "zero pose" and perfume["time_map"]["kind"] == "beats"
     assert perfume["retarget"]["bone_agreement"]["median_cos"] > 0.999
-    assert r.fidelity["operations"][0]["corr_source"] > 0.99 and r.fidelity["untouched_joints_max_dev_m"] < 1e-6
+    assert r.fidelity["operations"][0]["band_energy_share_source"] > 0.98
+    assert r.fidelity["untouched_joints_max_dev_m"] < 1e-6
     dec = r.report["decomposition"]
     assert len(dec["trend_only_channels"]) > 0.3 * len(dec["channels"])
     assert np.isfinite(r.motion.values).all() and r.motion.skeleton.n_joints == 100

@@ -138,8 +138,10 @@ def _summary(result, written) -> None:
           f"on the skeleton of {result.base}; {dec['method']} ({dec['mode']}), "
           f"IMFs {', '.join(f'{k} {v}' for k, v in dec['n_imfs'].items())}{cached}")
     for op in rep["fidelity"]["operations"]:
-        figs = {k: v for k, v in op.items() if k in ("corr_source", "corr_intended", "achieved_gain",
-                                                     "posture_rms_to_intended_m", "posture_rms_to_base_m")}
+        # figures on the output motion (blend.json keeps those on the edited arrays apart)
+        figs = {k: v for k, v in op.items() if k in ("end_effector_corr_source", "end_effector_corr_base",
+                                                     "band_energy_share_source", "band_gain_achieved",
+                                                     "posture_rms_to_intended_trend_m", "posture_rms_to_base_trend_m")}
         shown = ", ".join(f"{k} {v:.3g}" for k, v in figs.items() if isinstance(v, (int, float)))
         print(f"  {op['label']}: {shown or '-'}")
     dev = rep["fidelity"].get("untouched_joints_max_dev_m")
