@@ -45,7 +45,7 @@ def test_identity_reproduces_the_input_pose(dances, blend_cache_dir):
 
 
 def test_all_gains_zero_give_the_trends_motion(dances, blend_cache_dir):
-    path = _scenario(dances, "trend_only", [{"op": "gain", "gain": 0.0}], output={"floor": "keep"})
+    path = _scenario(dances, "trend_only", [{"op": "gain", "gain": 0.0}], output={"floor": "keep", "lock_plants": False})
     r = _run(path, blend_cache_dir)
     prep = prepare_blend(path, progress_on=False)
     sig = prep.signals["a"]
@@ -91,8 +91,9 @@ def test_upper_body_transfer_leaves_the_lower_body_equal(dances, blend_cache_dir
 
 
 def test_trend_swap_gives_the_other_dances_slow_posture(dances, blend_cache_dir):
-    r = _run(_scenario(dances, "trend_swap", [{"op": "trend", "from": "lean"}], inputs=("a", "lean")),
-             blend_cache_dir)
+    # (lock_plants off: the floor step alone; the plant lock moves the feet by its IK)
+    r = _run(_scenario(dances, "trend_swap", [{"op": "trend", "from": "lean"}], inputs=("a", "lean"),
+                       output={"lock_plants": False}), blend_cache_dir)
     op = r.fidelity["operations"][0]
     assert op["trend_max_abs_error"] == 0.0
     assert op["posture_rms_to_base_trend_m"] > 0.05 and op["root_path_rms_to_base_trend_m"] > 0.1  # they differ
@@ -103,6 +104,36 @@ def test_trend_swap_gives_the_other_dances_slow_posture(dances, blend_cache_dir)
 
     assert r.report["output"]["floor"]["lift_m"] != 0.0
     assert floor_height_m(r.motion) == pytest.approx(floor_height_m(r.sources["a"]), abs=1e-9)
+
+
+def test_trend_swap_locks_the_base_dances_plants(dances, blend_cache_dir):
+    from hhtsim.edit.plants import near_floor_foot_speed
+    from hhtsim.edit.retarget import legs_of
+
+    op = [{"op": "trend", "from": "lean"}]
+    off = _run(_scenario(dances, "trend_swap_free", op, inputs=("a", "lean"), output={"lock_plants": False}),
+               blend_cache_dir)
+    assert off.report["output"]["plants"] == {"mode": False, "of": "a", "locked": False}
+    on = _run(_scenario(dances, "trend_swap_locked", op, inputs=("a", "lean")), blend_cache_dir)
+    rep = on.report["output"]["plants"]
+    assert rep["mode"] == "auto" and rep["locked"] and rep["of"] == "a"
+    legs = legs_of(on.motion.skeleton)
+    speed = rep["near_floor_foot_speed"]
+    assert speed["blend"] == near_floor_foot_speed(on.motion, legs)
+    assert speed["blend_before"] == near_floor_foot_speed(off.motion, legs)
+    for side in ("left", "right"):
+        before, after, base = (rep["plants"][k][side] for k in ("before", "after", "base"))
+        assert after["drift_median_mm"] <= max(before["drift_median_mm"], base["drift_median_mm"] + 5.0)
+    # only the legs moved
+    sk = on.motion.skeleton
+    head = sk.index("Head")
+    assert np.abs(hhtsim.forward_kinematics(on.motion)[:, head] - hhtsim.forward_kinematics(off.motion)[:, head]).max() < 1e-9
+    # keep_root_trend: the root's trend is the base's again
+    kept = _run(_scenario(dances, "trend_swap_root", op, inputs=("a", "lean"),
+                          output={"keep_root_trend": True, "lock_plants": False}), blend_cache_dir)
+    root = sk.moving_roots[0]
+    path = lambda m: hhtsim.forward_kinematics(m)[:, root, :2]
+    assert np.abs(path(kept.motion) - path(kept.sources["a"])).max() < np.abs(path(off.motion) - path(off.sources["a"])).max()
 
 
 def test_mixed_rates_separate_decompositions_loop_and_paste(dances, blend_cache_dir):

@@ -127,7 +127,8 @@ def test_perfume_to_salsa_and_back_keeps_bone_directions():
     p = _clip("perfume/aachan.bvh", 30.0)
     there = joint_map(p.skeleton, raw_s.skeleton)
     back = joint_map(raw_s.skeleton, p.skeleton)
-    s = retarget(p, raw_s.skeleton, there, source_rest=rest_p, target_rest=rest_s)
+    # the plain transfer (keep_plants pins the feet with a leg IK, which turns the legs)
+    s = retarget(p, raw_s.skeleton, there, source_rest=rest_p, target_rest=rest_s, keep_plants=False)
     assert s.skeleton == raw_s.skeleton and s.n_frames == p.n_frames and s.fps == p.fps
     forward = bone_agreement(p, s, there)
     p2 = retarget(s, p.skeleton, back, source_rest=rest_s, target_rest=rest_p)
@@ -164,7 +165,7 @@ def test_root_path_is_scaled_by_leg_length_and_feet_meet_the_floor_as_in_the_sou
     p = _clip("perfume/aachan.bvh", 20.0)
     rb = rest_pose(raw_b)
     assert rb.label == "zero pose"  # Bandai: bones along local X, no T-pose frame
-    b = retarget(p, raw_b.skeleton, source_rest=rest_pose(raw_p), target_rest=rb)
+    b = retarget(p, raw_b.skeleton, source_rest=rest_pose(raw_p), target_rest=rb, keep_plants=False)
     k = leg_length_m(raw_b.skeleton) / leg_length_m(p.skeleton)
     assert b.meta["retarget"]["scale"] == pytest.approx(k)
     ps, pt = FK(p), FK(b)
@@ -303,14 +304,17 @@ def _face_vs_chest_deg(m):
 
 
 @cache
-def _perfume_on(rel: str):
+def _perfume_on(rel: str, keep_plants: bool = False):
+    """Perfume's first 20 s after the intro on another rig; by default the plain transfer
+    (the plant-keeping leg IK turns the legs away from the source's directions)."""
     import warnings
 
     raw_p, raw_t = _raw("perfume/aachan.bvh"), _raw(rel)
     p = _clip("perfume/aachan.bvh", 20.0)
     with warnings.catch_warnings():  # the report's warnings list is checked instead
         warnings.simplefilter("ignore", UserWarning)
-        out = retarget(p, raw_t.skeleton, source_rest=rest_pose(raw_p), target_rest=rest_pose(raw_t))
+        out = retarget(p, raw_t.skeleton, source_rest=rest_pose(raw_p), target_rest=rest_pose(raw_t),
+                       keep_plants=keep_plants)
     return p, out
 
 
@@ -379,3 +383,124 @@ def test_feet_without_mapped_toes_point_where_the_source_feet_point(src, tgt):
     for side in ("left_sole", "right_sole"):
         assert rep["end_effectors"][side]["median_deg"] < END_EFFECTOR_WARN_DEG, (side, rep["end_effectors"][side])
     assert not any("sole" in w for w in rep["warnings"])
+
+
+# --------------------------------------------------------------------------- foot plants
+
+def _scaled_demo(k: float, shin: float = 1.0):
+    """The demo skeleton with every bone times k, the shins times another factor (so the leg's
+    proportions differ and the plain transfer slides the feet)."""
+    sk = hhtsim.demo_skeleton()
+    off = np.array(sk.offsets, dtype=float) * k
+    for n in ("LeftFoot", "RightFoot"):  # the ankle's offset is the shin bone
+        off[sk.index(n)] *= shin
+    return Skeleton(sk.joint_names, sk.parents, off, sk.channels, sk.end_site_parents,
+                    np.array(sk.end_site_offsets) * k, None, sk.length_unit_m, sk.up_axis)
+
+
+def _bone_lengths(m):
+    P = FK(m)
+    sk = m.skeleton
+    kids = [j for j in range(sk.n_joints) if sk.parents[j] >= 0]
+    return np.linalg.norm(P[:, kids] - P[:, sk.parents[kids]], axis=-1)
+
+
+def test_plants_of_the_source_are_pinned_on_another_skeleton_with_exact_bones():
+    from hhtsim.edit.plants import foot_plants, plant_report, world_points_m
+    from hhtsim.edit.retarget import legs_of
+
+    src = hhtsim.demo_motion(8.0, fps=60, seed=3)
+    sk = _scaled_demo(1.25, shin=0.8)
+    rest_s, rest_t = _tpose(src.skeleton), _tpose(sk)
+    plain = retarget(src, sk, source_rest=rest_s, target_rest=rest_t, keep_plants=False)
+    out = retarget(src, sk, source_rest=rest_s, target_rest=rest_t)
+    rep = out.meta["retarget"]["plants"]
+    assert rep["enabled"] and rep["fade_s"] == pytest.approx(0.15)
+    legs_s, legs_t = legs_of(src.skeleton), legs_of(sk)
+    plants = foot_plants(world_points_m(src), legs_s, leg_length_m(src.skeleton), src.fps)
+    P0, P1 = world_points_m(plain), world_points_m(out)
+    for side in ("left", "right"):
+        r = rep[side]
+        assert r["plants"] >= 4, r  # a step every two beats at 120 bpm
+        print(f"\n{side}: {r}")
+        # drift of the result within the source's (scaled) + 5 mm, and below the plain transfer's
+        assert r["result"]["drift_median_mm"] <= r["source"]["drift_median_mm"] + 5.0
+        assert r["result"]["drift_median_mm"] < r["transfer"]["drift_median_mm"]
+        assert abs(r["result"]["sole_height_mm"] - r["source"]["sole_height_mm"]) < 5.0
+        # the planted ankle moves as the source's does (scaled: the demo's feet roll)
+        assert r["result"]["ankle_drift_median_mm"] <= r["source"]["ankle_drift_median_mm"] + 1.0
+        assert {**plant_report(P1, legs_t, plants)[side], "plants": 0} == {**r["result"], "plants": 0}
+        assert {**plant_report(P0, legs_t, plants)[side], "plants": 0} == {**r["transfer"], "plants": 0}
+    # the IK turns rotations only: every bone keeps its length
+    assert np.abs(_bone_lengths(out) - _bone_lengths(plain)).max() < 1e-9
+    # the upper body is untouched
+    upper = [sk.index(n) for n in ("Head", "LeftHand", "RightHand")]
+    assert np.abs(FK(out)[:, upper] - FK(plain)[:, upper]).max() < 1e-9
+
+
+def test_leg_ik_moves_the_ankle_and_keeps_the_foot_world_orientation(rng):
+    from hhtsim.edit.retarget import legs_of
+    from hhtsim.motion.ik import leg_ik
+
+    m = hhtsim.demo_motion(2.0, fps=30, seed=1)
+    leg = legs_of(m.skeleton)["left"]
+    shift = np.zeros((m.n_frames, 3))
+    shift[:, 0] = 0.03 * np.sin(np.linspace(0, 3, m.n_frames))  # metres, world
+    shift[:, 1] = 0.02
+    shift[:, 2] = 0.04  # up: the ankle stays within reach of the bent leg
+    out = leg_ik(m, {"left": (leg.hip, leg.knee, leg.ankle, leg.toe)}, {"left": shift})
+    P0, P1 = FK(m), FK(out)
+    assert np.abs(P1[:, leg.ankle] - (P0[:, leg.ankle] + shift)).max() < 1e-6
+    R0, _ = global_transforms(m)
+    R1, _ = global_transforms(out)
+    for j in (leg.ankle, leg.toe):
+        assert np.abs(R1[:, j] - R0[:, j]).max() < 1e-9
+    right = m.skeleton.index("RightFoot")
+    assert np.abs(P1[:, right] - P0[:, right]).max() < 1e-12
+    assert np.abs(_bone_lengths(out) - _bone_lengths(m)).max() < 1e-9
+    with pytest.raises(ParameterError, match="shape"):
+        leg_ik(m, {"left": (leg.hip, leg.knee, leg.ankle, leg.toe)}, {"left": shift[:5]})
+
+
+def test_keep_plants_off_is_the_plain_transfer():
+    src = hhtsim.demo_motion(3.0, fps=30, seed=2)
+    sk = _scaled_demo(0.9, shin=1.1)
+    kw = dict(source_rest=_tpose(src.skeleton), target_rest=_tpose(sk))
+    off = retarget(src, sk, keep_plants=False, **kw)
+    rep = off.meta["retarget"]["plants"]
+    assert rep["enabled"] is False
+    assert rep["left"]["result"] == rep["left"]["transfer"]
+
+
+@pytest.mark.parametrize("rel", ["cmu/005_02.bvh", "cmu/60_01_scaled.bvh"])
+def test_perfume_keeps_its_plants_on_the_iclone_and_salsa_rigs(rel):
+    p, out = _perfume_on(rel, keep_plants=True)
+    _, plain = _perfume_on(rel)
+    rep = out.meta["retarget"]["plants"]
+    for side in ("left", "right"):
+        r = rep[side]
+        print(f"\n{rel} {side}: {r}")
+        assert r["plants"] >= 10
+        # acceptance (issue 17.1b): drift at most the source's (scaled) + 5 mm
+        assert r["result"]["drift_median_mm"] <= r["source"]["drift_median_mm"] + 5.0
+        assert abs(r["result"]["sole_height_mm"] - r["source"]["sole_height_mm"]) < 5.0
+    assert np.abs(_bone_lengths(out) - _bone_lengths(plain)).max() < 1e-9
+
+
+def test_near_floor_foot_speed_sees_a_sliding_foot():
+    from hhtsim.edit.plants import near_floor_foot_speed
+    from hhtsim.edit.retarget import legs_of
+
+    m = hhtsim.demo_motion(4.0, fps=60, seed=0)
+    legs = legs_of(m.skeleton)
+    still = near_floor_foot_speed(m, legs)
+    assert still["frames"] > 0 and still["within_m"] == 0.02
+    # the whole dancer glides at 0.5 m/s: every foot near the floor moves at least that fast
+    sk = m.skeleton
+    v = np.array(m.values, copy=True)
+    x = sk.position_columns[0][0]  # Xposition, centimetres
+    v[:, x] += 50.0 * m.times_s
+    glide = near_floor_foot_speed(m.with_values(v), legs)
+    assert still["median_m_s"] < 0.1
+    assert glide["median_m_s"] == pytest.approx(0.5 + still["median_m_s"], abs=0.1)
+    assert glide["frames"] == still["frames"]

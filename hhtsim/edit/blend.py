@@ -970,6 +970,8 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
     t_dec = time.perf_counter() - t0
     t0 = time.perf_counter()
     result, records = _apply(prep, decs)
+    if sc.output.keep_root_trend:
+        result = _keep_root_trend(prep, decs, result)
     motion = _motion_of(prep, result.reconstruct())
     floor_info = None
     if sc.output.floor != "keep":
@@ -978,6 +980,7 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
         except ParameterError as exc:
             raise _err(sc, "output", f"floor = {sc.output.floor!r} on {prep.base} "
                        f"({prep.dances[prep.base].path.name}): {exc}; set floor = \"keep\"") from None
+    motion, plants_info = _lock_plants(prep, motion, records)
     motion = Motion(motion.skeleton, motion.values, motion.fps, {
         "source": None, "blend": sc.name, "base": prep.base,
         "length_unit_m": motion.skeleton.length_unit_m,
@@ -995,6 +998,7 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
                "total_s": time.perf_counter() - t_all}
     report = _report(prep, decs, dec_info, result, records, motion, fid, timings)
     report["output"]["floor"] = floor_info
+    report["output"]["plants"] = plants_info
     report["beat_alignment"] = beat_alignment_report(prep, motion)
     performances = {n: d.performance for n, d in prep.dances.items()}
     return BlendResult(motion, MappingProxyType(sources), MappingProxyType(performances), prep.base, MappingProxyType(dict(decs)), result,
@@ -1123,6 +1127,66 @@ def _onto_the_floor(prep: PreparedBlend, motion: Motion, records, mode: str) -> 
             "lift_max_m": float(lift.max()),
             "standing_frames": None if standing is None else float(standing.mean())}
     return ground_transform(motion, 0.0, (0.0, 0.0), (0.0, 0.0), lift), info
+
+
+def _touches_legs_or_root(prep: PreparedBlend, records) -> bool:
+    """Whether an operation changes a channel of the legs or of a moving root."""
+    sk = prep.dances[prep.base].aligned.skeleton
+    joints = set(select_joints(sk, "lower")) | {sk.joint_names[j] for j in sk.moving_roots}
+    return any(r.get("_mask") is not None and not r.get("skipped")
+               and {_channel_joint(prep.channel_names[c]) for c in np.flatnonzero(r["_mask"])} & joints
+               for r in records)
+
+
+def _keep_root_trend(prep: PreparedBlend, decs: Mapping[str, Decomposition], result: Decomposition) -> Decomposition:
+    """``[output] keep_root_trend``: the base dance's trend in the moving roots' channels (its
+    travel, heading and pelvis height), whatever the operations put there."""
+    sk = prep.dances[prep.base].aligned.skeleton
+    roots = {sk.joint_names[j] for j in sk.moving_roots}
+    mask = np.array([_channel_joint(n) in roots for n in prep.channel_names])
+    return _ops.mix_trend(result, decs[prep.base], 1.0, mask) if mask.any() else result
+
+
+def _lock_plants(prep: PreparedBlend, motion: Motion, records) -> tuple[Motion, dict]:
+    """``[output] lock_plants``: pin the base dance's foot plants on the blend.
+
+    The plants are the base dance's (aligned, on the output frames; :func:`foot_plants`): its
+    IMFs carry the steps, its floor and clock are the blend's. They are pinned with the
+    retargeting's leg IK (:func:`pin_plants`: the blend's planted foot held at its own mean
+    position over the plant, moving as the base's foot does, its sole at the base's planted
+    height). "auto" does so when an operation changes the legs or the root. The report has the
+    plants and the horizontal speed of feet near the floor (:func:`near_floor_foot_speed`) in
+    the blend before and after, and in every aligned dance.
+    """
+    from .plants import floor_level_m, foot_plants, near_floor_foot_speed, pin_plants, plant_report, world_points_m
+    from .retarget import legs_of
+
+    mode = prep.scenario.output.lock_plants
+    base = prep.dances[prep.base].aligned
+    sk = motion.skeleton
+    legs = legs_of(sk)
+    leg_m = leg_length_m(sk)
+    info: dict = {"mode": mode, "of": prep.base}
+    on = mode is True or (mode == "auto" and _touches_legs_or_root(prep, records))
+    if not on or not legs or not leg_m:
+        info["locked"] = False
+        return motion, info
+    P_ref = world_points_m(base)
+    floor = floor_level_m(P_ref, legs)
+    # floor = "keep" leaves the blend where its operations put it: its own floor
+    floor_t = floor if prep.scenario.output.floor != "keep" else floor_level_m(world_points_m(motion), legs)
+    plants = foot_plants(P_ref, legs, leg_m, base.fps, floor)
+    out = pin_plants(base, legs, motion, legs, plants, floor_ref_m=floor, floor_m=floor_t)
+    info.update({
+        "locked": True,
+        "plants": {"base": plant_report(P_ref, legs, plants),
+                   "before": plant_report(world_points_m(motion), legs, plants),
+                   "after": plant_report(world_points_m(out), legs, plants)},
+        "near_floor_foot_speed": {"blend_before": near_floor_foot_speed(motion, legs),
+                                  "blend": near_floor_foot_speed(out, legs),
+                                  **{n: near_floor_foot_speed(d.aligned, legs) for n, d in prep.dances.items()}},
+    })
+    return out, info
 
 
 def _motion_of(prep: PreparedBlend, decomposed: np.ndarray) -> Motion:

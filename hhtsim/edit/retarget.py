@@ -83,6 +83,7 @@ from ..motion.motion import Motion
 from ..motion.ops import detect_rest_frame
 from ..motion.rotations import euler_to_quat, matrix_to_euler, quat_mean, quat_to_euler
 from ..motion.skeleton import Skeleton, readonly
+from .plants import PIN_FADE_S, Leg, floor_level_m, foot_plants, pin_plants, plant_report, world_points_m
 
 __all__ = [
     "CORE_ROLES",
@@ -92,6 +93,7 @@ __all__ = [
     "end_effector_agreement",
     "joint_map",
     "leg_length_m",
+    "legs_of",
     "lowest_point_m",
     "rest_pose",
     "retarget",
@@ -639,6 +641,7 @@ def retarget(
     scale: float | None = None,
     keep_floor: bool = True,
     floor_m: float | None = None,
+    keep_plants: bool = True,
 ) -> Motion:
     """Move a motion onto another skeleton (module notes).
 
@@ -669,12 +672,20 @@ def retarget(
         Where the target rig's lowest point is when its feet are on the floor, metres (e.g.
         :func:`floor_height_m` of a motion captured on it: markers sit above the sole by a
         rig-dependent height); default the source's, scaled.
+    keep_plants : bool
+        Pin the source's foot plants on the result (:mod:`hhtsim.edit.plants`): during every
+        plant of the source, the target's ankle is held at its own mean position over the plant,
+        moving only as the source's (scaled) ankle does, its sole at the source's planted
+        height (scaled), by a two-bone leg IK after the transfer (rotations only, feet keeping
+        their world orientation), faded in and out over ``PIN_FADE_S``.
 
     Returns
     -------
     Motion
         On ``target``, same frames and fps; ``meta["retarget"]`` records the map, the scale,
-        the rest poses used, the twist bones turned (joint -> share), ``end_effectors``
+        the rest poses used, the twist bones turned (joint -> share), ``plants``
+        (:func:`_keep_plants`: per foot the plant count, median drift and planted heights of the
+        source scaled, the plain transfer and the result), ``end_effectors``
         (:func:`end_effector_agreement`) and ``warnings`` (also issued as ``UserWarning``).
     """
     if not isinstance(motion, Motion):
@@ -756,6 +767,7 @@ def retarget(
         "twist_joints": {target.joint_names[k]: float(sh) for k, _, _, _, _, sh in twists},
     }
     out = Motion(target, values, motion.fps)
+    out, info["plants"] = _keep_plants(motion, out, rs, rt, float(scale), floor_m, keep_plants)
     ends = end_effector_agreement(motion, out, info["map"], source_rest, target_rest)
     info["end_effectors"] = {k: v for k, v in ends.items() if k != "warnings"}
     info["warnings"] = ends["warnings"]
@@ -763,6 +775,58 @@ def retarget(
         warnings.warn(w, UserWarning, stacklevel=2)
     meta = {k: v for k, v in motion.meta.items() if k != "retarget"}
     return out.replace(meta={**meta, "retarget": info})
+
+
+def legs_of(skeleton: Skeleton, roles: Mapping[str, str] | None = None) -> dict[str, Leg]:
+    """The legs of a skeleton (:class:`hhtsim.edit.plants.Leg`) by side, for the sides with a
+    thigh, a shin and a foot (:func:`skeleton_roles`); the foot's points are the foot joint,
+    its descendants and their End Sites."""
+    roles = skeleton_roles(skeleton) if roles is None else roles
+    out = {}
+    for side in ("left", "right"):
+        if not all(f"{side}_{r}" in roles for r in ("thigh", "shin", "foot")):
+            continue
+        hip, knee, ankle = (skeleton.index(roles[f"{side}_{r}"]) for r in ("thigh", "shin", "foot"))
+        if knee not in skeleton.descendants(hip) or ankle not in skeleton.descendants(knee):
+            continue
+        toe = skeleton.index(roles[f"{side}_toe"]) if f"{side}_toe" in roles else None
+        below = list(skeleton.descendants(ankle))
+        ends = [skeleton.n_joints + e for e in np.flatnonzero(np.isin(skeleton.end_site_parents, below))]
+        out[side] = Leg(hip, knee, ankle, toe, tuple(sorted(below)) + tuple(ends))
+    return out
+
+
+def _keep_plants(source: Motion, out: Motion, rs: Mapping[str, str], rt: Mapping[str, str], scale: float,
+                 floor_m: float | None, enabled: bool) -> tuple[Motion, dict]:
+    """``out`` with the source's plants pinned (:func:`hhtsim.edit.plants.pin_plants`) and the
+    report: per foot the plant count, median drift (mm) and planted sole and ankle heights (mm
+    above z = 0) of the source scaled to the target (``"source"``), of the plain transfer
+    (``"transfer"``) and of the result (``"result"``). The target's floor is ``floor_m`` or the
+    source's (the lowest foot points' median), scaled."""
+    ls = leg_length_m(source.skeleton, rs)
+    legs_s, legs_t = legs_of(source.skeleton, rs), legs_of(out.skeleton, rt)
+    sides = [s for s in legs_s if s in legs_t]
+    info: dict = {"enabled": bool(enabled), "fade_s": PIN_FADE_S}
+    if not ls or not sides:
+        info["skipped"] = "no legs in both skeletons"
+        return out, info
+    legs_s = {s: legs_s[s] for s in sides}
+    legs_t = {s: legs_t[s] for s in sides}
+    Ps = world_points_m(source)
+    floor_s = floor_level_m(Ps, legs_s)
+    floor_t = scale * floor_s if floor_m is None else float(floor_m)
+    plants = foot_plants(Ps, legs_s, ls, source.fps, floor_s)
+    src = plant_report(Ps, legs_s, plants, scale)
+    before = plant_report(world_points_m(out), legs_t, plants)
+    result = out
+    if enabled:
+        result = pin_plants(source, legs_s, out, legs_t, plants, scale=scale, floor_ref_m=floor_s, floor_m=floor_t)
+    after = plant_report(world_points_m(result), legs_t, plants) if enabled else before
+    for side in sides:
+        info[side] = {"plants": src[side]["plants"],
+                      **{k: {x: v for x, v in rep[side].items() if x != "plants"}
+                         for k, rep in (("source", src), ("transfer", before), ("result", after))}}
+    return result, info
 
 
 def _place_pelvis(sk: Skeleton, values: np.ndarray, fps: float, mover: int, pelvis: int,

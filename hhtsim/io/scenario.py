@@ -100,7 +100,7 @@ DECOMPOSITION_KEYS = (
     "method", "representation", "mode", "joints", "include_positions", "n_dirs",
     "noise_ratio", "seed", "max_imfs", "options",
 )
-OUTPUT_KEYS = ("skeleton", "fps", "floor")
+OUTPUT_KEYS = ("skeleton", "fps", "floor", "lock_plants", "keep_root_trend")
 FLOOR_MODES = ("base", "median", "keep")
 REST_FRAME = ("auto", "drop", "keep")
 REST_POSE = ("auto", "zero", "first")
@@ -438,11 +438,19 @@ class OutputSpec:
     under the IMFs of another need not keep its feet on the floor): "base" lifts or lowers it
     frame by frame so its lowest point is on the base dance's floor wherever the dances it is
     made of stand (jumps in between keep their own flight); "median" by one constant, so its
-    median lowest point is the base's; "keep" leaves it."""
+    median lowest point is the base's; "keep" leaves it.
+
+    ``lock_plants``: "auto" (default) pins the base dance's foot plants on a blend whose
+    operations change the legs or the root (after ``floor``; :mod:`hhtsim.edit.plants`), true
+    on any blend, false never. ``keep_root_trend``: true gives the blend the base dance's root
+    trend (its travel, facing and pelvis height) whatever the operations took, so a trend swap
+    changes the posture but not where the dancer goes."""
 
     skeleton: str
     fps: float | None = None
     floor: str = "base"
+    lock_plants: str | bool = "auto"
+    keep_root_trend: bool = False
 
 
 @dataclass(frozen=True)
@@ -824,7 +832,12 @@ def _output(w: _Where, o, inputs: Mapping[str, InputSpec]) -> OutputSpec:
     if "fps" in o:
         fps = _number(w, t, "fps", o["fps"], lo=0.0, lo_open=True, hi=MAX_FPS)
     floor = _choice(w, t, "floor", o["floor"], FLOOR_MODES) if "floor" in o else "base"
-    return OutputSpec(skeleton=base, fps=fps, floor=floor)
+    lock = o.get("lock_plants", "auto")
+    # "auto" or a boolean; not "true"/1, which TOML keeps apart from true
+    if not (lock == "auto" and isinstance(lock, str)) and not isinstance(lock, bool):
+        raise w.error(t, f"lock_plants = {lock!r} must be \"auto\", true or false")
+    keep_root = _bool(w, t, "keep_root_trend", o["keep_root_trend"]) if "keep_root_trend" in o else False
+    return OutputSpec(skeleton=base, fps=fps, floor=floor, lock_plants=lock, keep_root_trend=keep_root)
 
 
 def _operation(w: _Where, i: int, op, inputs: Mapping[str, InputSpec]) -> Operation:

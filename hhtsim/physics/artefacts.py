@@ -17,7 +17,7 @@ Sizes
     ``amplitude_deg`` x sin(2 pi f t + phase) is added to every rotation channel of the hips,
     knees and ankles.
 ``hand_into_chest``, ``forearms_through_each_other``, ``shin_through_shin``
-    An analytic two-bone IK (:func:`hhtsim.physics.repair.two_bone_ik`, the elbow or knee kept
+    An analytic two-bone IK (:func:`hhtsim.motion.ik.two_bone_ik`, the elbow or knee kept
     in the plane of the original pose) drives a wrist or ankle onto a target; the target's
     distance along one direction is then tuned frame by frame from MuJoCo replays until the
     deepest contact between the named geoms is ``depth_m`` (to CALIBRATION_TOL) in every frame of
@@ -29,12 +29,12 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import ParameterError
+from ..motion.ik import set_world_rotations, two_bone_ik
 from ..motion.kinematics import forward_kinematics, global_transforms, local_rotations, local_translations
 from ..motion.motion import Motion
 from ..motion.skeleton import Skeleton
 from .anatomy import anatomy
 from .mjcf import Humanoid, build_model, world_rotation
-from .repair import set_world_rotations, two_bone_ik
 
 __all__ = [
     "CALIBRATION_TOL",

@@ -1,0 +1,218 @@
+"""Kinematic helpers shared by retargeting, blending and physics repair.
+
+An analytic two-bone IK (:func:`two_bone_ik`: hip-knee-ankle or shoulder-elbow-wrist, the middle
+joint bending in its own plane), writing new world rotations back into Euler channels near the
+old angles (:func:`set_world_rotations`, :func:`euler_near`), a smooth fade of per-frame
+corrections into neighbouring frames (:func:`smoothstep_blend`), and :func:`leg_ik`, which moves
+ankles onto targets frame by frame while the feet keep their world orientation. Only rotation
+channels change, so every bone keeps its length.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from ..errors import ParameterError
+from .kinematics import Y_UP_TO_Z_UP, global_transforms, local_rotations
+from .motion import Motion
+from .rotations import matrix_to_euler
+
+__all__ = ["euler_near", "leg_ik", "set_world_rotations", "smoothstep_blend", "two_bone_ik"]
+
+
+def euler_near(R: np.ndarray, order: str, reference_deg: np.ndarray) -> np.ndarray:
+    """Euler angles (degrees, channel order) of rotations ``R`` (..., 3, 3), choosing among
+    the equivalent triples (the twin and shifts by 360) the one nearest ``reference_deg``."""
+    e = matrix_to_euler(R, order)
+    twin = np.stack([e[..., 0] + 180.0, 180.0 - e[..., 1], e[..., 2] + 180.0], axis=-1)
+    best = None
+    for cand in (e, twin):
+        cand = cand - 360.0 * np.round((cand - reference_deg) / 360.0)
+        cost = np.sum((cand - reference_deg) ** 2, axis=-1)
+        if best is None:
+            best, best_cost = cand, cost
+        else:
+            take = cost < best_cost
+            best = np.where(take[..., None], cand, best)
+    return best
+
+
+def smoothstep_blend(values: np.ndarray, active: np.ndarray, width: int) -> np.ndarray:
+    """Extend per-frame corrections past the frames where they are defined.
+
+    Parameters
+    ----------
+    values : np.ndarray [shape=(T, ...)]
+        Corrections; only rows where ``active`` holds are used.
+    active : np.ndarray [shape=(T,), dtype=bool]
+    width : int
+        Frames over which a correction fades to zero on each side, with 2t^3 - 3t^2 + 1.
+
+    Returns
+    -------
+    np.ndarray [shape=(T, ...)]
+        ``values`` where active; elsewhere the corrections of the nearest active frames on
+        either side, each weighted by its fade; where the two fades overlap so that their
+        weights exceed 1 together, the weights are scaled to sum to 1 (an interpolation).
+    """
+    T = len(active)
+    out = np.where(active.reshape((T,) + (1,) * (values.ndim - 1)), values, 0.0)
+    if not active.any() or width < 1:
+        return out
+    idx = np.arange(T)
+    act = np.flatnonzero(active)
+    prev = np.searchsorted(act, idx, side="right") - 1   # last active frame <= t
+    nxt = np.searchsorted(act, idx, side="left")          # first active frame >= t
+
+    def fade(dist):
+        x = np.clip(dist / (width + 1), 0.0, 1.0)
+        return 2 * x**3 - 3 * x**2 + 1
+
+    gap = ~active
+    weights, sources = [], []
+    for ref in (prev, nxt):
+        ok = gap & (ref >= 0) & (ref < len(act))
+        src = act[np.clip(ref, 0, len(act) - 1)]
+        weights.append(np.where(ok, fade(np.abs(idx - src)), 0.0))
+        sources.append(src)
+    # between two corrections closer than 2 widths: interpolate, never add up past either
+    total = weights[0] + weights[1]
+    norm = np.where(total > 1.0, 1.0 / np.maximum(total, 1e-30), 1.0)
+    shape = (T,) + (1,) * (values.ndim - 1)
+    for w, src in zip(weights, sources):
+        out[gap] += ((w * norm).reshape(shape) * values[src])[gap]
+    return out
+
+
+def _rotation_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(N, 3, 3) minimal rotations taking directions a to b (N, 3)."""
+    a = a / np.linalg.norm(a, axis=1, keepdims=True)
+    b = b / np.linalg.norm(b, axis=1, keepdims=True)
+    axis = np.cross(a, b)
+    s = np.linalg.norm(axis, axis=1)
+    c = np.sum(a * b, axis=1)
+    angle = np.arctan2(s, c)
+    safe = np.where(s[:, None] > 1e-12, axis / np.maximum(s, 1e-12)[:, None], 0.0)
+    return Rotation.from_rotvec(safe * angle[:, None]).as_matrix()
+
+
+def _rotation_about(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    return Rotation.from_rotvec(axis * angle[:, None]).as_matrix()
+
+
+def two_bone_ik(hip: np.ndarray, knee: np.ndarray, ankle: np.ndarray, target: np.ndarray,
+                toe_dir: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Analytic two-bone IK.
+
+    Parameters
+    ----------
+    hip, knee, ankle, target : np.ndarray [shape=(N, 3)]
+        Joint positions and where the ankle should go (any one frame and unit).
+    toe_dir : np.ndarray [shape=(N, 3)]
+        Where the toes point; a straight leg bends with the ankle moving away from it (the
+        knee forwards), as a knee does.
+
+    Returns
+    -------
+    dR_knee : np.ndarray [shape=(N, 3, 3)]
+        World rotation of the shank about the knee, in the leg's plane (the knee angle).
+    dR_hip : np.ndarray [shape=(N, 3, 3)]
+        World rotation of the whole leg about the hip, applied after ``dR_knee``.
+        The ankle ends at the target when it is within reach, else as near as the leg allows.
+    """
+    u, v = hip - knee, ankle - knee
+    l1, l2 = np.linalg.norm(u, axis=1), np.linalg.norm(v, axis=1)
+    d = np.linalg.norm(target - hip, axis=1)
+    d = np.clip(d, np.abs(l1 - l2) + 1e-9, (l1 + l2) * (1 - 1e-6))
+    cos0 = np.sum(u * v, axis=1) / np.maximum(l1 * l2, 1e-30)
+    phi0 = np.arccos(np.clip(cos0, -1, 1))
+    phi1 = np.arccos(np.clip((l1**2 + l2**2 - d**2) / np.maximum(2 * l1 * l2, 1e-30), -1, 1))
+    n = np.cross(u, v)
+    nn = np.linalg.norm(n, axis=1)
+    fallback = np.cross(u, -toe_dir)
+    n = np.where((nn > 1e-6 * l1 * l2)[:, None], n, fallback)
+    n = n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
+    dR_knee = _rotation_about(n, phi1 - phi0)
+    ankle1 = knee + np.einsum("nab,nb->na", dR_knee, v)
+    dR_hip = _rotation_between(ankle1 - hip, target - hip)
+    return dR_knee, dR_hip
+
+
+def set_world_rotations(sk, R_world: np.ndarray, R_local_before: np.ndarray,
+                        values: np.ndarray) -> np.ndarray:
+    """``values`` (T, C) with the Euler channels of every joint whose local rotation differs
+    from ``R_local_before`` (T, J, 3, 3) under the new world rotations ``R_world`` (T, J, 3, 3,
+    file axes): each written near its old angles (:func:`euler_near`), the rest untouched."""
+    out = np.array(values, copy=True)
+    T = len(out)
+    for j in range(sk.n_joints):
+        if not sk.has_rotation[j]:
+            continue
+        par = int(sk.parents[j])
+        Rp = R_world[:, par] if par >= 0 else np.broadcast_to(np.eye(3), (T, 3, 3))
+        local = np.einsum("tba,tbc->tac", Rp, R_world[:, j])
+        changed = np.abs(local - R_local_before[:, j]).max(axis=(1, 2)) > 1e-12
+        if changed.any():
+            cols = sk.rotation_columns[j]
+            out[np.ix_(changed, cols)] = euler_near(local[changed], sk.rotation_orders[j],
+                                                    out[np.ix_(changed, cols)])
+    return out
+
+
+
+
+def _world_axes(sk) -> np.ndarray:
+    """(3, 3) file axes -> world axes (Z up)."""
+    return Y_UP_TO_Z_UP if sk.up_axis == "Y" else np.eye(3)
+
+
+def leg_ik(motion: Motion, legs, shifts_m) -> Motion:
+    """Move ankles by per-frame world displacements with a two-bone IK per leg; the feet keep
+    their world orientation.
+
+    Parameters
+    ----------
+    motion : Motion
+    legs : mapping side -> (hip, knee, ankle, toe or None)
+        Joint indices of each leg (thigh, shin and foot joints; the toe sets which way a
+        straight leg bends, the knee forwards).
+    shifts_m : mapping side -> np.ndarray [shape=(T, 3)]
+        Where each ankle should move, world metres, Z up; a zero row leaves the frame alone.
+
+    Returns
+    -------
+    Motion
+        Same skeleton and channel layout; only rotation channels of the hips, knees and ankles
+        (and joints between them, rigidly) change, so bone lengths are exact. An ankle out of
+        reach ends as near as the straightened leg allows.
+    """
+    sk = motion.skeleton
+    T = motion.n_frames
+    A = _world_axes(sk)
+    R_file, p_file = global_transforms(motion)
+    R_loc = local_rotations(motion)
+    R_new = R_file.copy()
+    for side, (hip, knee, ankle, toe) in legs.items():
+        d = np.asarray(shifts_m[side], dtype=float)
+        if d.shape != (T, 3):
+            raise ParameterError(f"leg_ik: shifts of the {side} leg have shape {d.shape}; expected ({T}, 3)")
+        if not (knee in sk.descendants(hip) and ankle in sk.descendants(knee)):
+            raise ParameterError(f"leg_ik: {side} leg joints {hip}, {knee}, {ankle} are not a chain")
+        ts = np.flatnonzero(np.linalg.norm(d, axis=1) > 1e-12)
+        if not ts.size:
+            continue
+        target = p_file[ts, ankle] + (d[ts] @ A) / sk.length_unit_m  # world m -> file axes, units
+        H, K, Aq = p_file[ts, hip], p_file[ts, knee], p_file[ts, ankle]
+        tip = p_file[ts, toe] if toe is not None else Aq + (Aq - K)
+        dR_knee, dR_hip = two_bone_ik(H, K, Aq, target, tip - Aq)
+        below_knee = set(sk.descendants(knee))
+        for j in sk.descendants(hip):
+            if j in below_knee:
+                R_new[ts, j] = np.einsum("nab,nbc,ncd->nad", dR_hip, dR_knee, R_file[ts, j])
+            else:
+                R_new[ts, j] = np.einsum("nab,nbc->nac", dR_hip, R_file[ts, j])
+        # the foot keeps its world orientation: it moves rigidly with the ankle
+        for j in sk.descendants(ankle):
+            R_new[ts, j] = R_file[ts, j]
+    return motion.with_values(set_world_rotations(sk, R_new, R_loc, motion.values))
