@@ -146,7 +146,8 @@ def test_mixed_rates_separate_decompositions_loop_and_paste(dances, blend_cache_
         {"op": "paste", "from": "c50", "joints": "arms", "imfs": {"fastest": 3}, "span": [0.3, 0.6], "fade_s": 0.5},
         {"op": "gain", "gain": 1.4, "joints": "legs", "imfs": {"min_hz": 1.0}},
     ], inputs=("a", "c50"), align={"length": "loop", "crossfade_s": 0.4},
-        decomposition={"mode": "separate", "seed": 1})
+        decomposition={"mode": "separate", "seed": 1},
+        output={"lock_plants": False})  # the gain is measured on the output: no lock moves the legs
     r = _run(path, blend_cache_dir)
     a = hhtsim.read_bvh(dances / "a.bvh")
     assert r.motion.fps == pytest.approx(a.fps) and r.motion.n_frames == a.n_frames  # c50 looped, resampled
@@ -194,7 +195,9 @@ def _check_shipped(name: str, r) -> None:
         assert r.report["inputs"]["perfume"]["time_map"]["kind"] == "beats"
     elif name in ("perfume_with_salsa_trend", "salsa_with_perfume_trend"):
         (op,) = ops.values()
-        assert op["posture_rms_to_intended_trend_m"] < 0.5 * op["posture_rms_to_base_trend_m"]
+        # measured on the output, after the base's plants are locked (its legs pull the posture
+        # back a little: 0.064 against 0.122 m for Perfume with the salsa trend)
+        assert op["posture_rms_to_intended_trend_m"] < 0.6 * op["posture_rms_to_base_trend_m"]
         assert op["root_path_rms_to_intended_trend_m"] < 0.5 * op["root_path_rms_to_base_trend_m"]
     elif name == "perfume_trio_exchange":
         (op,) = ops.values()
@@ -348,7 +351,9 @@ def test_shipped_scenario_runs_on_other_rigs_under_its_names(path, other_root, b
         assert floor["mode"] == "base" and floor["standing_frames"] > 0.5
         # standing on the base dance's floor in the frames where both dances stand
         low, base_low = lowest_point_m(r.motion), lowest_point_m(r.sources[r.base])
-        assert np.mean(np.abs(low - np.median(base_low)) < 0.02) >= floor["standing_frames"] - 1e-9
+        # the plant lock runs after the floor step and moves the feet in its fades (4 % of the
+        # frames of the trend swap on other rigs)
+        assert np.mean(np.abs(low - np.median(base_low)) < 0.02) >= floor["standing_frames"] - 0.06
     elif path.stem in ("perfume_upper_on_salsa_steps", "perfume_trio_exchange"):
         (op,) = ops
         assert op["band_energy_share_source"] > 0.98 and r.fidelity["untouched_joints_max_dev_m"] < 1e-6
