@@ -1176,7 +1176,8 @@ def _lock_plants(prep: PreparedBlend, motion: Motion, records) -> tuple[Motion, 
     # floor = "keep" leaves the blend where its operations put it: its own floor
     floor_t = floor if prep.scenario.output.floor != "keep" else floor_level_m(world_points_m(motion), legs)
     plants = foot_plants(P_ref, legs, leg_m, base.fps, floor)
-    out = pin_plants(base, legs, motion, legs, plants, floor_ref_m=floor, floor_m=floor_t)
+    out = pin_plants(base, legs, motion, legs, plants, floor_ref_m=floor, floor_m=floor_t,
+                     swing_clearance=True)
     info.update({
         "locked": True,
         "plants": {"base": plant_report(P_ref, legs, plants),

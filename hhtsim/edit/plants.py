@@ -251,7 +251,7 @@ def plant_report(P: np.ndarray, legs: Mapping[str, Leg], plants: Mapping[str, np
 
 def pin_shifts_m(P_ref: np.ndarray, legs_ref: Mapping[str, Leg], P: np.ndarray, legs: Mapping[str, Leg],
                  plants: Mapping[str, np.ndarray], fps: float, *, scale: float = 1.0,
-                 floor_ref_m: float, floor_m: float) -> dict[str, np.ndarray]:
+                 floor_ref_m: float, floor_m: float, swing_clearance: bool = False) -> dict[str, np.ndarray]:
     """Per foot, the (T, 3) world displacement (metres) of the result's ankle that pins the
     reference's plants (module notes), faded in and out.
 
@@ -268,6 +268,9 @@ def pin_shifts_m(P_ref: np.ndarray, legs_ref: Mapping[str, Leg], P: np.ndarray, 
         Result size / reference size.
     floor_ref_m, floor_m : float
         The two floors, metres.
+    swing_clearance : bool
+        Between the plants, lift a foot that is lower above its floor than the reference's
+        (scaled) to the reference's height (never lower it).
     """
     T = len(P)
     width = max(1, round(PIN_FADE_S * fps))
@@ -289,16 +292,21 @@ def pin_shifts_m(P_ref: np.ndarray, legs_ref: Mapping[str, Leg], P: np.ndarray, 
             want = floor_m + scale * (sole_ref[a:b].mean() - floor_ref_m)
             corr[a:b, 2] += want - (sole[a:b] + corr[a:b, 2]).mean()
         blended = smoothstep_blend(corr, m, width)
-        # a fade must not push a swinging foot into the floor
         swing = ~m
+        # a swinging foot at least as high as the reference's (scaled): a trend swap that lowers
+        # the hips would otherwise brush the floor between the plants (and skate there); with
+        # that, a fade never pushes a swinging foot into the floor either
         blended[swing, 2] = np.maximum(blended[swing, 2], np.minimum(0.0, floor_m - sole[swing]))
+        if swing_clearance:
+            lift = floor_m + scale * (sole_ref - floor_ref_m) - sole
+            blended[swing, 2] = np.maximum(blended[swing, 2], lift[swing])
         out[side] = blended
     return out
 
 
 def pin_plants(reference: Motion, legs_ref: Mapping[str, Leg], motion: Motion, legs: Mapping[str, Leg],
                plants: Mapping[str, np.ndarray], *, scale: float = 1.0, floor_ref_m: float | None = None,
-               floor_m: float | None = None) -> Motion:
+               floor_m: float | None = None, swing_clearance: bool = False) -> Motion:
     """``motion`` with the reference's plants pinned (module notes).
 
     Parameters
@@ -317,6 +325,9 @@ def pin_plants(reference: Motion, legs_ref: Mapping[str, Leg], motion: Motion, l
         Size of ``motion`` / size of ``reference``.
     floor_ref_m, floor_m : float, optional
         Their floors (metres); default :func:`floor_level_m` of each.
+    swing_clearance : bool
+        Also lift swinging feet to the reference's height above its floor (see
+        :func:`pin_shifts_m`).
 
     Returns
     -------
@@ -332,7 +343,8 @@ def pin_plants(reference: Motion, legs_ref: Mapping[str, Leg], motion: Motion, l
     P_ref, P = world_points_m(reference), world_points_m(motion)
     fr = floor_level_m(P_ref, legs_ref) if floor_ref_m is None else float(floor_ref_m)
     ft = floor_level_m(P, legs) if floor_m is None else float(floor_m)
-    shifts = pin_shifts_m(P_ref, legs_ref, P, legs, plants, motion.fps, scale=scale, floor_ref_m=fr, floor_m=ft)
+    shifts = pin_shifts_m(P_ref, legs_ref, P, legs, plants, motion.fps, scale=scale, floor_ref_m=fr, floor_m=ft,
+                          swing_clearance=swing_clearance)
     chains = {s: (leg.hip, leg.knee, leg.ankle, leg.toe) for s, leg in legs.items()}
     return leg_ik(motion, chains, shifts)
 
