@@ -157,11 +157,18 @@ def _cmd_repair(args) -> int:
     from ..physics.repair import repair
 
     motion, body, th, sources = _prepare(args)
+    for src, m in zip(args.source, sources):
+        if m.n_frames != motion.n_frames:
+            raise ParameterError(f"--source {src}: {m.n_frames} frames, {args.file} {motion.n_frames}: "
+                                 "repair with --source matches the contacts frame by frame; give "
+                                 "the clip the file was made from, on its frames")
     body, th = _gate(args, motion, body, th, sources)
     with InFile(args.file):
+        # with --source only what the file gets wrong over its sources is treated (their
+        # contacts kept, their feet's own sliding left alone)
         fixed, info = repair(motion, body, th, self_penetration=not args.no_self,
                              lock_sliding=args.lock_sliding, dynamics=not args.no_dynamics,
-                             progress=not args.quiet)
+                             progress=not args.quiet, sources=sources or None)
         write_bvh(fixed, args.output)
         print(_frames_line(args.file, motion, written=args.output))
         print(_format_repair(info))
@@ -201,8 +208,19 @@ def _format_repair(info: dict) -> str:
             ("self_penetration_max_mm", "self-penetration max mm"), ("penalty", "penalty")]
     lines = [(f"repair       {info['plants']} plants locked, {info['self_frames_fixed']} frames "
              f"of self-penetration treated; upper body changed {info['upper_body_rms_deg']:.2f} deg RMS")]
+    sep = info.get("separate")
+    if sep is not None:
+        lines.append(f"  arms out of the body: {len(sep['events'])} added contact(s) treated, "
+                     f"{len(sep['left_alone'])} left alone; arms changed {sep['arm_change_rms_deg']:.2f} "
+                     f"deg RMS, {sep['arm_change_max_deg']:.1f} max over {sep['frames_changed']} frames"
+                     + ("" if sep["within_own_range"] else " (faster than the clip's own arm somewhere)"))
+    if "footskate" in info:
+        lines.append(f"  footskate cleanup: {info['footskate']}")
     for k, label in keys:
         lines.append(f"  {label:26s} {b[k]:10.4g} -> {a[k]:10.4g}")
+    if "self_penetration_added_severity" in b:
+        lines.append(f"  {'self-penetration added':26s} {b['self_penetration_added_severity']:10.4g} -> "
+                     f"{a['self_penetration_added_severity']:10.4g} ratio-s over the sources")
     return "\n".join(lines)
 
 
@@ -305,8 +323,9 @@ def blend_check_step(args, result, written) -> None:
     print(report.format_summary())
     delivered = report
     if getattr(args, "repair", False):
+        # relative to the aligned dances: only the contacts and sliding the blend adds
         fixed, info = repair(result.motion, body, th, lock_sliding=getattr(args, "lock_sliding", False),
-                             progress=progress)
+                             progress=progress, sources=list(result.sources.values()))
         written["repaired_bvh"] = write_bvh(fixed, out / BLEND_REPAIRED)
         delivered = info["report"]
         written["quality"] = delivered.write(out / BLEND_REPAIRED_QUALITY)

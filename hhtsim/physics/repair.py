@@ -360,10 +360,12 @@ def _swivel_values(motion: Motion, an, psi_deg: dict, frames: np.ndarray, R_file
     return values
 
 
-def _leg_swivel(motion: Motion, body: Humanoid, th: Thresholds, contact: dict) -> tuple[np.ndarray, int]:
+def _leg_swivel(motion: Motion, body: Humanoid, th: Thresholds, contact: dict,
+                skip: np.ndarray | None = None) -> tuple[np.ndarray, int]:
     """Legs that penetrate each other, moved apart: a planted leg turns about its hip-ankle
     axis (the knee swings, the foot stays where the footskate cleanup put it), a free leg
-    moves at the hip. (values, frames treated)."""
+    moves at the hip; frames where ``skip`` (T,) holds are left alone. (values, frames
+    treated)."""
     import mujoco
     from scipy.optimize import minimize
 
@@ -382,6 +384,8 @@ def _leg_swivel(motion: Motion, body: Humanoid, th: Thresholds, contact: dict) -
     bad = (-c.dist_m > tol) & np.array([{side_of[a], side_of[b]} == {"left", "right"}
                                         for a, b in zip(c.geom1, c.geom2)], dtype=bool)
     frames = np.unique(c.frame[bad])
+    if skip is not None:
+        frames = frames[~np.asarray(skip, dtype=bool)[frames]]
     if not frames.size:
         return motion.values.copy(), 0
     R_file, p_file = global_transforms(motion)
@@ -467,9 +471,42 @@ def upper_body_change_deg(before: Motion, after: Motion) -> float:
     return float(np.sqrt(np.mean(np.degrees(np.arccos(cos)) ** 2)))
 
 
+#: Metrics of the feet on the floor: with sources, the footskate cleanup and grounding run only
+#: when the relative gate fails one of these (what the sources do themselves is no fault).
+FOOT_METRIC_PREFIXES = ("skating_", "slide_speed_", "plant_slide_", "skate_ratio", "floor_",
+                        "ground_penetration_", "floating_")
+
+
+def _foot_failures(report) -> list[str]:
+    """Names of the failed metrics of ``report`` that the footskate cleanup treats."""
+    return [f["metric"] for f in report.failures if f["metric"].startswith(FOOT_METRIC_PREFIXES)]
+
+
+def _source_leg_crossings(sources, body: Humanoid, th: Thresholds) -> np.ndarray:
+    """(T,) frames where some source has its legs in each other deeper than the tolerance
+    (a crossing the dance has is no fault of the repair's leg IK)."""
+    import mujoco
+
+    from .replay import replay
+
+    model = body.model()
+    names = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) for g in range(model.ngeom)]
+    parts = [body.geom_parts.get(n, "") for n in names]
+    side_of = [p.split("_")[0] if p.endswith(("_leg", "_foot")) else "" for p in parts]
+    tol = th.self_penetration_tolerance_m * th.scale(body.height_m)
+    T = sources[0].n_frames
+    out = np.zeros(T, dtype=bool)
+    for m in sources:
+        c = replay(m, body, progress=False).contacts
+        bad = (-c.dist_m > tol) & np.array([{side_of[a], side_of[b]} == {"left", "right"}
+                                            for a, b in zip(c.geom1, c.geom2)], dtype=bool)
+        out[np.unique(c.frame[bad])] = True
+    return out
+
+
 def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresholds | None = None,
            *, footskate: bool = True, self_penetration: bool = True, lock_sliding: bool = False,
-           dynamics: bool = True, progress: bool = True):
+           dynamics: bool = True, progress: bool = True, sources=None):
     """Clean up foot skating, ground the plants and push limbs out of the body.
 
     Parameters
@@ -492,6 +529,15 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
     dynamics : bool
         Run the ``mj_inverse`` pass in the before/after checks.
     progress : bool
+    sources : sequence of Motion, optional
+        The dances ``motion`` was made of, on its skeleton and frames (a blend's aligned
+        dances; the original clip of an edited one). Only what the motion gets wrong over them
+        is treated: self-penetration by :func:`hhtsim.physics.contacts_pass.separate_limbs`
+        (only the contacts the sources do not have; theirs are kept), the footskate cleanup
+        and grounding only when the relative gate fails a foot metric
+        (:data:`FOOT_METRIC_PREFIXES`), the legs' swivel only where no source crosses its legs.
+        A clean clip repaired with itself as source is returned unchanged. The before and
+        after checks are relative to the sources.
 
     Returns
     -------
@@ -500,7 +546,9 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
     info : dict
         ``before`` and ``after`` summaries, ``plants``, ``root_drop_max_m``,
         ``self_frames_fixed``, ``upper_body_rms_deg``, ``report`` (the QualityReport of the
-        repaired motion).
+        repaired motion); with ``sources`` also ``separate`` (the info of
+        :func:`~hhtsim.physics.contacts_pass.separate_limbs`) and ``footskate`` ("treated",
+        or why it was left alone).
     """
     from .check import check_motion, humanoid_for
     from .contacts import foot_spheres
@@ -511,11 +559,27 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
     th = thresholds if thresholds is not None else Thresholds()
     body = humanoid_for(motion, humanoid)
     motion = motion.replace(skeleton=body.skeleton)
-    before = check_motion(motion, body, th, progress=progress, dynamics=dynamics)
-    fixed, n_self = motion, 0
-    if self_penetration:  # first, so that the feet the leg changes move are locked after
+    srcs = [m.replace(skeleton=body.skeleton) for m in sources] if sources else None
+    before = check_motion(motion, body, th, progress=progress, dynamics=dynamics, sources=srcs)
+    fixed, n_self, separate = motion, 0, None
+    if self_penetration and srcs:  # only the contacts the sources do not have
+        from .contacts_pass import separate_limbs
+
+        if progress:
+            note("self-penetration the sources do not have: arms moved out of the body")
+        fixed, separate = separate_limbs(motion, body, th, sources=srcs, progress=progress)
+        fixed = motion.with_values(fixed.values, repaired=True) if separate["frames_changed"] else motion
+        n_self = separate["frames_treated"]
+    elif self_penetration:  # first, so that the feet the leg changes move are locked after
         values, n_self = _self_penetration(motion, body, th, progress)
         fixed = motion.with_values(values, repaired=True)
+    footskate_status = "treated" if footskate else "not asked"
+    if footskate and srcs:
+        failing = _foot_failures(before)
+        if not failing:
+            footskate, footskate_status = False, "left alone: the feet are no worse than the sources'"
+        else:
+            footskate_status = "treated: " + ", ".join(failing)
     plants, drop = 0, np.zeros(motion.n_frames)
     if footskate:
         if progress:
@@ -533,14 +597,17 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
                                                   lock_sliding)
         fixed = motion.with_values(values, repaired=True)
         if self_penetration:  # legs the IK crossed: swing the knees apart, feet stay
-            values, n_legs = _leg_swivel(fixed, body, th, locked)
+            skip = _source_leg_crossings(srcs, body, th) if srcs else None
+            values, n_legs = _leg_swivel(fixed, body, th, locked, skip)
             fixed = motion.with_values(values, repaired=True)
             n_self += n_legs
-    after = check_motion(fixed, body, th, progress=progress, dynamics=dynamics)
+    after = check_motion(fixed, body, th, progress=progress, dynamics=dynamics, sources=srcs)
     info = {
         "before": dict(before.summary), "after": dict(after.summary),
         "plants": plants, "root_drop_max_m": float(drop.max()) if drop.size else 0.0,
         "self_frames_fixed": n_self, "upper_body_rms_deg": upper_body_change_deg(motion, fixed),
         "report": after,
     }
+    if srcs:
+        info.update(separate=separate, footskate=footskate_status)
     return fixed, info

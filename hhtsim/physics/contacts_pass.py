@@ -1,0 +1,627 @@
+"""Collision-aware arm pass: hands, forearms and upper arms moved out of the torso, the head,
+the legs and the other arm where the source dance had no such contact.
+
+:func:`separate_limbs` finds the self-penetration events a motion has that its sources do not
+(:func:`hhtsim.physics.selfpen.added_self_penetration` at matched frames; without sources every
+event past a touch and a severity threshold), and moves only the offending arm: per frame of an
+event, a small optimisation (scipy L-BFGS-B) over the Euler channels of that arm's collar,
+shoulder, elbow and wrist minimises the squared depth the arm goes past what the sources excuse
+(their own depth of the same body pair at that frame plus a margin), plus a cost on losing a
+contact the sources have (hands on hips stay on the hips), plus a cost on the change. The
+per-frame changes are smoothed over time and faded in and out over a width chosen so that the
+fade turns each joint no faster than half its own typical speed in the clip: the repaired
+arm's angular speed and acceleration stay within the clip's own range (measured and reported).
+
+Legs through legs are not treated here (a hip rotation moves the foot off its plant; the
+footskate repair's leg swivel handles crossed legs): such events are listed as left alone.
+
+Everything is on arrays of one replay; the input Motion is never modified.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from .._progress import progress as _progress
+from ..errors import ParameterError
+from ..motion.kinematics import local_rotations
+from ..motion.motion import Motion
+from .anatomy import anatomy, body_regions, pair_class
+from .mjcf import Humanoid
+from .selfpen import TOUCH_RATIO, PenetrationTable, added_self_penetration, penetration_events
+from .thresholds import Thresholds
+
+__all__ = ["angular_speed_acc", "joint_change_deg", "separate_limbs", "smooth_changes"]
+
+#: Depth (metres, for a 1.70 m figure) a source's contact may deepen before it counts as
+#: added: the blend moves the limb a little from where the source had it.
+MARGIN_M = 0.01
+#: Without sources, events below this severity (ratio-seconds past a touch) are left alone:
+#: brief skin-on-skin contact of a clean clip.
+MIN_SEVERITY = 0.05
+#: 1 cm of added depth costs as much as this change of one channel (degrees).
+WEIGHT_DEG = 20.0
+#: Losing 1 cm of a contact the sources have costs as much as this (degrees).
+KEEP_WEIGHT_DEG = 10.0
+#: A channel moves at most this far (degrees).
+MAX_DEG = 60.0
+#: Optimisation passes over the frames still penetrating after the smoothing.
+PASSES = 3
+#: Event frames are padded by this many seconds on each side before solving (a contact
+#: starts below the tolerance: the arm must already be clear when it would cross it).
+PAD_S = 0.05
+#: Fades in and out last at least and at most this long (seconds).
+FADE_MIN_S, FADE_MAX_S = 0.1, 0.6
+#: A fade turns a joint at most this fraction of the joint's own 90th-percentile speed.
+FADE_SPEED_FRACTION = 0.5
+
+_ARM_REGIONS = ("hand", "forearm", "upper_arm")
+_DISTAL = {"hand": 3, "forearm": 2, "upper_arm": 1}
+
+
+def angular_speed_acc(motion: Motion, joints: Sequence[int]) -> tuple[np.ndarray, np.ndarray]:
+    """Angular speed and acceleration of the local rotations of ``joints``.
+
+    Parameters
+    ----------
+    motion : Motion
+    joints : sequence of int [length J]
+
+    Returns
+    -------
+    speed : np.ndarray [shape=(T-1, J)]
+        deg/s between consecutive frames.
+    acc : np.ndarray [shape=(T-2, J)]
+        deg/s^2: the change of the angular velocity (local rotation vectors) between frames.
+    """
+    from scipy.spatial.transform import Rotation
+
+    joints = list(joints)
+    T = motion.n_frames
+    if not joints or T < 3:
+        return np.zeros((max(T - 1, 0), len(joints))), np.zeros((max(T - 2, 0), len(joints)))
+    R = local_rotations(motion)[:, joints]                      # (T, J, 3, 3)
+    rel = np.einsum("tjba,tjbc->tjac", R[:-1], R[1:])            # R_t^T R_{t+1}
+    w = Rotation.from_matrix(rel.reshape(-1, 3, 3)).as_rotvec().reshape(T - 1, len(joints), 3)
+    w = np.degrees(w) * motion.fps
+    speed = np.linalg.norm(w, axis=2)
+    acc = np.linalg.norm(np.diff(w, axis=0), axis=2) * motion.fps
+    return speed, acc
+
+
+def joint_change_deg(before: Motion, after: Motion, joints: Sequence[int]) -> np.ndarray:
+    """(T, J) angle (degrees) by which each joint's local rotation changed, frame by frame."""
+    joints = list(joints)
+    if not joints:
+        return np.zeros((before.n_frames, 0))
+    Ra = local_rotations(before)[:, joints]
+    Rb = local_rotations(after)[:, joints]
+    # |Ra - Rb|_F = 2 sqrt(2) sin(angle / 2): exact 0 for equal rotations, where the arccos of
+    # the trace reads float noise as a micro-degree
+    chord = np.linalg.norm(Ra - Rb, axis=(2, 3)) / (2.0 * np.sqrt(2.0))
+    return np.degrees(2.0 * np.arcsin(np.clip(chord, 0.0, 1.0)))
+
+
+def _table(motion: Motion, body: Humanoid) -> PenetrationTable:
+    from .contacts import self_penetration_table
+    from .replay import replay
+
+    rep = replay(motion, body, progress=False)
+    return self_penetration_table(body, rep.contacts, motion.n_frames, motion.fps)
+
+
+def _excused(source_tables: Sequence[PenetrationTable], names, margin_m: float) -> dict:
+    """(joint a, joint b) sorted -> (T,) depth the sources excuse (their deepest + margin where
+    one has the pair in contact, else 0), metres; and -> (T,) the sources' deepest depth."""
+    excused: dict[tuple[int, int], np.ndarray] = {}
+    held: dict[tuple[int, int], np.ndarray] = {}
+    for tab in source_tables:
+        for k, (a, b) in enumerate(tab.pairs):
+            key = tuple(sorted((names.index(a), names.index(b))))
+            d = tab.depth_m[:, k]
+            ex = np.where(d > 0, d + margin_m, 0.0)
+            excused[key] = np.maximum(excused.get(key, 0.0), ex)
+            held[key] = np.maximum(held.get(key, 0.0), d)
+    return {"excused": excused, "held": held}
+
+
+def _arm_chains(sk, an) -> dict[str, list[int]]:
+    """side -> rotating joints of the arm: collar (when the shoulder's parent is an arm
+    joint), shoulder, elbow, wrist."""
+    out = {}
+    for side, arm in an.arms.items():
+        chain = [arm.shoulder, arm.elbow, arm.hand]
+        parent = int(sk.parents[arm.shoulder])
+        if parent >= 0 and an.parts[parent][1] == "arm":
+            chain.insert(0, parent)
+        out[side] = [j for j in chain if sk.has_rotation[j]]
+    return out
+
+
+def _offender(regions, a: int, b: int):
+    """(sides to move, reason left alone or None) for a penetrating body pair."""
+    (ra, sa), (rb, sb) = regions[a], regions[b]
+    arms = [(r, s) for r, s in ((ra, sa), (rb, sb)) if r in _ARM_REGIONS]
+    if not arms:
+        if pair_class(regions[a], regions[b]) == "limbs":
+            return [], "leg through leg: a hip rotation would move the foot off its plant"
+        return [], "no arm involved"
+    if len(arms) == 2:
+        if arms[0][1] == arms[1][1]:
+            return [], "an arm folded into itself (elbow flexion): left to the dance"
+        # arm through arm: move the one whose more distal part goes in (a hand into a forearm)
+        da, db = _DISTAL[arms[0][0]], _DISTAL[arms[1][0]]
+        if da == db:
+            return sorted({arms[0][1], arms[1][1]}), None
+        return [arms[0][1] if da > db else arms[1][1]], None
+    return [arms[0][1]], None
+
+
+def separate_limbs(motion: Motion, humanoid: Humanoid | None = None,
+                   thresholds: Thresholds | None = None, *, sources: Sequence[Motion] | None = None,
+                   margin_m: float = MARGIN_M, min_severity: float = MIN_SEVERITY,
+                   progress: bool = False) -> tuple[Motion, dict]:
+    """Move arms out of the body where the sources had no such contact.
+
+    Parameters
+    ----------
+    motion : Motion
+        At least 3 frames, on the humanoid's skeleton.
+    humanoid : Humanoid, optional
+        As in :func:`hhtsim.physics.check_motion`.
+    thresholds : Thresholds, optional
+        The self-penetration tolerance (``self_penetration_tolerance_m``).
+    sources : sequence of Motion, optional
+        The dances ``motion`` was made of, on its skeleton and frames (a blend's
+        ``result.sources``; the original clip for a repair). Only the penetration ``motion``
+        adds over them is treated and their contacts are kept. Without sources every event
+        past a touch (:data:`~hhtsim.physics.selfpen.TOUCH_RATIO`) with severity above
+        ``min_severity`` is treated.
+    margin_m : float
+        Depth (metres, for a 1.70 m figure) a source's contact may deepen before it counts.
+    min_severity : float
+        Without sources: events at or below this severity (ratio-seconds) are left alone.
+    progress : bool
+
+    Returns
+    -------
+    fixed : Motion
+        Same skeleton, channel layout and fps; only the rotation channels of the treated arms
+        change, and only in and around their events.
+    info : dict
+        ``events`` (treated: bodies, class, frames, times, severity, side), ``left_alone``
+        (events not treated and why), ``frames_treated``, ``joints`` (per arm joint: max and
+        RMS change in degrees, and max angular speed / acceleration before and after against
+        the clip's own maximum), ``arm_change_rms_deg``, ``arm_change_max_deg``,
+        ``added_severity_before`` / ``_after`` (ratio-seconds, worst added event),
+        ``added_max_mm_before`` / ``_after``, ``within_own_range`` (bool).
+    """
+    from .check import humanoid_for
+
+    if not isinstance(motion, Motion):
+        raise ParameterError(f"separate_limbs needs a Motion, got {type(motion).__name__}")
+    if motion.n_frames < 3:
+        raise ParameterError(f"the motion has {motion.n_frames} frame(s); separate_limbs needs >= 3")
+    if not (np.isfinite(margin_m) and margin_m >= 0):
+        raise ParameterError(f"margin_m={margin_m} must be >= 0 (metres)")
+    th = thresholds if thresholds is not None else Thresholds()
+    if not isinstance(th, Thresholds):
+        raise ParameterError(f"thresholds must be a Thresholds, got {type(th).__name__}")
+    body = humanoid_for(motion, humanoid)
+    motion = motion.replace(skeleton=body.skeleton)
+    srcs = []
+    for k, m in enumerate(sources or ()):
+        if not isinstance(m, Motion):
+            raise ParameterError(f"sources[{k}] must be a Motion, got {type(m).__name__}")
+        body.check_motion(m)
+        if m.n_frames != motion.n_frames:
+            raise ParameterError(
+                f"sources[{k}] has {m.n_frames} frames, the motion {motion.n_frames}: the contacts "
+                "a source has are matched frame by frame; align it onto the motion's frames first")
+        srcs.append(m.replace(skeleton=body.skeleton))
+    scale = th.scale(body.height_m)
+    tol = th.self_penetration_tolerance_m * scale
+    margin = margin_m * scale
+    sk = body.skeleton
+    names = list(sk.joint_names)
+    an = anatomy(sk)
+    regions = body_regions(sk, an)
+    chains = _arm_chains(sk, an)
+
+    table = _table(motion, body)
+    src_tables = [_table(m, body) for m in srcs]
+    lookup = _excused(src_tables, names, margin)
+    events = _events(table, src_tables, tol, margin, min_severity)
+    before_added = _added_summary(table, src_tables, tol, margin) if srcs else None
+
+    T = motion.n_frames
+    pad = int(round(PAD_S * motion.fps))
+    active = {s: np.zeros(T, dtype=bool) for s in chains}
+    treated, left = [], []
+    for e in events:
+        a, b = names.index(e["bodies"][0]), names.index(e["bodies"][1])
+        sides, why = _offender(regions, a, b)
+        sides = [s for s in sides if s in chains and chains[s]]
+        rec = {"bodies": list(e["bodies"]), "class": pair_class(regions[a], regions[b]),
+               "frames": list(e["frames"]),
+               "times_s": [e["frames"][0] / motion.fps, (e["frames"][1] + 1) / motion.fps],
+               "severity": e["severity"], "max_depth_mm": e["max_depth_mm"]}
+        if not sides:
+            left.append({**rec, "why": why or "no arm chain with rotation channels"})
+            continue
+        lo, hi = max(0, e["frames"][0] - pad), min(T, e["frames"][1] + 1 + pad)
+        for s in sides:
+            active[s][lo:hi] = True
+        treated.append({**rec, "sides": sides})
+
+    values = motion.values.copy()
+    frames_treated = 0
+    if treated:
+        values, frames_treated = _solve_events(motion, body, chains, active, lookup, bool(srcs),
+                                               tol, progress)
+    fixed = motion.with_values(values)
+    info = _report(motion, fixed, body, chains, treated, left, frames_treated, src_tables, tol,
+                   margin, before_added)
+    return fixed, info
+
+
+def _events(table, src_tables, tol: float, margin: float, min_severity: float) -> list[dict]:
+    """The events to treat: added over the sources, or (no sources) past a touch and
+    ``min_severity``."""
+    if src_tables:
+        return added_self_penetration(table, src_tables, tolerance_m=tol, margin_m=margin).events
+    return [e for e in penetration_events(table, tolerance_m=tol) if e["severity"] > min_severity]
+
+
+def _added_summary(table, src_tables, tol: float, margin: float) -> dict:
+    added = added_self_penetration(table, src_tables, tolerance_m=tol, margin_m=margin)
+    return {"severity": float(added.severity), "max_mm": float(added.depth_max_mm),
+            "events": len(added.events)}
+
+
+def smooth_changes(x: np.ndarray, weight: np.ndarray, stiffness: float, clamp: int = 2) -> np.ndarray:
+    """A smooth curve through weighted per-frame changes, zero with zero slope at both ends.
+
+    Minimises sum_t weight[t] |y[t] - x[t]|^2 + stiffness sum_t |y[t+1] - 2 y[t] + y[t-1]|^2
+    (a Whittaker smoother) with y = 0 on the first and last ``clamp`` frames, so that a
+    change fades in and out with no jump in angle or speed and with the least acceleration.
+
+    Parameters
+    ----------
+    x : np.ndarray [shape=(N, C)]
+        Per-frame changes (degrees); rows with weight 0 are free.
+    weight : np.ndarray [shape=(N,)]
+        >= 0.
+    stiffness : float
+        > 0; the curve bends over about stiffness ** 0.25 frames.
+    clamp : int
+
+    Returns
+    -------
+    np.ndarray [shape=(N, C)]
+    """
+    from scipy.linalg import solveh_banded
+
+    x = np.asarray(x, dtype=float)
+    w = np.asarray(weight, dtype=float).copy()
+    N = x.shape[0]
+    if N <= 2 * clamp + 1:
+        return np.zeros_like(x)
+    big = 1e9 * (1.0 + stiffness)
+    w[:clamp] = big
+    w[N - clamp:] = big
+    target = x.copy()
+    target[:clamp] = 0.0
+    target[N - clamp:] = 0.0
+    # D^T D of the second difference (pentadiagonal), in upper banded form for solveh_banded
+    d0 = np.full(N, 6.0)
+    d0[[0, -1]] = 1.0
+    d0[[1, -2]] = 5.0
+    d1 = np.full(N - 1, -4.0)
+    d1[[0, -1]] = -2.0
+    d2 = np.ones(N - 2)
+    ab = np.zeros((3, N))
+    ab[2] = w + stiffness * d0
+    ab[1, 1:] = stiffness * d1
+    ab[0, 2:] = stiffness * d2
+    return solveh_banded(ab, w[:, None] * target)
+
+
+def _segments(active: np.ndarray, width: int) -> list[tuple[int, int]]:
+    """[lo, hi) runs of ``active`` widened by ``width`` frames each side and merged."""
+    T = len(active)
+    idx = np.flatnonzero(active)
+    if not idx.size:
+        return []
+    out = []
+    breaks = np.flatnonzero(np.diff(idx) > 2 * width + 1)
+    for a, b in zip(np.r_[idx[0], idx[breaks + 1]], np.r_[idx[breaks], idx[-1]]):
+        lo, hi = max(0, int(a) - width), min(T, int(b) + 1 + width)
+        out.append((lo, hi))
+    return out
+
+
+def _solve_events(motion: Motion, body: Humanoid, chains: dict, active: dict, lookup: dict,
+                  relative: bool, tol: float, progress: bool) -> tuple[np.ndarray, int]:
+    """Values with the active arms moved; (values, frames solved).
+
+    Passes: per-frame optima over the frames to treat, then per event (widened by its fade)
+    a smooth curve through them that is zero with zero slope at the event's fade ends
+    (:func:`smooth_changes`); frames still (or newly) penetrating past what is excused are
+    solved again from the result, with more weight, up to PASSES times.
+    """
+    sk = motion.skeleton
+    T = motion.n_frames
+    cols = {s: np.concatenate([sk.rotation_columns[j] for j in c]) for s, c in chains.items()}
+    delta = {s: np.zeros((T, len(cols[s]))) for s in chains}
+    target = {s: np.zeros((T, len(cols[s]))) for s in chains}
+    weight = {s: np.zeros(T) for s in chains}
+    treat = {s: a.copy() for s, a in active.items()}
+    width = {}
+    solved = set()
+    todo = {s: a.copy() for s, a in active.items()}
+    current = motion
+    for k in range(PASSES):
+        if not any(a.any() for a in todo.values()):
+            break
+        raw = _per_frame(current, body, chains, cols, todo, lookup, relative, tol,
+                         progress and k == 0)
+        for s, (x, on) in raw.items():
+            if not on.any():
+                continue
+            solved |= set(np.flatnonzero(on).tolist())
+            # a frame solved again gets its new optimum and more weight: the curve must pass it
+            target[s][on] = delta[s][on] + x[on]
+            weight[s][on] = np.where(weight[s][on] > 0, 10.0 * weight[s][on], 1.0)
+            treat[s] |= on
+            if s not in width:  # fixed after the first pass, so the fades do not grow each pass
+                width[s] = _fade_width(motion, chains[s], float(np.abs(target[s][treat[s]]).max()))
+            stiffness = (width[s] / 2.0) ** 4
+            new = np.zeros_like(delta[s])
+            for lo, hi in _segments(treat[s], width[s]):
+                w = np.where(treat[s][lo:hi], weight[s][lo:hi], 0.0)
+                new[lo:hi] = smooth_changes(target[s][lo:hi], w, stiffness)
+            delta[s] = new
+        values = motion.values.copy()
+        for s in chains:
+            values[:, cols[s]] += delta[s]
+        current = motion.with_values(values)
+        todo = _still_penetrating(current, body, chains, active, lookup, relative, tol)
+    values = motion.values.copy()
+    for s in chains:
+        values[:, cols[s]] += delta[s]
+    return values, len(solved)
+
+
+def _fade_width(motion: Motion, chain: list[int], amplitude_deg: float) -> int:
+    """Frames of a fade for a change of ``amplitude_deg``: a smoothstep over w frames peaks at
+    1.5 x amplitude / w per frame; that is kept under FADE_SPEED_FRACTION of the chain's own
+    90th-percentile angular speed, within FADE_MIN_S .. FADE_MAX_S."""
+    speed, _ = angular_speed_acc(motion, chain)
+    ref = float(np.percentile(speed, 90)) if speed.size else 0.0
+    lo, hi = FADE_MIN_S * motion.fps, FADE_MAX_S * motion.fps
+    if ref <= 0:
+        return int(round(hi))
+    need = 1.5 * amplitude_deg / (FADE_SPEED_FRACTION * ref / motion.fps)
+    return int(round(np.clip(need, lo, hi)))
+
+
+class _Scene:
+    """One MuJoCo model and data for the per-frame costs, with the geom -> BVH joint map."""
+
+    def __init__(self, motion: Motion, body: Humanoid):
+        import mujoco
+
+        from .replay import qpos_from_motion
+
+        self.mujoco = mujoco
+        self.model = body.model()
+        self.data = mujoco.MjData(self.model)
+        m = self.model
+        body_joint = np.full(m.nbody, -1)
+        body_joint[body.body_ids()] = np.arange(motion.skeleton.n_joints)
+        self.geom_joint = body_joint[m.geom_bodyid]
+        self.floor = np.array([m.geom_type[g] == mujoco.mjtGeom.mjGEOM_PLANE for g in range(m.ngeom)])
+        self.radius = m.geom_size[:, 0].copy()
+        self.qpos, self.mpos, self.mquat = qpos_from_motion(motion, m, body.joint_bodies)
+
+    def contacts(self, t: int, adrs=None, dq=None):
+        """(joint a, joint b, depth m, min radius m) of the self-contacts at frame t, with
+        ``dq`` (radians) added at qpos addresses ``adrs``."""
+        mj, m, d = self.mujoco, self.model, self.data
+        d.qpos[:] = self.qpos[t]
+        if adrs is not None:
+            d.qpos[adrs] += dq
+        if m.nmocap:
+            d.mocap_pos[:] = self.mpos[t]
+            d.mocap_quat[:] = self.mquat[t]
+        mj.mj_kinematics(m, d)
+        mj.mj_collision(m, d)
+        n = d.ncon
+        g = d.contact.geom[:n]
+        dist = d.contact.dist[:n]
+        keep = ~self.floor[g[:, 0]] & ~self.floor[g[:, 1]] & (dist < 0)
+        g = g[keep]
+        ja, jb = self.geom_joint[g[:, 0]], self.geom_joint[g[:, 1]]
+        return (np.minimum(ja, jb), np.maximum(ja, jb), -dist[keep],
+                np.minimum(self.radius[g[:, 0]], self.radius[g[:, 1]]))
+
+
+def _allowed(lookup: dict, relative: bool, key, t: int, radius_m: float) -> float:
+    """Depth (metres) the pair ``key`` may reach at frame t for free: what the sources excuse
+    there, or without sources a touch (TOUCH_RATIO x the smaller radius)."""
+    if not relative:
+        return TOUCH_RATIO * radius_m
+    ex = lookup["excused"].get(key)
+    return float(ex[t]) if ex is not None else 0.0
+
+
+def _excess(scene: _Scene, t: int, moved: set, lookup: dict, relative: bool, held0: dict,
+            adrs=None, dq=None) -> tuple[float, float, dict]:
+    """At frame t: (sum over the moved arm's body pairs of the squared depth past what is
+    allowed; sum of the squared depth lost of the contacts to keep ``held0``; pair -> (deepest
+    depth, allowed depth), metres)."""
+    lo, hi, depth, rad = scene.contacts(t, adrs, dq)
+    per: dict = {}
+    for a, b, d, r in zip(lo.tolist(), hi.tolist(), depth.tolist(), rad.tolist()):
+        if a not in moved and b not in moved:
+            continue
+        key = (a, b)
+        if d > per.get(key, (0.0, r))[0]:
+            per[key] = (d, r)
+    per = {k: (d, _allowed(lookup, relative, k, t, r)) for k, (d, r) in per.items()}
+    bad = sum(max(d - allow, 0.0) ** 2 for d, allow in per.values())
+    lost = sum(max(d0 - per.get(k, (0.0, 0.0))[0], 0.0) ** 2 for k, d0 in held0.items())
+    return bad, lost, per
+
+
+def _frame_cost(scene: _Scene, t: int, moved: set, lookup: dict, relative: bool, adrs, lam: float,
+                keep_w: float):
+    """The cost of a change x (degrees, one per qpos address in ``adrs``) at frame t: squared
+    depth past what is allowed, plus keep_w x squared depth lost of the contacts the sources
+    have there (and the motion too: hands stay on the hips), plus lam x |x|^2."""
+    _, _, per0 = _excess(scene, t, moved, lookup, relative, {})
+    held0 = {}
+    if relative:
+        for key, (d, _) in per0.items():
+            h = lookup["held"].get(key)
+            if h is not None and h[t] > 0:
+                held0[key] = min(d, float(h[t]))
+
+    def cost(x):
+        bad, lost, _ = _excess(scene, t, moved, lookup, relative, held0, adrs, np.deg2rad(x))
+        return bad + keep_w * lost + lam * float(np.dot(x, x))
+
+    return cost
+
+
+def _per_frame(motion: Motion, body: Humanoid, chains: dict, cols: dict, todo: dict, lookup: dict,
+               relative: bool, tol: float, progress: bool) -> dict:
+    """side -> ((T, C) per-frame change in degrees, (T,) frames solved); ``tol`` (metres):
+    a frame left deeper than this past what is allowed is solved again backwards."""
+    from scipy.optimize import minimize
+
+    from .mjcf import joint_names_for
+    from .replay import _addresses
+
+    sk = motion.skeleton
+    scene = _Scene(motion, body)
+    T = motion.n_frames
+    lam = (0.01 / WEIGHT_DEG) ** 2          # per degree^2, against depth in m^2
+    keep_w = (WEIGHT_DEG / KEEP_WEIGHT_DEG) ** 2  # lost depth weighs KEEP/WEIGHT times more
+    tol2 = tol ** 2
+    out = {}
+    total = int(sum(a.sum() for a in todo.values()))
+    with _progress("arm contacts", total=total, unit="frame", show=progress) as bar:
+        for s, chain in chains.items():
+            on = todo[s]
+            x_all = np.zeros((T, len(cols[s])))
+            solved = np.zeros(T, dtype=bool)
+            if not on.any():
+                out[s] = (x_all, solved)
+                continue
+            moved = set()
+            for j in chain:
+                moved |= set(sk.descendants(j))
+            adrs = np.concatenate([_addresses(scene.model, joint_names_for(sk, body.joint_bodies, j)[1])
+                                   for j in chain])
+            bounds = [(-MAX_DEG, MAX_DEG)] * len(adrs)
+            zero = np.zeros(len(adrs))
+            costs, best = {}, np.full(T, np.inf)
+            prev = None
+            for t in np.flatnonzero(on):  # forward, warm-started from the previous frame
+                t = int(t)
+                costs[t] = cost = _frame_cost(scene, t, moved, lookup, relative, adrs, lam, keep_w)
+                c0 = cost(zero)
+                best[t] = c0
+                if c0 > 0:
+                    x0 = prev if prev is not None and on[t - 1] else zero
+                    res = minimize(cost, x0, method="L-BFGS-B", bounds=bounds,
+                                   options={"maxiter": 100, "eps": 0.5})
+                    if res.fun < c0:
+                        x_all[t], best[t] = res.x, res.fun
+                    solved[t] = True
+                prev = x_all[t]
+                bar.update(1)
+            # backward, from the next frame's optimum where a frame is left deep: a limb that
+            # enters the body fast is deepest at the event's first frames, where the forward
+            # sweep starts from no change and stops in a local minimum
+            for t in np.flatnonzero(on)[::-1]:
+                t = int(t)
+                if t + 1 >= T or not on[t + 1] or best[t] <= lam * float(np.dot(x_all[t], x_all[t])) + tol2:
+                    continue
+                res = minimize(costs[t], x_all[t + 1], method="L-BFGS-B", bounds=bounds,
+                               options={"maxiter": 100, "eps": 0.5})
+                if res.fun < best[t]:
+                    x_all[t], best[t] = res.x, res.fun
+                    solved[t] = True
+            out[s] = (x_all, solved)
+    return out
+
+
+def _still_penetrating(motion: Motion, body: Humanoid, chains: dict, active: dict, lookup: dict,
+                       relative: bool, tol: float) -> dict:
+    """side -> (T,) frames (in or near the side's events) where the arm still goes deeper than
+    ``tol`` past what is excused."""
+    sk = motion.skeleton
+    scene = _Scene(motion, body)
+    T = motion.n_frames
+    out = {}
+    for s, chain in chains.items():
+        moved = set()
+        for j in chain:
+            moved |= set(sk.descendants(j))
+        near = active[s].copy()
+        if near.any():  # the fades reach past the events: look there too
+            from scipy.ndimage import maximum_filter1d
+
+            w = int(round(FADE_MAX_S * motion.fps))
+            near = maximum_filter1d(near.astype(np.uint8), size=2 * w + 1).astype(bool)
+        bad = np.zeros(T, dtype=bool)
+        for t in np.flatnonzero(near):
+            _, _, per = _excess(scene, int(t), moved, lookup, relative, {})
+            for d, allow in per.values():
+                if d - allow > tol:
+                    bad[t] = True
+                    break
+        out[s] = bad
+    return out
+
+
+def _report(motion, fixed, body, chains, treated, left, frames_treated, src_tables, tol, margin,
+            before_added) -> dict:
+    sk = motion.skeleton
+    joints = sorted({j for c in chains.values() for j in c})
+    change = joint_change_deg(motion, fixed, joints)
+    sp0, ac0 = angular_speed_acc(motion, joints)
+    sp1, ac1 = angular_speed_acc(fixed, joints)
+    per_joint = {}
+    within = True
+    for k, j in enumerate(joints):
+        ok = bool(sp1[:, k].max() <= sp0[:, k].max() * 1.001 + 1e-9
+                  and ac1[:, k].max() <= ac0[:, k].max() * 1.001 + 1e-9) if sp0.size else True
+        within &= ok
+        per_joint[sk.joint_names[j]] = {
+            "max_change_deg": float(change[:, k].max()),
+            "rms_change_deg": float(np.sqrt(np.mean(change[:, k] ** 2))),
+            "max_speed_deg_s": [float(sp0[:, k].max()), float(sp1[:, k].max())] if sp0.size else [0.0, 0.0],
+            "max_acc_deg_s2": [float(ac0[:, k].max()), float(ac1[:, k].max())] if ac0.size else [0.0, 0.0],
+            "within_own_range": ok,
+        }
+    moved = change.max(axis=1) > 1e-9 if change.size else np.zeros(motion.n_frames, bool)
+    info = {
+        "events": treated, "left_alone": left, "frames_treated": int(frames_treated),
+        "frames_changed": int(moved.sum()), "joints": per_joint,
+        "arm_change_rms_deg": float(np.sqrt(np.mean(change[moved] ** 2))) if moved.any() else 0.0,
+        "arm_change_max_deg": float(change.max()) if change.size else 0.0,
+        "within_own_range": bool(within),
+    }
+    if before_added is not None:
+        after = _added_summary(_table(fixed, body), src_tables, tol, margin) if treated else before_added
+        info.update({"added_severity_before": before_added["severity"],
+                     "added_severity_after": after["severity"],
+                     "added_max_mm_before": before_added["max_mm"],
+                     "added_max_mm_after": after["max_mm"]})
+    return info
