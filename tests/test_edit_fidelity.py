@@ -162,16 +162,23 @@ def test_a_paste_of_the_fast_bands_is_measured_in_its_window(three_dances, blend
 @pytest.mark.slow
 @pytest.mark.skipif(not HAVE_DATA, reason=MISSING_DATA_REASON)
 def test_fig2_carries_perfumes_bands_but_not_quite_its_hands(blend_cache_dir):
-    """Perfume's upper-body IMFs on the salsa's trend: the rotation bands are Perfume's, the
-    hands and forearms seen from the chest are less so (the salsa's posture under them)."""
+    """Perfume's upper-body IMFs on the salsa's whole upper-body trend (Fig. 2 with trend =
+    false): the rotation bands are Perfume's, the hands and forearms seen from the chest are
+    less so (the salsa's posture under them). The shipped file takes the arms' trend from
+    Perfume (tests/test_edit_weights.py)."""
+    from hhtsim.io.scenario import scenario_from_dict
+
+    sc = load_scenario(SCENARIOS / "perfume_upper_on_salsa_steps.toml")
+    d = sc.to_dict()
+    d["operations"][0]["trend"] = False
+    sc = scenario_from_dict(d, base_dir=sc.base_dir, source=sc.source)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        r = run_blend(load_scenario(SCENARIOS / "perfume_upper_on_salsa_steps.toml"), data_root=DATA_DIR,
-                      cache_dir=blend_cache_dir, progress=False)
+        r = run_blend(sc, data_root=DATA_DIR, cache_dir=blend_cache_dir, progress=False)
     warned = [str(w.message) for w in caught if "fidelity" in str(w.message)]
     (op,) = r.fidelity["operations"]
     assert op["band_energy_share_source"] > 0.99 and op["band_energy_share_base"] < 0.05
-    assert 0.6 < op["end_effector_corr_source"] < F.END_EFFECTOR_CORR_MIN  # measured 0.85
+    assert 0.6 < op["end_effector_corr_source"] < F.END_EFFECTOR_CORR_MIN  # measured 0.80
     assert op["end_effector_corr_base"] < 0.3
     assert op["posture_angle_to_source_deg"] > 10.0  # the salsa's posture, not Perfume's
     assert any("end effectors" in w for w in warned) and r.fidelity["warnings"]

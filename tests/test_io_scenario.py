@@ -73,6 +73,10 @@ skate = 1.0
 """
 
 
+GAIN = "op = \"gain\"\ngain = 1.5"
+REPLACE = "imfs = { first = 1, last = -2 }"
+
+
 def _write(tmp_path, text, name="s.toml") -> Path:
     p = tmp_path / name
     p.write_text(text)
@@ -121,6 +125,27 @@ def test_full_scenario_loads_into_frozen_dataclasses(tmp_path):
         (("length = \"loop\"", "length = \"repeat\""), ["length = 'repeat'", "'crop', 'loop', 'stretch'"]),
         (("tempo_range_bpm = [120, 240]", "tempo_range_bpm = 120"), ["[inputs.salsa.beats]", "[low, high]"]),
         (("start_s = 5.0\nduration_s = 10.0", "start_s = 5.0\nduration_s = 10.0\nend_s = 20.0"), ["end_s or duration_s"]),
+        # keyframes, per-group weights and windows
+        ((GAIN, "op = \"gain\"\ngain = [[0.0, 1.0], [1.0]]"),
+         ["[operations[1]] gain = [[0.0, 1.0], [1.0]]: keyframes must be at least two [time_s, value] pairs"]),
+        ((GAIN, "op = \"gain\"\ngain = [[0.0, 1.0]]"), ["keyframes must be at least two"]),
+        ((GAIN, "op = \"gain\"\ngain = [1.0, 2.0]"), ["keyframes must be at least two [time_s, value] pairs"]),
+        ((GAIN, "op = \"gain\"\ngain = [[2.0, 1.0], [1.0, 1.5]]"),
+         ["[operations[1]] gain: keyframe times must increase; 1 s comes after 2 s"]),
+        ((GAIN, "op = \"gain\"\ngain = [[0.0, 1.0], [1.0, nan]]"), ["[operations[1]] gain[1] value = nan must be finite"]),
+        ((GAIN, "op = \"gain\"\ngain = [[-1.0, 1.0], [1.0, 1.5]]"), ["gain[0] time = -1.0 must be >= 0.0"]),
+        ((GAIN, "op = \"gain\"\ngain = [[0.0, 1.0], [1.0, 5000.0]]"), ["|gain| must be <= 1000"]),
+        ((GAIN, "op = \"gain\"\ngain = { arms = 2.0 }"), ["gain = {'arms': 2.0} must be a number or keyframes",
+                                                           "one operation per group, with joints"]),
+        ((GAIN, "op = \"gain\"\ngain = 1.5\nfade_s = 0.5"), ["[operations[1]] fade_s fades a window in and out"]),
+        ((REPLACE, REPLACE + "\ntrend = { arms = 2.0 }"), ["[operations[0]] trend.arms = 2.0 must be <= 1.0"]),
+        ((REPLACE, REPLACE + "\ntrend = { arms = true }"), ["trend.arms = True must be a number or keyframes"]),
+        ((REPLACE, REPLACE + "\ntrend = {}"), ["trend = {} names no joint group", "{ arms = 1.0, spine = 0.0 }"]),
+        ((REPLACE, REPLACE + "\ntrend = \"arms\""), ["trend = 'arms' must be true, false, a number or keyframes",
+                                                     "a table per joint group"]),
+        ((REPLACE, REPLACE + "\nweight = { arms = [[0.0, 0.0], [1.0, 1.5]] }"), ["weight.arms[1] value = 1.5 must be <= 1.0"]),
+        ((REPLACE, REPLACE + "\nweight = true"), ["weight = True must be a number or keyframes"]),
+        ((REPLACE, REPLACE + "\nspan = [0.2, 0.4]\nstart_s = 1.0"), ["give either span = [a, b] or start_s / end_s"]),
     ],
 )
 def test_bad_values_and_unknown_keys_name_file_table_and_fix(tmp_path, edit, needles):
@@ -233,3 +258,27 @@ def test_shipped_scenarios_load():
         assert sc.description, p
         for spec in sc.inputs.values():  # named by their place in the data root
             assert not Path(spec.file).is_absolute() and "/" in spec.file, (p, spec.file)
+
+
+def test_keyframes_per_group_weights_and_windows_load_and_write_back(tmp_path):
+    from hhtsim.io.scenario import WeightSpec
+
+    text = FULL.replace("imfs = { first = 1, last = -2 }", "imfs = { first = 1, last = -2 }\n"
+                        "trend = { upper = 0.25, arms = 1.0 }\n"
+                        "weight = [[0.0, 0.0], [2.0, 1.0], [8.0, 1.0], [9.0, 0.0]]\n"
+                        "span = [0.1, 0.9]\nfade_s = 0.5", 1)
+    text = text.replace("op = \"gain\"\ngain = 1.5", "op = \"gain\"\ngain = [[0.0, 1.0], [3.0, 1.5]]", 1)
+    sc = load_scenario(_write(tmp_path, text))
+    rep, gain = sc.operations[0], sc.operations[1]
+    trend, weight = rep.get("trend"), rep.get("weight")
+    assert isinstance(trend, WeightSpec) and trend.per_group and trend.groups == ("upper", "arms")
+    assert trend.to_toml() == {"upper": 0.25, "arms": 1.0}
+    assert not weight.per_group and weight.parts[0][1].times_s == (0.0, 2.0, 8.0, 9.0)
+    assert weight.max_time_s() == 9.0 and weight.to_toml() == [[0.0, 0.0], [2.0, 1.0], [8.0, 1.0], [9.0, 0.0]]
+    assert rep.get("span") == (0.1, 0.9) and rep.get("fade_s") == 0.5
+    assert gain.get("gain").to_toml() == [[0.0, 1.0], [3.0, 1.5]]
+    # plain values stay plain (other layers read them as numbers)
+    plain = load_scenario(_write(tmp_path, FULL, "plain.toml"))
+    assert plain.operations[1].get("gain") == 1.5 and isinstance(plain.operations[1].get("gain"), float)
+    again = load_scenario(write_scenario(sc.to_dict(), tmp_path / "again.toml"))
+    assert again.to_dict() == sc.to_dict() and again.operations[0].get("trend") == trend

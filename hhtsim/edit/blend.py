@@ -21,7 +21,8 @@
    dance; :func:`hhtsim.hht.decompose_together`) or one by one, through the content-addressed
    :class:`hhtsim.hht.cache.DecompositionCache`.
 5. **Operations** in order on a copy of the base dance's decomposition
-   (:mod:`hhtsim.edit.ops`), then **reconstruct** -> ``from_signals`` -> a Motion on the base
+   (:mod:`hhtsim.edit.ops`; keyframed and per-joint-group gains and weights as arrays over
+   frames and channels, windows faded in and out: :func:`_apply`), then **reconstruct** -> ``from_signals`` -> a Motion on the base
    skeleton with that file's channel layout and units.
 6. **Fidelity** (:mod:`hhtsim.edit.fidelity`): how much of each operation's target band comes
    from the intended source, posture distances for trend operations, the deviation of joints
@@ -52,8 +53,8 @@ from .._validate import same_rate
 from .._version import __version__, source_digest
 from ..errors import HHTSimError, ParameterError, ScenarioError
 from ..hht.decomposition import Decomposition
-from ..io.scenario import ImfSpec, Scenario, load_scenario
-from ..motion.groups import select_joints
+from ..io.scenario import DEFAULT_FADE_S, ImfSpec, Scenario, WeightSpec, load_scenario
+from ..motion.groups import joint_groups, select_joints
 from ..motion.motion import Motion
 from ..motion.represent import Signals, from_signals, to_signals
 from . import ops as _ops
@@ -303,6 +304,95 @@ def _op_mask(scenario: Scenario, op, names: tuple[str, ...], skeleton) -> np.nda
                    "or the channel patterns match none); decomposed channels: "
                    + ", ".join(names[:8]) + (" ..." if len(names) > 8 else ""))
     return mask
+
+
+#: Operation keys that may be keyframed or given per joint group (:class:`WeightSpec`).
+_WEIGHT_KEYS = ("gain", "weight", "trend")
+
+
+def _check_keyframe_times(scenario: Scenario, duration_s: float) -> None:
+    """Keyframes of ``gain``, ``weight`` and ``trend`` lie within the output (seconds of it)."""
+    for op in scenario.operations:
+        for key in _WEIGHT_KEYS:
+            spec = op.get(key)
+            if isinstance(spec, WeightSpec) and spec.max_time_s() > duration_s + _EPS_S:
+                raise _err(scenario, f"operations[{op.index}]",
+                           f"{key}: a keyframe at {spec.max_time_s():g} s is beyond the {duration_s:.2f} s output "
+                           "(keyframe times are seconds of the output; for a fade that follows any clip's "
+                           "length use span = [a, b] with fade_s)")
+
+
+def _group_masks(scenario: Scenario, op, key: str, spec: WeightSpec, names: tuple[str, ...], skeleton,
+                 op_mask: np.ndarray) -> list[np.ndarray]:
+    """Per part of a per-group ``spec``, the (C_m,) mask of the operation's channels its group
+    holds (all of them for a part without a group).
+
+    A name that is neither a joint group nor a joint of the output skeleton, or a group none of
+    whose joints is among the operation's ``joints``, is an error naming the key and the group.
+    A group this rig has no joint in, or whose joints do not move in any dance, holds no channel
+    and weighs nothing: the scenario stays valid on any rig."""
+    t = f"operations[{op.index}]"
+    chosen = np.flatnonzero(op_mask)
+    op_joints = set(select_joints(skeleton, op.get("joints")))
+    groups = joint_groups(skeleton)
+    out = []
+    for group, _ in spec.parts:
+        if group is None:
+            out.append(np.ones(chosen.size, dtype=bool))
+            continue
+        try:
+            joints = set(groups[group]) if group in groups else set(select_joints(skeleton, group))
+        except ParameterError as exc:
+            raise _err(scenario, t, f"{key}.{group}: {exc}") from None
+        if joints and not joints & op_joints:
+            where = op.get("joints") or "all"
+            raise _err(scenario, t, f"{key}.{group}: none of its joints is among the operation's "
+                       f"joints = {where!r}")
+        out.append(np.array([_channel_joint(names[c]) in joints for c in chosen], dtype=bool))
+    return out
+
+
+def _weights_of(scenario: Scenario, op, key: str, default: float, names: tuple[str, ...], skeleton,
+                op_mask: np.ndarray, n_frames: int, fps: float):
+    """An operation's ``gain`` / ``weight`` / ``trend`` as the ops take it.
+
+    Returns
+    -------
+    float or np.ndarray [shape=(T,) or (T, C_m)]
+        A plain number (a boolean ``trend`` as 0 or 1) as a float; keyframes as (T,) over the
+        output's frames (:func:`hhtsim.edit.ops.keyframe_weights`); a per-group table as
+        (T, C_m) over the operation's channels, a joint in two groups taking the last one's
+        value and a joint no group names 0 (the base dance kept).
+    """
+    v = op.get(key, default)
+    if not isinstance(v, WeightSpec):
+        return float(v)
+
+    def curve(c):
+        return c.value if c.is_constant else _ops.keyframe_weights(c.times_s, c.values, n_frames, fps)
+
+    if not v.per_group:
+        return curve(v.parts[0][1])
+    out = np.zeros((n_frames, int(op_mask.sum())))
+    for (_, c), m in zip(v.parts, _group_masks(scenario, op, key, v, names, skeleton, op_mask)):
+        out[:, m] = np.asarray(curve(c))[..., None] if not c.is_constant else c.value
+    return out
+
+
+def _as_written(v):
+    """An operation's value for blend.json: numbers as they are, keyframes and tables as in TOML."""
+    return v.to_toml() if isinstance(v, WeightSpec) else v
+
+
+def _op_window(op, dec: Decomposition) -> tuple[tuple[float, float], float, np.ndarray] | None:
+    """``(window_s, fade_s, (T,) weights)`` of an operation with a window (``span`` or
+    ``start_s`` / ``end_s``; raised-cosine fades of ``fade_s``: :func:`hhtsim.edit.ops.window_weights`),
+    else None."""
+    if not any(op.get(k) is not None for k in ("span", "start_s", "end_s")):
+        return None
+    start, end = _window(op, dec)
+    fade = op.get("fade_s", DEFAULT_FADE_S)
+    return (start, end), fade, _ops.window_weights(dec.n_samples, dec.fps, start, end, fade)
 
 
 def _check_method_options(scenario: Scenario) -> dict:
@@ -666,6 +756,7 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
         end = min(int(np.sum(t <= last[n] + _EPS_S)) for n, t in maps_t.items())
     if end - first < 8:
         raise _err(sc, "align", f"the dances overlap in fewer than 8 frames at {fps:g} fps after alignment")
+    _check_keyframe_times(sc, (end - first) / fps)
     for n in beats:  # where output frame 0 is taken from, and each dance's beats on the output clock
         infos[n]["time_map"]["output_start_s"] = float(maps_t[n][first])
         infos[n]["output_beat_times_s"] = _on_output_clock(beats[n].beat_times_s, maps_t[n][first:end], fps)
@@ -727,6 +818,10 @@ def prepare_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cac
     dec_names = tuple(n for n, m in zip(sig[base].channel_names, mask) if m)
     sifted = _sifted(stack[:, :, mask], dec_names)
     op_masks = tuple(_op_mask(sc, op, dec_names, target) if op.op != "merge" else None for op in sc.operations)
+    for op, m in zip(sc.operations, op_masks):  # the joint groups of per-group weights, before decomposing
+        for key in _WEIGHT_KEYS:
+            if isinstance(op.get(key), WeightSpec):
+                _group_masks(sc, op, key, op.get(key), dec_names, target, m)
     timings["signals_s"] = time.perf_counter() - t0
     dances = {}
     for n in names:
@@ -861,8 +956,19 @@ def decompose_prepared(prep: PreparedBlend, *, cache_dir=None, progress_on: bool
 # --------------------------------------------------------------------------- operations
 
 def _apply(prep: PreparedBlend, decs: Mapping[str, Decomposition]) -> tuple[Decomposition, list[dict]]:
+    """Step 5: the operations in order on the base dance's decomposition, and their records.
+
+    Gains and weights are the keyframed or per-group arrays of :func:`_weights_of`; an
+    operation with a window is faded in and out (:func:`_op_window`): a gain goes from 1 to
+    ``gain`` and back, a drop is a cut, an add or a subtract scales what it adds, a replace, a
+    paste or a trend mix scales its weight (and, for a replace or paste, its trend's weight).
+    Records keep the values as written (``gain``, ``weight``, ``trend``) and, privately, the
+    effective arrays (``_gain``, ``_weight``, ``_trend_weight``) the fidelity is measured with.
+    """
     sc = prep.scenario
     result = decs[prep.base]
+    sk = prep.dances[prep.base].aligned.skeleton
+    names = prep.channel_names
     records = []
     for op, mask in zip(sc.operations, prep.op_channels):
         t = f"operations[{op.index}]"
@@ -874,52 +980,78 @@ def _apply(prep: PreparedBlend, decs: Mapping[str, Decomposition]) -> tuple[Deco
                 rec["groups"] = [list(g) for g in op.get("groups")]
                 records.append(rec)
                 continue
+            T, fps = result.n_samples, result.fps
+
+            def values(key, default):
+                return _weights_of(sc, op, key, default, names, sk, mask, T, fps)
+
+            window = _op_window(op, result)
+            win = 1.0 if window is None else window[2][:, None]  # (T, 1): over every chosen channel
+            if window is not None:
+                rec["window_s"], rec["fade_s"] = list(window[0]), window[1]
             src = decs[op.source] if op.source else None
             rec.update({"from": op.source, "joints": op.get("joints"), "channels": int(mask.sum())})
             if op.op == "trend":
-                result = _ops.mix_trend(result, src, op.get("weight", 1.0), mask)
-                rec["weight"] = op.get("weight", 1.0)
+                w = _frames_first(values("weight", 1.0)) * win
+                result = _ops.mix_trend(result, src, w, mask)
+                rec["weight"] = _as_written(op.get("weight", 1.0))
                 records.append({**rec, "_mask": mask, "_imfs": np.zeros(0, int), "_src_imfs": np.zeros(0, int),
-                                "_after": result})
+                                "_weight": w, "_after": result})
                 continue
             idx = _ops.resolve_imfs(op.get("imfs"), result, mask, what=f"{t} imfs", empty_band="empty")
             sidx = None
             if src is not None:
                 sidx = _ops.resolve_imfs(op.get("from_imfs") or op.get("imfs"), src, mask, empty_band="empty",
                                          what=f"{t} {'from_imfs' if op.get('from_imfs') else 'imfs'} (in {op.source})")
-            gain = op.get("gain", 1.0)
+            gain = _frames_first(values("gain", 1.0))
+            weight = _frames_first(values("weight", 1.0))
             if idx.size == 0 or (sidx is not None and sidx.size == 0):
                 rec["skipped"] = _empty_band(t, op, prep.base if idx.size == 0 else op.source,
                                              result if idx.size == 0 else src, mask)
                 warnings.warn(rec["skipped"], UserWarning, stacklevel=2)
             elif op.op == "gain":
+                gain = 1.0 + win * (gain - 1.0)  # a window fades from the dance to the gain and back
                 result = _ops.scale_imfs(result, gain, idx, mask)
-            elif op.op == "drop":
-                result = _ops.drop_imfs(result, idx, mask)
+            elif op.op in ("drop", "cut"):
+                gain = 1.0 - win  # a windowed drop is a cut (cut: the window is required)
+                result = _ops.scale_imfs(result, gain, idx, mask)
             elif op.op in ("add", "subtract"):
+                gain = gain * win
                 f = _ops.add_imfs if op.op == "add" else _ops.subtract_imfs
                 result = f(result, src, idx, mask, gain=gain, other_imfs=sidx)
             elif op.op == "replace":
-                result = _ops.replace_imfs(result, src, idx, mask, gain=gain, other_imfs=sidx,
-                                           trend=op.get("trend", False))
-            elif op.op in ("paste", "cut"):
-                start, end = _window(op, result)
-                fade = op.get("fade_s", 0.25)
-                if op.op == "cut":
-                    result = _ops.cut_imfs(result, start, end, idx, mask, fade_s=fade)
-                else:
-                    result = _ops.paste_imfs(result, src, start, end, idx, mask, fade_s=fade,
-                                             source_start_s=op.get("source_start_s"), other_imfs=sidx,
-                                             trend=op.get("trend", False))
-                rec["window_s"] = [start, end]
-                rec["fade_s"] = fade
+                weight = weight * win
+                trend = _frames_first(values("trend", 0.0))
+                result = _ops.replace_imfs(result, src, idx, mask, gain=gain, other_imfs=sidx, trend=trend,
+                                           weight=weight)
+                rec["_trend_weight"] = trend * weight
+            elif op.op == "paste":
+                start, end = window[0]
+                trend = _frames_first(values("trend", 0.0))
+                result = _ops.paste_imfs(result, src, start, end, idx, mask, fade_s=window[1],
+                                         source_start_s=op.get("source_start_s"), other_imfs=sidx,
+                                         trend=trend, weight=weight)
+                weight = weight * win
+                rec["_trend_weight"] = trend * weight
         except ParameterError as exc:
             raise _err(sc, t, str(exc)) from None
-        rec.update({"imfs": [int(i) + 1 for i in idx], "gain": gain if op.op not in ("cut", "drop") else None})
+        rec.update({"imfs": [int(i) + 1 for i in idx],
+                    "gain": _as_written(op.get("gain", 1.0)) if op.op not in ("cut", "drop") else None,
+                    "_gain": gain})
+        if op.op in ("replace", "paste"):
+            rec["weight"] = _as_written(op.get("weight", 1.0))
+            rec["trend"] = _as_written(op.get("trend", False))
+            rec["_weight"] = weight
         if sidx is not None:
             rec["from_imfs"] = [int(i) + 1 for i in sidx]
         records.append({**rec, "_mask": mask, "_imfs": idx, "_src_imfs": sidx, "_after": result})
     return result, records
+
+
+def _frames_first(x):
+    """A (T,) curve as (T, 1), so it broadcasts over the chosen channels; numbers and (T, C_m)
+    arrays as they are."""
+    return x[:, None] if np.ndim(x) == 1 else x
 
 
 def _empty_band(table: str, op, dance: str, dec: Decomposition, mask) -> str:

@@ -307,12 +307,31 @@ def _affected(motion: Motion, joints: set[str]) -> np.ndarray:
 
 
 def _window_frames(rec: Mapping, n_frames: int, fps: float) -> np.ndarray | None:
-    """Frames a paste or cut is measured on (inside its fades; all of its window when the
-    fades leave nothing at full weight); None for other operations (every frame)."""
-    if rec["op"] not in ("paste", "cut"):
+    """Frames an operation with a window (a paste, a cut, any operation given ``span`` or
+    ``start_s``) is measured on (inside its fades; all of its window when the fades leave
+    nothing at full weight); None for operations without a window (every frame)."""
+    if rec.get("window_s") is None:
         return None
     w = window_weights(n_frames, fps, *rec["window_s"], rec["fade_s"])
     return np.flatnonzero(w > 0.999) if np.any(w > 0.999) else np.flatnonzero(w > 0)
+
+
+def _on_frames(x, n_frames: int, n_channels: int) -> np.ndarray:
+    """A record's gain or weight (a number, (T, 1) or (T, C_m)) as a (T, C_m) array."""
+    return np.broadcast_to(np.asarray(x, dtype=np.float64), (n_frames, n_channels))
+
+
+def _expected_gain(rec: Mapping, before_band: np.ndarray, frames: np.ndarray | None, n_frames: int) -> float | None:
+    """The gain a gain, drop or cut should achieve on a band ``before_band`` (its ``frames`` of
+    ``n_frames``; None: all): its effective gain (``_gain``: keyframed, faded by a window)
+    weighted by the band's energy, ``sum(g b^2) / sum(b^2)``; the gain as written when the
+    record has no ``_gain``."""
+    if "_gain" not in rec:
+        return {"gain": rec.get("gain"), "drop": 0.0, "cut": 0.0}.get(rec["op"])
+    g = _on_frames(rec["_gain"], n_frames, before_band.shape[1])
+    g = g if frames is None else g[frames]
+    e = before_band * before_band
+    return float(np.sum(g * e) / np.sum(e)) if np.sum(e) > 0 else float(np.mean(g))
 
 
 def _paste_shift(rec: Mapping, fps: float) -> int:
@@ -474,9 +493,11 @@ def _motion_imf_op(rec: Mapping, out: Motion, src: Motion | None, base: Motion, 
     # what the operation put into the operated band of the output: the output less the content
     # outside the operated IMFs of what the operation was applied to (its trend, other IMFs)
     before_band = _band(before, idx, mask)
-    z = None if y is None else y - (before.trend[:, mask] + before.imfs[:, :, mask].sum(axis=0) - before_band)
+    # the trend as the operation left it (a replace or paste may take the source's, or part of it)
+    trend = rec.get("_after", before).trend[:, mask]
+    z = None if y is None else y - (trend + before.imfs[:, :, mask].sum(axis=0) - before_band)
     if src is None:  # gain, drop, cut: the band against the band before the operation
-        fig["expected_gain"] = {"gain": rec.get("gain"), "drop": 0.0, "cut": 0.0}.get(op)
+        fig["expected_gain"] = _expected_gain(rec, before_band[frames], frames, T)
         if z is not None:  # rotation channels: a floor lift moves the root's position
             rot = _channel_groups(out, op_names)["all"]
             zb, bb = z[frames][:, rot], before_band[frames][:, rot]
@@ -485,12 +506,19 @@ def _motion_imf_op(rec: Mapping, out: Motion, src: Motion | None, base: Motion, 
         return fig
 
     shift = _paste_shift(rec, fps)
-    g = rec.get("gain") if rec.get("gain") is not None else 1.0
+    Cm = int(mask.sum())
+    g = _on_frames(rec.get("_gain", rec.get("gain") if rec.get("gain") is not None else 1.0), T, Cm)
+    w = _on_frames(rec.get("_weight", 1.0), T, Cm)  # a replace's or paste's mix (keyframed, faded)
     if z is not None and src_dec is not None:
-        s, ok = _shifted(g * _band(src_dec, rec["_src_imfs"], mask), shift)
+        # a paste reads its source ahead, its gain and weight are on the blend's frames
+        s, ok = _shifted(_band(src_dec, rec["_src_imfs"], mask), shift)
+        s = g * s
         fr = frames[ok[frames]]
+        fig["weight_full"] = bool(np.all(w[fr] >= 0.999))
         zc, sc, bc = (_centred(v[fr]) for v in (z, s, before_band))
-        intended = {"add": bc + sc, "subtract": bc - sc}.get(op, sc)
+        sub = -1.0 if op == "subtract" else 1.0
+        intended = (bc + sub * sc if op in ("add", "subtract")
+                    else _centred(((1.0 - w) * before_band + w * s)[fr]))
         groups = {}
         for k, m in _channel_groups(out, op_names).items():
             groups[k] = {"n_channels": int(m.sum()), "source": energy_share(zc[:, m], sc[:, m]),
@@ -557,7 +585,8 @@ def _imf_warnings(rec: Mapping, fig: Mapping, base_name: str) -> list[str]:
     :data:`BAND_SHARE_MIN`)."""
     out = []
     who = f"fidelity: {rec['label']} ({rec['op']} from {rec['from']})"
-    if rec["op"] in ("replace", "paste"):
+    # a replace or paste at a weight below 1 mixes the two dances: held to the intended mix
+    if rec["op"] in ("replace", "paste") and fig.get("weight_full", True):
         r, rb = fig.get("end_effector_corr_source"), fig.get("end_effector_corr_base")
         if r is not None and r < END_EFFECTOR_CORR_MIN and fig.get("end_effector_all_bands"):
             joints = ", ".join(fig.get("end_effector_corr_by_joint", {}))
@@ -593,23 +622,26 @@ def _arrays_imf_op(rec: Mapping, result: Decomposition, base: Decomposition, src
     if rec["op"] in ("gain", "drop", "cut"):
         e = float(np.sum(own * own))
         fig["achieved_gain"] = float(np.sum(out * own) / e) if e > 0 else None
-        fig["expected_gain"] = {"gain": rec.get("gain"), "drop": 0.0, "cut": 0.0}[rec["op"]]
+        fig["expected_gain"] = _expected_gain(rec, own, frames, result.n_samples)
         return fig
     if src is None:
         return fig
-    g = rec.get("gain") if rec.get("gain") is not None else 1.0
+    T, Cm = result.n_samples, int(mask.sum())
+    g = _on_frames(rec.get("_gain", rec.get("gain") if rec.get("gain") is not None else 1.0), T, Cm)
+    w = _on_frames(rec.get("_weight", 1.0), T, Cm)
+    g, w = (x if frames is None else x[frames] for x in (g, w))
     shift = _paste_shift(rec, result.fps)
 
     def source_band(ks) -> np.ndarray:
-        """The source's band on the result's frames (shifted as a paste takes it)."""
-        x = _band(src, ks, mask) * g
+        """The source's band on the result's frames (shifted as a paste takes it), x gain."""
+        x = _band(src, ks, mask)
         y = np.zeros((result.n_samples, x.shape[1]))
         lo, hi = max(0, -shift), min(result.n_samples, src.n_samples - shift)
         y[lo:hi] = x[lo + shift : hi + shift]
-        return y if frames is None else y[frames]
+        return g * (y if frames is None else y[frames])
 
     source = source_band(sidx)
-    intended = {"add": own + source, "subtract": own - source}.get(rec["op"], source)
+    intended = {"add": own + source, "subtract": own - source}.get(rec["op"], (1.0 - w) * own + w * source)
     fig["corr_intended"] = cosine(out, intended)
     fig["corr_source"] = cosine(out, source)
     fig["source_energy_share"] = None if fig["corr_source"] is None else fig["corr_source"] ** 2
@@ -634,7 +666,9 @@ def _trend_op(rec: Mapping, motion: Motion, base: str, names: Sequence[str], res
     mask = rec["_mask"]
     weight = rec.get("weight", 1.0)
     src = rec["from"]
-    intended = (1.0 - weight) * decs[base].trend[:, mask] + weight * decs[src].trend[:, mask]
+    # the effective weight (keyframed, per joint group, faded by a window) when the record has it
+    w = _on_frames(rec.get("_weight", weight), result.n_samples, int(mask.sum()))
+    intended = (1.0 - w) * decs[base].trend[:, mask] + w * decs[src].trend[:, mask]
     fc = trend_cutoff_hz([decs[base], decs[src]], mask)
     fig: dict = {"weight": weight, "cutoff_hz": fc,
                  "arrays_written": {"trend_max_abs_error": float(np.abs(result.trend[:, mask] - intended).max())}}

@@ -3,7 +3,9 @@
 The paper's editing operations on IMFs and trends (Dong, Cai & Asai 2017, "Dance Motion
 Editing"): scale, drop, add and subtract IMFs (of another dance), exchange IMF ranges, replace or
 mix the trend, cut and paste IMFs inside a time window with raised-cosine cross-fades, merge
-IMFs. Arguments are 0-based IMF indices (0 = the fastest IMF) and channel selections (indices,
+IMFs. Gains and weights are numbers or arrays over frames and channels (keyframed curves,
+:func:`keyframe_weights`; per joint group; windows with fades, :func:`window_weights`), so a
+blend can fade in and out and take the trend of some joints and not others. Arguments are 0-based IMF indices (0 = the fastest IMF) and channel selections (indices,
 names or a boolean mask over ``channel_names``); :func:`resolve_imfs` turns a scenario's
 :class:`~hhtsim.io.scenario.ImfSpec` (1-based, bands by frequency, counts from either end) into
 indices for one decomposition.
@@ -39,6 +41,7 @@ __all__ = [
     "exchange_imfs",
     "imf_frequencies_hz",
     "imf_indices",
+    "keyframe_weights",
     "merge",
     "mix_trend",
     "paste_imfs",
@@ -168,6 +171,62 @@ def window_weights(n_frames: int, fps: float, start_s: float, end_s: float, fade
     return np.minimum(ramp(t - start_s), ramp(end_s - t))
 
 
+def _pchip_slopes(t: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """(K,) Fritsch-Carlson slopes at the keys: zero at a local extremum and at the first and
+    last key (the curve then joins the held values outside the keys without a kink), elsewhere
+    the weighted harmonic mean of the neighbouring secants, which keeps every piece monotone."""
+    h = np.diff(t)
+    delta = np.diff(v) / h
+    d = np.zeros_like(v)
+    for k in range(1, len(v) - 1):
+        a, b = delta[k - 1], delta[k]
+        if a * b > 0:
+            w1, w2 = 2 * h[k] + h[k - 1], h[k] + 2 * h[k - 1]
+            d[k] = (w1 + w2) / (w1 / a + w2 / b)
+    return d
+
+
+def keyframe_weights(times_s: Sequence[float], values: Sequence[float], n_frames: int, fps: float) -> np.ndarray:
+    """(T,) a keyframed curve at the frames ``t = k / fps``: monotone cubic interpolation.
+
+    Between two keys the curve is a cubic Hermite piece with Fritsch-Carlson slopes
+    (:func:`_pchip_slopes`): it passes through every key, never overshoots them (a weight
+    keyed within 0..1 stays within 0..1), is monotone between keys and has a continuous first
+    derivative. The slopes are zero at the first and last key, so a curve of two keys is a
+    smoothstep ``v0 + (v1 - v0) (3u^2 - 2u^3)`` and its steepest slope is 1.5 times the
+    secant's. Before the first key and after the last the curve holds their values.
+
+    Parameters
+    ----------
+    times_s : sequence of float [shape=(K,)]
+        Key times, seconds of the output (0 = its first frame), strictly increasing, K >= 2.
+    values : sequence of float [shape=(K,)]
+    n_frames : int
+    fps : float
+        Frames per second of the output.
+
+    Returns
+    -------
+    np.ndarray [shape=(n_frames,)]
+    """
+    t = np.asarray(times_s, dtype=np.float64)
+    v = np.asarray(values, dtype=np.float64)
+    if t.ndim != 1 or t.shape != v.shape or t.size < 2:
+        raise ParameterError(f"keyframes need at least two times and as many values; got {t.shape} and {v.shape}")
+    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(v))):
+        raise ParameterError("keyframe times and values must be finite")
+    if np.any(np.diff(t) <= 0):
+        raise ParameterError(f"keyframe times must increase; got {t.tolist()}")
+    x = np.arange(n_frames) / fps
+    d = _pchip_slopes(t, v)
+    k = np.clip(np.searchsorted(t, x, side="right") - 1, 0, t.size - 2)
+    h = t[k + 1] - t[k]
+    u = np.clip((x - t[k]) / h, 0.0, 1.0)  # held outside the keys
+    h00, h10 = 2 * u**3 - 3 * u**2 + 1, u**3 - 2 * u**2 + u
+    h01, h11 = -2 * u**3 + 3 * u**2, u**3 - u**2
+    return h00 * v[k] + h10 * h * d[k] + h01 * v[k + 1] + h11 * h * d[k + 1]
+
+
 # ------------------------------------------------------------------------------ helpers
 
 def _same_layout(a: Decomposition, b: Decomposition) -> None:
@@ -194,8 +253,37 @@ def _slots(src: np.ndarray, idx: np.ndarray, sidx: np.ndarray) -> list[np.ndarra
     return [band] + [np.zeros_like(band)] * (len(idx) - 1)
 
 
+def _per_frame(x, n_frames: int, n_channels: int, what: str, lo=None, hi=None) -> np.ndarray | float:
+    """A number as a float, or an array over frames ((T,) or (T, 1)) or frames and channels
+    (T, C_m) as a (T, 1) or (T, C_m) float array (broadcasting over the chosen channels), checked finite and
+    within [lo, hi]."""
+    a = np.asarray(x, dtype=np.float64)
+    if a.ndim == 0:
+        out = float(a)
+    elif a.shape == (n_frames,):
+        out = a[:, None]
+    elif a.shape in ((n_frames, n_channels), (n_frames, 1)):
+        out = a
+    else:
+        raise ParameterError(f"{what} has shape {a.shape}; expected a number, ({n_frames},) over frames or "
+                             f"({n_frames}, {n_channels}) over frames and the chosen channels")
+    if not np.all(np.isfinite(out)):
+        raise ParameterError(f"{what} must be finite")
+    if (lo is not None and np.min(out) < lo) or (hi is not None and np.max(out) > hi):
+        raise ParameterError(f"{what} must be within {lo:g}..{hi:g}")
+    return out
+
+
+def _describe(x) -> str:
+    """A number as written; an array as its range (provenance strings)."""
+    if np.ndim(x) == 0:
+        return str(float(x))
+    return f"{float(np.min(x)):g}..{float(np.max(x)):g} (varying)"
+
+
 def _blend_into(imfs: np.ndarray, idx: np.ndarray, mask: np.ndarray, slots, weight) -> None:
-    """imfs[k, :, mask] <- (1 - w) imfs[k, :, mask] + w slot, in place on a fresh copy."""
+    """imfs[k, :, mask] <- (1 - w) imfs[k, :, mask] + w slot, in place on a fresh copy; ``w`` a
+    number, (T,) or (T, C_m)."""
     w = np.asarray(weight, dtype=np.float64)
     w = w[:, None] if w.ndim == 1 else w
     for k, v in zip(idx, slots):
@@ -204,8 +292,16 @@ def _blend_into(imfs: np.ndarray, idx: np.ndarray, mask: np.ndarray, slots, weig
 
 # -------------------------------------------------------------------------- operations
 
-def _check_gain(gain) -> float:
-    """``gain`` as a float with |gain| <= MAX_GAIN: larger gains overflow the rebuilt rotations."""
+def _check_gain(gain, n_frames: int | None = None, n_channels: int = 1):
+    """``gain`` as a float, or (with ``n_frames``) an array over frames (T,) or frames and the
+    chosen channels (T, C_m) as (T, 1) / (T, C_m), with |gain| <= MAX_GAIN: larger gains
+    overflow the rebuilt rotations."""
+    if n_frames is not None and np.ndim(gain) > 0:
+        g = _per_frame(gain, n_frames, n_channels, "gain")
+        if np.max(np.abs(g)) > MAX_GAIN:
+            raise ParameterError(f"gain reaches {float(np.max(np.abs(g))):g}: |gain| must be <= {MAX_GAIN:g} "
+                                 "(larger gains overflow the joint rotations)")
+        return g
     try:
         g = float(gain)
     except (TypeError, ValueError):
@@ -216,14 +312,17 @@ def _check_gain(gain) -> float:
     return g
 
 
-def scale_imfs(dec: Decomposition, gain: float, imfs=None, channels=None) -> Decomposition:
-    """Multiply IMFs (all, or ``imfs``) by ``gain`` in the chosen channels."""
-    gain = _check_gain(gain)
+def scale_imfs(dec: Decomposition, gain, imfs=None, channels=None) -> Decomposition:
+    """Multiply IMFs (all, or ``imfs``) by ``gain`` in the chosen channels.
+
+    ``gain``: a number, or an array over frames (T,) or frames and the chosen channels (T, C_m)
+    (a keyframed gain, a gain faded in over a window)."""
     idx, m = imf_indices(dec, imfs), channel_mask(dec, channels)
+    gain = _check_gain(gain, dec.n_samples, int(m.sum()))
     out = np.array(dec.imfs, copy=True)
     for k in idx:
-        out[k][:, m] *= float(gain)
-    return _new(dec, out, dec.trend, f"scale IMFs {idx.tolist()} by {gain}")
+        out[k][:, m] = out[k][:, m] * gain
+    return _new(dec, out, dec.trend, f"scale IMFs {idx.tolist()} by {_describe(gain)}")
 
 
 def drop_imfs(dec: Decomposition, imfs=None, channels=None) -> Decomposition:
@@ -232,43 +331,71 @@ def drop_imfs(dec: Decomposition, imfs=None, channels=None) -> Decomposition:
 
 
 def add_imfs(dec: Decomposition, other: Decomposition, imfs=None, channels=None, *,
-             gain: float = 1.0, other_imfs=None) -> Decomposition:
+             gain=1.0, other_imfs=None) -> Decomposition:
     """Add ``gain`` x the IMFs ``other_imfs`` of ``other`` to the IMFs ``imfs`` of ``dec``.
 
     ``other_imfs`` defaults to ``imfs`` (which defaults to all); with different counts the
-    source band is added into the first destination IMF (module notes).
+    source band is added into the first destination IMF (module notes). ``gain``: a number,
+    (T,) or (T, C_m) (:func:`scale_imfs`).
     """
     _same_layout(dec, other)
     idx, m = imf_indices(dec, imfs), channel_mask(dec, channels)
     sidx = imf_indices(other, idx if other_imfs is None else other_imfs)
     out = np.array(dec.imfs, copy=True)
-    gain = _check_gain(gain)
+    gain = _check_gain(gain, dec.n_samples, int(m.sum()))
     for k, v in zip(idx, _slots(other.imfs[:, :, m] * gain, idx, sidx)):
         out[k][:, m] += v
-    return _new(dec, out, dec.trend, f"add {gain} x IMFs {sidx.tolist()} into {idx.tolist()}")
+    return _new(dec, out, dec.trend, f"add {_describe(gain)} x IMFs {sidx.tolist()} into {idx.tolist()}")
 
 
 def subtract_imfs(dec: Decomposition, other: Decomposition, imfs=None, channels=None, *,
-                  gain: float = 1.0, other_imfs=None) -> Decomposition:
+                  gain=1.0, other_imfs=None) -> Decomposition:
     """:func:`add_imfs` with ``-gain``."""
-    return add_imfs(dec, other, imfs, channels, gain=-gain, other_imfs=other_imfs)
+    return add_imfs(dec, other, imfs, channels, gain=-np.asarray(gain, dtype=np.float64), other_imfs=other_imfs)
+
+
+def _trend_weight(trend, weight, n_frames: int, n_channels: int):
+    """The weight of the source's trend: ``trend`` (bool, a number 0..1, (T,) or (T, C_m)) times
+    the operation's ``weight`` (a fade of the operation fades its trend with its IMFs)."""
+    tw = float(trend) if isinstance(trend, (bool, np.bool_)) else trend
+    tw = _per_frame(tw, n_frames, n_channels, "trend weight", 0.0, 1.0)
+    return tw * weight
 
 
 def replace_imfs(dec: Decomposition, other: Decomposition, imfs=None, channels=None, *,
-                 gain: float = 1.0, other_imfs=None, trend: bool = False) -> Decomposition:
+                 gain=1.0, other_imfs=None, trend=False, weight=1.0) -> Decomposition:
     """The IMFs ``imfs`` of ``dec`` become ``gain`` x those of ``other`` in the chosen channels
-    (``other_imfs`` to take another band of ``other``); ``trend=True`` also takes its trend."""
+    (``other_imfs`` to take another band of ``other``).
+
+    Parameters
+    ----------
+    gain : float or np.ndarray [shape=(T,) or (T, C_m)]
+        On the source's IMFs.
+    trend : bool, float or np.ndarray [shape=(T,) or (T, C_m)]
+        How much of ``other``'s trend the chosen channels take, 0..1: True = 1 (the trend too),
+        False = 0; an array per frame and channel (per joint group: the arms' trend from
+        ``other``, the spine's kept). The mix is linear in the decomposed channels (rotation
+        vectors about the base dance's mean pose: a weighted mean of two postures in its
+        tangent space).
+    weight : float or np.ndarray [shape=(T,) or (T, C_m)]
+        0..1: ``(1 - weight) dec + weight * gain * other`` in the IMFs, and the trend weight is
+        multiplied by it (a fade in or out of the operation fades its trend too).
+    """
     _same_layout(dec, other)
     idx, m = imf_indices(dec, imfs), channel_mask(dec, channels)
     sidx = imf_indices(other, idx if other_imfs is None else other_imfs)
+    T, Cm = dec.n_samples, int(m.sum())
+    w = _per_frame(weight, T, Cm, "weight", 0.0, 1.0)
     out = np.array(dec.imfs, copy=True)
-    _blend_into(out, idx, m, _slots(other.imfs[:, :, m] * _check_gain(gain), idx, sidx), 1.0)
+    _blend_into(out, idx, m, _slots(other.imfs[:, :, m] * _check_gain(gain, T, Cm), idx, sidx), w)
     tr = dec.trend
-    if trend:
+    tw = _trend_weight(trend, w, T, Cm)
+    if np.any(tw != 0):
         tr = np.array(dec.trend, copy=True)
-        tr[:, m] = other.trend[:, m]
-    return _new(dec, out, tr, f"replace IMFs {idx.tolist()} by {gain} x IMFs {sidx.tolist()}"
-                + (" and the trend" if trend else ""))
+        tr[:, m] = (1.0 - tw) * dec.trend[:, m] + tw * other.trend[:, m]
+    what = "" if np.ndim(w) == 0 and w == 1.0 else f", weight {_describe(w)}"
+    return _new(dec, out, tr, f"replace IMFs {idx.tolist()} by {_describe(gain)} x IMFs {sidx.tolist()}{what}"
+                + (f" and the trend (weight {_describe(tw)})" if np.any(tw != 0) else ""))
 
 
 def exchange_imfs(a: Decomposition, b: Decomposition, imfs=None, channels=None) -> tuple[Decomposition, Decomposition]:
@@ -276,15 +403,22 @@ def exchange_imfs(a: Decomposition, b: Decomposition, imfs=None, channels=None) 
     return replace_imfs(a, b, imfs, channels), replace_imfs(b, a, imfs, channels)
 
 
-def mix_trend(dec: Decomposition, other: Decomposition, weight: float, channels=None) -> Decomposition:
-    """Trend ``(1 - weight) dec.trend + weight other.trend`` in the chosen channels."""
+def mix_trend(dec: Decomposition, other: Decomposition, weight, channels=None) -> Decomposition:
+    """Trend ``(1 - weight) dec.trend + weight other.trend`` in the chosen channels.
+
+    ``weight``: 0..1, a number or an array over frames (T,) or frames and the chosen channels
+    (T, C_m) (keyframes, per joint group, a faded window). The mix is linear in the decomposed
+    channels: with rotation vectors about the base dance's mean pose (``representation =
+    "rotvec"``) a weighted mean of two postures in its tangent space; with Euler angles only
+    near each other (unwrapped to the base's turn).
+    """
     _same_layout(dec, other)
-    if not 0.0 <= weight <= 1.0:
-        raise ParameterError(f"weight={weight} must be within 0..1")
     m = channel_mask(dec, channels)
+    w = _per_frame(weight, dec.n_samples, int(m.sum()), f"weight={weight!r}" if np.ndim(weight) == 0 else "weight",
+                   0.0, 1.0)
     tr = np.array(dec.trend, copy=True)
-    tr[:, m] = (1.0 - weight) * dec.trend[:, m] + weight * other.trend[:, m]
-    return _new(dec, dec.imfs, tr, f"mix trend, weight {weight}")
+    tr[:, m] = (1.0 - w) * dec.trend[:, m] + w * other.trend[:, m]
+    return _new(dec, dec.imfs, tr, f"mix trend, weight {_describe(w)}")
 
 
 def replace_trend(dec: Decomposition, other: Decomposition, channels=None) -> Decomposition:
@@ -294,19 +428,21 @@ def replace_trend(dec: Decomposition, other: Decomposition, channels=None) -> De
 
 def paste_imfs(dec: Decomposition, other: Decomposition, start_s: float, end_s: float, imfs=None,
                channels=None, *, fade_s: float = 0.25, source_start_s: float | None = None,
-               other_imfs=None, trend: bool = False) -> Decomposition:
+               other_imfs=None, trend=False, weight=1.0) -> Decomposition:
     """Paste IMFs of ``other`` into ``[start_s, end_s)`` of ``dec``, cross-faded.
 
     The pasted part is taken from ``other`` starting at ``source_start_s`` (default
     ``start_s``); raised-cosine ramps of ``fade_s`` seconds blend it in and out
-    (:func:`window_weights`). ``trend=True`` pastes the trend too.
+    (:func:`window_weights`). ``trend``: how much of the trend is pasted too (True = 1, a
+    number 0..1, (T,) or (T, C_m) per frame and channel: :func:`replace_imfs`). ``weight``
+    (0..1, a number, (T,) or (T, C_m)) multiplies the window's weights.
     """
     if not same_rate(dec.fps, other.fps) or dec.channel_names != other.channel_names:
         raise ParameterError("paste needs decompositions with one fps and the same channels")
     T = dec.n_samples
     shift = int(np.round(((start_s if source_start_s is None else source_start_s) - start_s) * dec.fps))
-    w = window_weights(T, dec.fps, start_s, end_s, fade_s)
-    inside = np.flatnonzero(w > 0)
+    win = window_weights(T, dec.fps, start_s, end_s, fade_s)
+    inside = np.flatnonzero(win > 0)
     if inside.size == 0:
         raise ParameterError(f"paste window [{start_s}, {end_s}) s lies outside the {T / dec.fps:.2f} s clip")
     src_frames = inside + shift
@@ -317,16 +453,19 @@ def paste_imfs(dec: Decomposition, other: Decomposition, start_s: float, end_s: 
         )
     idx, m = imf_indices(dec, imfs), channel_mask(dec, channels)
     sidx = imf_indices(other, idx if other_imfs is None else other_imfs)
-    shifted = np.zeros((other.n_imfs, T, int(m.sum())))
+    Cm = int(m.sum())
+    w = win[:, None] * _per_frame(weight, T, Cm, "weight", 0.0, 1.0)
+    shifted = np.zeros((other.n_imfs, T, Cm))
     shifted[:, inside] = other.imfs[:, src_frames][:, :, m]
     out = np.array(dec.imfs, copy=True)
     _blend_into(out, idx, m, _slots(shifted, idx, sidx), w)
     tr = dec.trend
-    if trend:
+    tw = _trend_weight(trend, w, T, Cm)
+    if np.any(tw != 0):
         tr = np.array(dec.trend, copy=True)
         pasted = np.array(dec.trend[:, m], copy=True)
         pasted[inside] = other.trend[src_frames][:, m]
-        tr[:, m] = (1.0 - w[:, None]) * dec.trend[:, m] + w[:, None] * pasted
+        tr[:, m] = (1.0 - tw) * dec.trend[:, m] + tw * pasted
     return _new(dec, out, tr, f"paste IMFs {sidx.tolist()} into {idx.tolist()} at {start_s}-{end_s} s")
 
 

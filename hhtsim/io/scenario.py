@@ -32,6 +32,11 @@ decompositions, the output, and a ``[check]`` table for the physics gate::
     skeleton = "salsa"                # the base dance: its skeleton, timing and root placement
     fps = 40
 
+An operation's ``gain``, ``weight`` and ``trend`` may vary over the output's time (keyframes
+``[[time_s, value], ...]``) and ``weight`` and ``trend`` between joint groups
+(``trend = { arms = 1.0, spine = 0.0 }``): :class:`WeightSpec`. Every operation but ``merge``
+may take a window (``span`` or ``start_s`` / ``end_s``) faded in and out over ``fade_s``.
+
 Every table rejects unknown keys, naming the file, the table, the key and the valid keys.
 Times are in seconds or fractions of a clip and IMFs are chosen by index (1 = fastest,
 -1 = slowest), by range, by count from either end or by frequency band, so a scenario does not
@@ -78,6 +83,7 @@ __all__ = [
     "Operation",
     "OutputSpec",
     "Scenario",
+    "WeightSpec",
     "load_scenario",
     "resolve_data_root",
     "scenario_from_dict",
@@ -112,20 +118,25 @@ REPRESENTATIONS = ("rotvec", "euler")
 MODES = ("joint", "separate")
 
 _COMMON_OP = ("op", "label", "joints", "channels", "imfs")
+#: A time window with raised-cosine fades: every operation but merge may take one (required by
+#: paste and cut).
 _WINDOW = ("start_s", "end_s", "span", "fade_s")
 #: op -> (allowed keys beyond the common ones, required keys)
 OPERATIONS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
-    "gain": (("gain",), ("gain",)),
-    "drop": ((), ()),
-    "add": (("from", "from_imfs", "gain"), ("from",)),
-    "subtract": (("from", "from_imfs", "gain"), ("from",)),
-    "replace": (("from", "from_imfs", "gain", "trend"), ("from",)),
-    "trend": (("from", "weight"), ("from",)),
-    "paste": (("from", "from_imfs", "trend", "source_start_s") + _WINDOW, ("from",)),
+    "gain": (("gain",) + _WINDOW, ("gain",)),
+    "drop": (_WINDOW, ()),
+    "add": (("from", "from_imfs", "gain") + _WINDOW, ("from",)),
+    "subtract": (("from", "from_imfs", "gain") + _WINDOW, ("from",)),
+    "replace": (("from", "from_imfs", "gain", "weight", "trend") + _WINDOW, ("from",)),
+    "trend": (("from", "weight") + _WINDOW, ("from",)),
+    "paste": (("from", "from_imfs", "weight", "trend", "source_start_s") + _WINDOW, ("from",)),
     "cut": (_WINDOW, ()),
     "merge": (("groups",), ("groups",)),
 }
 _NO_IMFS = ("trend", "merge")  # ops that take no ``imfs`` key
+_NEEDS_WINDOW = ("paste", "cut")
+#: Default ``fade_s`` of a window (seconds): each edge is a raised-cosine ramp this long.
+DEFAULT_FADE_S = 0.25
 
 
 # ------------------------------------------------------------------------------- helpers
@@ -317,6 +328,107 @@ class ImfSpec:
         )
 
 
+# ------------------------------------------------------------------- weights over time
+
+@dataclass(frozen=True)
+class Curve:
+    """A value over the output's time: a constant, or keyframes.
+
+    ``times_s`` (seconds of the output, 0 = its first frame, strictly increasing) and
+    ``values`` (the same length, at least 2) are interpolated by a monotone cubic (Fritsch-
+    Carlson slopes, zero at the first and last key: :func:`hhtsim.edit.ops.keyframe_weights`),
+    held at the first and last value outside the keys. ``value`` is the constant (None for
+    keyframes).
+    """
+
+    value: float | None = None
+    times_s: tuple[float, ...] = ()
+    values: tuple[float, ...] = ()
+
+    @property
+    def is_constant(self) -> bool:
+        return self.value is not None
+
+    def to_toml(self):
+        return self.value if self.is_constant else [[t, v] for t, v in zip(self.times_s, self.values)]
+
+
+@dataclass(frozen=True)
+class WeightSpec:
+    """An operation's ``weight``, ``trend`` or ``gain`` beyond a plain number: keyframes over time,
+    or (``weight`` and ``trend``) one value or keyframes per joint group.
+
+    ``parts``: ``(group, Curve)`` pairs; ``group`` None means every channel of the operation,
+    else a joint group or joint name (``"arms"``, ``"spine"``, ``"head"``, ``"lForeArm"``) taken
+    within the operation's ``joints``. A joint in two listed groups takes the last one's value
+    (``{ upper = 0.2, arms = 1.0 }``: the arms 1, the spine and head 0.2); a joint of the
+    operation that no group names keeps the base dance (weight 0).
+
+    TOML: ``weight = [[0.0, 0.0], [2.0, 1.0], [8.0, 1.0], [9.0, 0.0]]``,
+    ``trend = { arms = 1.0, spine = 0.0, head = 0.0 }``,
+    ``weight = { arms = [[0.0, 0.0], [3.0, 1.0]], spine = 0.5 }``.
+    """
+
+    parts: tuple[tuple[str | None, Curve], ...]
+
+    @property
+    def per_group(self) -> bool:
+        return self.parts[0][0] is not None
+
+    @property
+    def groups(self) -> tuple[str, ...]:
+        return tuple(g for g, _ in self.parts if g is not None)
+
+    def max_time_s(self) -> float:
+        """The last keyframe time (0 when every part is constant): for the pre-check."""
+        return max((c.times_s[-1] for _, c in self.parts if not c.is_constant), default=0.0)
+
+    def to_toml(self):
+        if not self.per_group:
+            return self.parts[0][1].to_toml()
+        return {g: c.to_toml() for g, c in self.parts}
+
+
+def _keyframes(w: _Where, table: str, key: str, v, lo, hi) -> Curve:
+    """``[[time_s, value], ...]``: at least two keys, times strictly increasing."""
+    example = f"{key} = [[0.0, 0.0], [2.0, 1.0]] ([time_s, value] pairs)"
+    if not (isinstance(v, list) and len(v) >= 2 and all(isinstance(k, list) and len(k) == 2 for k in v)):
+        raise w.error(table, f"{key} = {v!r}: keyframes must be at least two [time_s, value] pairs, e.g. "
+                             f"{example}")
+    times = [_number(w, table, f"{key}[{i}] time", k[0], lo=0.0, hi=MAX_DURATION_S) for i, k in enumerate(v)]
+    values = [_number(w, table, f"{key}[{i}] value", k[1], lo=lo, hi=hi) for i, k in enumerate(v)]
+    for a, b in zip(times, times[1:]):
+        if not b > a:
+            raise w.error(table, f"{key}: keyframe times must increase; {b:g} s comes after {a:g} s")
+    return Curve(times_s=tuple(times), values=tuple(values))
+
+
+def _weight(w: _Where, table: str, key: str, v, *, lo, hi, groups: bool, boolean: bool = False):
+    """A plain number (or boolean, for ``trend``) as it is, else a :class:`WeightSpec`."""
+    if isinstance(v, bool) and boolean:
+        return v
+    if isinstance(v, (int, float)) and not isinstance(v, bool):
+        return _number(w, table, key, v, lo=lo, hi=hi)
+    if isinstance(v, list):
+        return WeightSpec(((None, _keyframes(w, table, key, v, lo, hi)),))
+    if isinstance(v, Mapping) and groups:
+        if not v:
+            raise w.error(table, f"{key} = {{}} names no joint group; give e.g. {key} = {{ arms = 1.0, spine = 0.0 }}")
+        parts = []
+        for g, x in v.items():
+            k = f"{key}.{g}"
+            if isinstance(x, bool) or not isinstance(x, (int, float, list)):
+                raise w.error(table, f"{k} = {x!r} must be a number or keyframes [[time_s, value], ...]")
+            c = (Curve(value=_number(w, table, k, x, lo=lo, hi=hi)) if not isinstance(x, list)
+                 else _keyframes(w, table, k, x, lo, hi))
+            parts.append((str(g), c))
+        return WeightSpec(tuple(parts))
+    what = "true, false, " if boolean else ""
+    per = (", or a table per joint group ({ arms = 1.0, spine = 0.0 })" if groups
+           else " (per joint group: one operation per group, with joints = ...)")
+    raise w.error(table, f"{key} = {v!r} must be {what}a number or keyframes [[time_s, value], ...]{per}")
+
+
 # ---------------------------------------------------------------------------- the tables
 
 @dataclass(frozen=True)
@@ -464,7 +576,9 @@ class Operation:
     op : str
         A key of :data:`OPERATIONS`.
     params : Mapping
-        The entry's other keys as written (``imfs`` and ``from_imfs`` as :class:`ImfSpec`).
+        The entry's other keys as written (``imfs`` and ``from_imfs`` as :class:`ImfSpec`;
+        ``gain``, ``weight`` and ``trend`` as a float (``trend`` also a bool) when written as a
+        plain value, else as a :class:`WeightSpec`: keyframes or a table per joint group).
     """
 
     index: int
@@ -868,15 +982,17 @@ def _operation(w: _Where, i: int, op, inputs: Mapping[str, InputSpec]) -> Operat
         elif k == "joints" or k == "channels":
             p[k] = _joints(w, t, k, v)
         elif k in ("gain",):
-            g = _number(w, t, k, v)
-            if abs(g) > MAX_GAIN:  # beyond it the rebuilt rotations overflow (_limits.MAX_GAIN)
+            # per joint group: one gain operation per group (``joints``)
+            g = _weight(w, t, k, v, lo=None, hi=None, groups=False)
+            top = g if isinstance(g, float) else max(abs(x) for x in g.parts[0][1].values)
+            if abs(top) > MAX_GAIN:  # beyond it the rebuilt rotations overflow (_limits.MAX_GAIN)
                 raise w.error(t, f"gain = {v!r}: |gain| must be <= {MAX_GAIN:g} (larger gains "
                                  "overflow the joint rotations)")
             p[k] = g
         elif k == "weight":
-            p[k] = _number(w, t, k, v, lo=0.0, hi=1.0)
+            p[k] = _weight(w, t, k, v, lo=0.0, hi=1.0, groups=True)
         elif k in ("trend",):
-            p[k] = _bool(w, t, k, v)
+            p[k] = _weight(w, t, k, v, lo=0.0, hi=1.0, groups=True, boolean=True)
         elif k in ("start_s", "source_start_s", "fade_s"):
             p[k] = _number(w, t, k, v, lo=0.0, hi=MAX_DURATION_S)
         elif k == "end_s":
@@ -885,13 +1001,15 @@ def _operation(w: _Where, i: int, op, inputs: Mapping[str, InputSpec]) -> Operat
             p[k] = _span(w, t, k, v)
         elif k == "groups":
             p[k] = _merge_groups(w, t, v)
-    if kind in ("paste", "cut"):
-        if "span" in p and ("start_s" in p or "end_s" in p):
-            raise w.error(t, "give either span = [a, b] or start_s / end_s, not both")
-        if "span" not in p and "start_s" not in p:
-            raise w.error(t, f"{kind} needs a window: span = [a, b] (fractions) or start_s / end_s (seconds)")
-        if "end_s" in p and p["end_s"] <= p.get("start_s", 0.0):
-            raise w.error(t, f"end_s = {p['end_s']} must be after start_s = {p.get('start_s', 0.0)}")
+    if "span" in p and ("start_s" in p or "end_s" in p):
+        raise w.error(t, "give either span = [a, b] or start_s / end_s, not both")
+    windowed = any(k in p for k in ("span", "start_s", "end_s"))
+    if kind in _NEEDS_WINDOW and not (windowed and ("span" in p or "start_s" in p)):
+        raise w.error(t, f"{kind} needs a window: span = [a, b] (fractions) or start_s / end_s (seconds)")
+    if "fade_s" in p and not windowed:
+        raise w.error(t, "fade_s fades a window in and out; give span = [a, b] or start_s / end_s too")
+    if "end_s" in p and p["end_s"] <= p.get("start_s", 0.0):
+        raise w.error(t, f"end_s = {p['end_s']} must be after start_s = {p.get('start_s', 0.0)}")
     if "from_imfs" in p and "imfs" not in p:
         raise w.error(t, "from_imfs needs imfs (where the source's IMFs go)")
     return Operation(index=i, op=kind, params=MappingProxyType(p))
