@@ -50,3 +50,15 @@ def test_a_scenario_without_parameters_is_refused(blend_dances):
         optimise_blend(sc, progress=False)
     with pytest.raises(ParameterError, match="lam=-1"):
         optimise_blend(sc, lam=-1, progress=False)
+
+
+def test_keyframed_gains_and_weights_are_kept_as_drawn(blend_dances):
+    sc = _scenario(blend_dances, [
+        {"op": "replace", "from": "b", "joints": "upper", "gain": [[0.0, 0.0], [1.0, 1.0]]},
+        {"op": "trend", "from": "b", "weight": [[0.0, 0.0], [1.0, 0.5]]},
+        {"op": "gain", "joints": "arms", "gain": 1.2}])
+    params = blend_parameters(sc)
+    assert [(p.index, p.key) for p in params] == [(2, "gain")]  # only the plain number is searched
+    keyed = _scenario(blend_dances, [{"op": "trend", "from": "b", "weight": [[0.0, 0.0], [1.0, 1.0]]}])
+    with pytest.raises(ParameterError, match="no gain or trend weight to optimise"):
+        optimise_blend(keyed, progress=False)

@@ -91,15 +91,23 @@ class OptimisedBlend:
         }
 
 
+def _plain(value) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
 def blend_parameters(scenario) -> tuple[BlendParameter, ...]:
-    """The searchable parameters of a scenario (IMF-operation gains, trend weights)."""
+    """The searchable parameters of a scenario (IMF-operation gains, trend weights).
+
+    Only plain numbers are searched: a gain or weight given as keyframes or per joint group
+    (:class:`hhtsim.io.scenario.WeightSpec`) is a shape over time the user drew, kept as written.
+    """
     out = []
     for op in scenario.operations:
-        if op.op in GAIN_OPS:
+        if op.op in GAIN_OPS and _plain(op.get("gain", 1.0)):
             r = float(op.get("gain", 1.0))
             s = max(abs(r), 1.0)
             out.append(BlendParameter(op.index, "gain", op.label, r, min(0.0, r), 2.0 * s))
-        elif op.op == "trend":
+        elif op.op == "trend" and _plain(op.get("weight", 1.0)):
             r = float(op.get("weight", 1.0))
             out.append(BlendParameter(op.index, "weight", op.label, r, 0.0, 1.0))
     return tuple(out)
