@@ -293,8 +293,8 @@ def _write_mp4(frames, out_path: Path, size, fps: float, n_frames: int, show: bo
             str(tmp), size, fps=float(fps), codec="libx264", pix_fmt_in="rgb24",
             pix_fmt_out="yuv420p", quality=None, macro_block_size=1, ffmpeg_log_level="error",
             output_params=["-preset", "veryfast", "-crf", "20", "-movflags", "+faststart"])
-        writer.send(None)
         try:
+            writer.send(None)  # starts ffmpeg: an interrupt from here on kills it
             with _progress(f"render {out_path.name}", total=n_frames, unit="frame", show=show) as bar:
                 for img in frames:
                     writer.send(img)
