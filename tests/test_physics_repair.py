@@ -130,3 +130,79 @@ def test_smoothstep_blend_interpolates_across_a_short_gap():
     values = np.where(active, 2.0, 0.0)[:, None]
     out = smoothstep_blend(values, active, width=5)[:, 0]
     assert np.all(out <= 2.0 + 1e-12) and np.all(out[2:4] > 1.9)  # no double counting
+
+
+def _direct_peaks(motion, order):
+    """Peak (99.9th percentile over frames) of each joint's |d^order p / dt^order|, m/s^order,
+    straight from the file-frame positions (a fixed rotation to the world keeps the norms)."""
+    from hhtsim.motion.kinematics import global_transforms
+
+    p = global_transforms(motion)[1] * motion.skeleton.length_unit_m
+    mag = np.linalg.norm(np.diff(p, n=order, axis=0), axis=2) * motion.fps ** order
+    return np.percentile(mag, 99.9, axis=0), np.percentile(mag.max(axis=1), 99.9)
+
+
+@pytest.fixture(scope="module")
+def lowered_demo():
+    from hhtsim.motion.demo import demo_motion
+    from hhtsim.physics.artefacts import shift_floor
+
+    m = shift_floor(demo_motion(4.0, bpm=120, fps=30, seed=3), -0.05)
+    fixed, info = repair(m, progress=False, self_penetration=False, dynamics=False)
+    return m.replace(skeleton=fixed.skeleton), fixed, info
+
+
+def test_repair_reports_displacement_and_smoothness(lowered_demo):
+    from hhtsim.io.jsonio import dumps
+    from hhtsim.physics.anatomy import anatomy
+
+    m, fixed, info = lowered_demo
+    d, s = info["displacement"], info["smoothness"]
+    names = m.skeleton.joint_names
+    # displacement: world positions against the input's
+    from hhtsim.motion.kinematics import global_transforms
+
+    pb = global_transforms(m)[1] * m.skeleton.length_unit_m
+    pa = global_transforms(fixed)[1] * m.skeleton.length_unit_m
+    per = np.linalg.norm(pa - pb, axis=2).max(axis=0) * 1000
+    np.testing.assert_allclose([d["per_joint_max_mm"][n] for n in names], per, rtol=1e-9, atol=1e-9)
+    assert d["max_mm"] > 10.0  # the body was lowered 5 cm into the floor: it comes up
+    assert d["upper_body_max_mm"] < 1.0  # the footskate cleanup leaves the upper body alone
+    for key, order in (("acceleration_m_s2", 2), ("jerk_m_s3", 3)):
+        (jb, ob), (ja, oa) = _direct_peaks(m, order), _direct_peaks(fixed, order)
+        assert np.isfinite(s[key]["ratio"])
+        np.testing.assert_allclose([s[key]["before"], s[key]["after"], s[key]["ratio"]],
+                                   [ob, oa, oa / ob], rtol=1e-9)
+        np.testing.assert_allclose([s[key]["per_joint"][n]["ratio"] for n in names
+                                    if jb[names.index(n)] > 0],
+                                   (ja / jb)[jb > 0], rtol=1e-9)
+    # knee angular speed, from the angle between thigh and shank
+    legs = anatomy(m.skeleton).legs
+    peaks = []
+    for motion, p in ((m, pb), (fixed, pa)):
+        speeds = []
+        for leg in legs.values():
+            u, v = p[:, leg.hip] - p[:, leg.knee], p[:, leg.ankle] - p[:, leg.knee]
+            ang = np.degrees(np.arccos(np.clip(np.sum(u * v, axis=1) / np.linalg.norm(u, axis=1)
+                                               / np.linalg.norm(v, axis=1), -1, 1)))
+            speeds.append(np.abs(np.diff(ang)) * motion.fps)
+        peaks.append(np.percentile(np.max(speeds, axis=0), 99.9))
+    k = s["knee_speed_deg_s"]
+    np.testing.assert_allclose([k["before"], k["after"], k["ratio"]],
+                               [peaks[0], peaks[1], peaks[1] / peaks[0]], rtol=1e-6)
+    assert "NaN" not in dumps({"d": d, "s": s})  # strict JSON
+
+
+def test_an_unchanged_clip_reports_no_change():
+    from hhtsim.motion.demo import demo_motion
+    from hhtsim.physics.change import format_change, motion_change
+
+    m = demo_motion(2.0, fps=30, seed=1)
+    c = motion_change(m, m)
+    d, s = c["displacement"], c["smoothness"]
+    assert d["max_mm"] == 0.0 and d["upper_body_max_mm"] == 0.0 and d["upper_body_mean_mm"] == 0.0
+    assert set(d["per_joint_max_mm"].values()) == {0.0}
+    for key in ("acceleration_m_s2", "jerk_m_s3", "knee_speed_deg_s"):
+        assert s[key]["ratio"] == 1.0
+        assert {v["ratio"] for v in s[key]["per_joint"].values()} == {1.0}  # 0/0 too
+    assert "x1.00" in format_change(c)

@@ -177,9 +177,18 @@ def _cmd_repair(args) -> int:
         print(report.format_summary())
         _hint_lock_sliding(report, args.lock_sliding)
         if args.report:
-            report.write(args.report)
+            _write_repaired_report(args.report, info)
             print(f"wrote {args.report}")
     return 0
+
+
+def _write_repaired_report(path, info: dict):
+    """The repaired motion's quality report with the repair's ``displacement`` and
+    ``smoothness`` under ``"repair"`` (strict JSON: non-finite numbers as null)."""
+    from ..io.jsonio import write_json
+
+    extra = {k: info[k] for k in ("displacement", "smoothness") if k in info}
+    return write_json(path, {**info["report"].to_json(), "repair": extra})
 
 
 def _frames_line(path, motion, written=None) -> str:
@@ -208,6 +217,10 @@ def _format_repair(info: dict) -> str:
             ("self_penetration_max_mm", "self-penetration max mm"), ("penalty", "penalty")]
     lines = [(f"repair       {info['plants']} plants locked, {info['self_frames_fixed']} frames "
              f"of self-penetration treated; upper body changed {info['upper_body_rms_deg']:.2f} deg RMS")]
+    if "displacement" in info:
+        from ..physics.change import format_change
+
+        lines.append(format_change(info))
     sep = info.get("separate")
     if sep is not None:
         lines.append(f"  arms out of the body: {len(sep['events'])} added contact(s) treated, "
@@ -328,7 +341,7 @@ def blend_check_step(args, result, written) -> None:
                              progress=progress, sources=list(result.sources.values()))
         written["repaired_bvh"] = write_bvh(fixed, out / BLEND_REPAIRED)
         delivered = info["report"]
-        written["quality"] = delivered.write(out / BLEND_REPAIRED_QUALITY)
+        written["quality"] = _write_repaired_report(out / BLEND_REPAIRED_QUALITY, info)
         print("\n" + _format_repair(info))
         print(delivered.format_summary())
         _hint_lock_sliding(delivered, getattr(args, "lock_sliding", False))

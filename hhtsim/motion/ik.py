@@ -1,7 +1,8 @@
 """Kinematic helpers shared by retargeting, blending and physics repair.
 
 An analytic two-bone IK (:func:`two_bone_ik`: hip-knee-ankle or shoulder-elbow-wrist, the middle
-joint bending in its own plane), writing new world rotations back into Euler channels near the
+joint bending in its own plane, with a soft reach limit, :func:`soft_reach`, so a knee eases
+towards straight instead of snapping), writing new world rotations back into Euler channels near the
 old angles (:func:`set_world_rotations`, :func:`euler_near`), a smooth fade of per-frame
 corrections into neighbouring frames (:func:`smoothstep_blend`), and :func:`leg_ik`, which moves
 ankles onto targets frame by frame while the feet keep their world orientation. Only rotation
@@ -18,7 +19,8 @@ from .kinematics import Y_UP_TO_Z_UP, global_transforms, local_rotations
 from .motion import Motion
 from .rotations import matrix_to_euler
 
-__all__ = ["euler_near", "leg_ik", "set_world_rotations", "smoothstep_blend", "two_bone_ik"]
+__all__ = ["SOFT_IK_FRACTION", "euler_near", "leg_ik", "set_world_rotations", "smoothstep_blend", "soft_reach",
+           "two_bone_ik"]
 
 
 def euler_near(R: np.ndarray, order: str, reference_deg: np.ndarray) -> np.ndarray:
@@ -101,9 +103,55 @@ def _rotation_about(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
     return Rotation.from_rotvec(axis * angle[:, None]).as_matrix()
 
 
+#: Default softness of :func:`two_bone_ik`'s reach limit, as a fraction of the leg length
+#: l1 + l2: the soft zone starts at 0.995 of the leg (a knee at 11.5 degrees with equal bones),
+#: where the hard limit of earlier versions clamped, and eases to the full length.
+SOFT_IK_FRACTION = 0.005
+
+
+def soft_reach(d: np.ndarray, d_input: np.ndarray, length: np.ndarray,
+               softness: float = SOFT_IK_FRACTION) -> np.ndarray:
+    """The hip-ankle distance a two-bone limb takes for a target at distance ``d``.
+
+    The standard soft IK: up to the start of the soft zone ``d_soft`` the limb reaches the
+    target exactly (``d' = d``); beyond it the reached distance approaches the full length
+    ``L`` exponentially, ``d' = L - s' exp(-(d - d_soft) / s')`` with ``s' = L - d_soft``, so
+    ``d'`` and its slope (1 at ``d_soft``, then falling to 0) are continuous and the knee never
+    snaps straight. ``d_soft = max(L - s, d_input)`` with ``s = softness * L``: the soft zone
+    never starts below where the limb already is, so a limb straighter than ``L - s`` is
+    reproduced when asked to reach where it already reaches, and only extends (towards ``L``,
+    over the ``L - d_input`` left) when asked to reach further; a straight limb (``d_input =
+    L``) stays straight.
+
+    Parameters
+    ----------
+    d : np.ndarray [shape=(N,)]
+        Target distances from the limb's root (any unit, >= 0).
+    d_input : np.ndarray [shape=(N,)]
+        The limb's own root-to-end distance before the IK (same unit).
+    length : np.ndarray [shape=(N,)]
+        ``L = l1 + l2`` (same unit).
+    softness : float
+        ``s / L``, in [0, 1): 0 gives the hard limit ``d' = min(d, L)``.
+
+    Returns
+    -------
+    np.ndarray [shape=(N,)]
+        Reached distances, <= ``L``; equal to ``d`` wherever ``d <= d_soft``.
+    """
+    if not (0.0 <= softness < 1.0) or not np.isfinite(softness):
+        raise ParameterError(f"softness={softness!r} must be in [0, 1) (a fraction of the leg length)")
+    d, d_input, L = (np.asarray(a, dtype=float) for a in (d, d_input, length))
+    d_soft = np.maximum((1.0 - softness) * L, np.minimum(d_input, L))
+    s_eff = L - d_soft
+    x = np.maximum(d - d_soft, 0.0) / np.maximum(s_eff, 1e-300)
+    eased = np.where(s_eff > 0, L - s_eff * np.exp(-x), L)
+    return np.where(d <= d_soft, d, eased)
+
+
 def two_bone_ik(hip: np.ndarray, knee: np.ndarray, ankle: np.ndarray, target: np.ndarray,
-                toe_dir: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Analytic two-bone IK.
+                toe_dir: np.ndarray, softness: float = SOFT_IK_FRACTION) -> tuple[np.ndarray, np.ndarray]:
+    """Analytic two-bone IK with a soft reach limit.
 
     Parameters
     ----------
@@ -112,6 +160,9 @@ def two_bone_ik(hip: np.ndarray, knee: np.ndarray, ankle: np.ndarray, target: np
     toe_dir : np.ndarray [shape=(N, 3)]
         Where the toes point; a straight leg bends with the ankle moving away from it (the
         knee forwards), as a knee does.
+    softness : float
+        Width of the soft zone below the full leg length, as a fraction of it (see
+        :func:`soft_reach`; default :data:`SOFT_IK_FRACTION`, 0 for a hard limit).
 
     Returns
     -------
@@ -119,21 +170,28 @@ def two_bone_ik(hip: np.ndarray, knee: np.ndarray, ankle: np.ndarray, target: np
         World rotation of the shank about the knee, in the leg's plane (the knee angle).
     dR_hip : np.ndarray [shape=(N, 3, 3)]
         World rotation of the whole leg about the hip, applied after ``dR_knee``.
-        The ankle ends at the target when it is within reach, else as near as the leg allows.
+        The ankle ends at the target when it is within ``max(L - s, d_input)`` of the hip
+        (the input pose exactly when the target is where the ankle is), else on the line to
+        the target at the soft reach of :func:`soft_reach`: the knee angle is a C1 function of
+        the target distance, with no snap to straight.
     """
     u, v = hip - knee, ankle - knee
     l1, l2 = np.linalg.norm(u, axis=1), np.linalg.norm(v, axis=1)
-    d = np.linalg.norm(target - hip, axis=1)
-    d = np.clip(d, np.abs(l1 - l2) + 1e-9, (l1 + l2) * (1 - 1e-6))
+    d_in = np.linalg.norm(ankle - hip, axis=1)
+    d = soft_reach(np.linalg.norm(target - hip, axis=1), d_in, l1 + l2, softness)
+    d = np.maximum(d, np.abs(l1 - l2) + 1e-9)
     cos0 = np.sum(u * v, axis=1) / np.maximum(l1 * l2, 1e-30)
     phi0 = np.arccos(np.clip(cos0, -1, 1))
     phi1 = np.arccos(np.clip((l1**2 + l2**2 - d**2) / np.maximum(2 * l1 * l2, 1e-30), -1, 1))
+    # the same distance is the same knee: no rounding of the two arccos near a straight knee
+    # (where arccos is ill-conditioned) may bend a leg that is asked to stay as it is
+    dphi = np.where(np.abs(d - d_in) <= 1e-12 * (l1 + l2), 0.0, phi1 - phi0)
     n = np.cross(u, v)
     nn = np.linalg.norm(n, axis=1)
     fallback = np.cross(u, -toe_dir)
     n = np.where((nn > 1e-6 * l1 * l2)[:, None], n, fallback)
     n = n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
-    dR_knee = _rotation_about(n, phi1 - phi0)
+    dR_knee = _rotation_about(n, dphi)
     ankle1 = knee + np.einsum("nab,nb->na", dR_knee, v)
     dR_hip = _rotation_between(ankle1 - hip, target - hip)
     return dR_knee, dR_hip
@@ -185,7 +243,8 @@ def leg_ik(motion: Motion, legs, shifts_m) -> Motion:
     Motion
         Same skeleton and channel layout; only rotation channels of the hips, knees and ankles
         (and joints between them, rigidly) change, so bone lengths are exact. An ankle out of
-        reach ends as near as the straightened leg allows.
+        reach ends on the line to its target at the soft reach of :func:`two_bone_ik` (the
+        knee eases towards straight; a straight knee asked to stay stays).
     """
     sk = motion.skeleton
     T = motion.n_frames

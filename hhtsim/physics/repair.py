@@ -34,10 +34,11 @@ from .._progress import progress as _progress
 from ..errors import ParameterError
 # the kinematic helpers live in hhtsim.motion.ik (retargeting and blending use them too);
 # imported here under their old names
-from ..motion.ik import euler_near, set_world_rotations, smoothstep_blend, two_bone_ik
+from ..motion.ik import SOFT_IK_FRACTION, euler_near, set_world_rotations, smoothstep_blend, two_bone_ik
 from ..motion.kinematics import global_transforms, local_rotations
 from ..motion.motion import Motion
 from .anatomy import anatomy
+from .change import motion_change
 from .mjcf import Humanoid, world_rotation
 from .thresholds import Thresholds
 
@@ -146,7 +147,10 @@ def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep,
     drop = np.zeros(T)
     for side, leg in an.legs.items():
         H, K, Aq = p[:, leg.hip], p[:, leg.knee], p[:, leg.ankle]
-        reach = (np.linalg.norm(K - H, axis=1) + np.linalg.norm(Aq - K, axis=1)) * 0.995
+        # what the soft IK reaches exactly: the start of its soft zone, never below the leg's
+        # own extension (a straight leg is lowered with, not bent, where it must reach further)
+        L = np.linalg.norm(K - H, axis=1) + np.linalg.norm(Aq - K, axis=1)
+        reach = np.maximum((1.0 - SOFT_IK_FRACTION) * L, np.minimum(np.linalg.norm(Aq - H, axis=1), L))
         tgt = Aq + corrections[side]
         horiz = np.linalg.norm((tgt - H)[:, :2], axis=1)
         vert_ok = np.sqrt(np.maximum(reach**2 - horiz**2, 0.0))
@@ -546,7 +550,10 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
     info : dict
         ``before`` and ``after`` summaries, ``plants``, ``root_drop_max_m``,
         ``self_frames_fixed``, ``upper_body_rms_deg``, ``report`` (the QualityReport of the
-        repaired motion); with ``sources`` also ``separate`` (the info of
+        repaired motion), ``displacement`` and ``smoothness`` (what the repair changed and
+        whether it made the motion rougher: per-joint maximum displacement, the upper body's
+        change relative to the pelvis, peak acceleration, jerk and knee angular speed before
+        and after and their ratios; see :func:`hhtsim.physics.change.motion_change`); with ``sources`` also ``separate`` (the info of
         :func:`~hhtsim.physics.contacts_pass.separate_limbs`) and ``footskate`` ("treated",
         or why it was left alone).
     """
@@ -608,6 +615,7 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
         "self_frames_fixed": n_self, "upper_body_rms_deg": upper_body_change_deg(motion, fixed),
         "report": after,
     }
+    info.update(motion_change(motion, fixed))  # displacement, smoothness
     if srcs:
         info.update(separate=separate, footskate=footskate_status)
     return fixed, info
