@@ -205,7 +205,9 @@ def test_interrupted_render_exits_promptly_without_partial_files(tmp_path):
     proc = subprocess.Popen(
         [sys.executable, "-m", "hhtsim", "render", str(dance), "-o", str(out), "--size", "64x48",
          "--fps", "1000", "--backend", "mujoco"],
-        cwd=REPO, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        cwd=REPO, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        # as from a terminal, even when the tests run as a background job (SIGINT ignored)
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 60
     while not list(tmp_path.glob(".a.mp4*")) and time.monotonic() < deadline:
         time.sleep(0.1)  # wait until the video is being written
