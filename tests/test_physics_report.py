@@ -120,11 +120,11 @@ def test_thresholds_reject_unknown_keys_and_bad_values(tmp_path):
 
 
 def test_default_thresholds_pass_every_unedited_real_clip():
-    from conftest import REAL_BVH
+    from conftest import MISSING_DATA_REASON, REAL_BVH
     from physics_clips import relative
 
     if not REAL_BVH:
-        pytest.skip("no shared data")
+        pytest.skip(MISSING_DATA_REASON)
     for path in REAL_BVH:  # with the humanoid ``hhtsim check FILE`` uses (models/ or fitted)
         c = clip(relative(path))
         rep = check_motion(c.motion, progress=False)
