@@ -159,3 +159,24 @@ def test_natural_hands_on_hips_are_not_treated_even_lowered():
     fixed, info = separate_limbs(lowered, body, sources=[part])
     assert info["events"] == [] and info["frames_changed"] == 0
     np.testing.assert_array_equal(fixed.values, lowered.values)
+
+
+def test_a_change_at_the_clips_end_is_not_faded_out_to_nothing():
+    """A segment that runs into the clip's last frame is free there: the change reaches it
+    (before, both ends were held at 0, and an event in the last frames stayed)."""
+    import numpy as np
+
+    from hhtsim.physics.contacts_pass import smooth_changes
+
+    N = 40
+    x = np.zeros((N, 1))
+    w = np.zeros(N)
+    x[-8:, 0], w[-8:] = 10.0, 1.0
+    held = smooth_changes(x, w, stiffness=30.0)
+    free = smooth_changes(x, w, stiffness=30.0, clamp_end=False)
+    assert abs(held[-1, 0]) < 1e-6 and free[-1, 0] > 9.0
+    assert np.abs(free[:2, 0]).max() < 1e-6                      # the start still fades in from 0
+    assert np.abs(np.diff(free[:, 0], 2)).max() < 3.0            # no kink
+    one = np.zeros(N)
+    one[-1] = 1.0                                                # one weighted frame, both ends free
+    assert np.isfinite(smooth_changes(x, one, 30.0, clamp_start=False, clamp_end=False)).all()

@@ -281,12 +281,16 @@ def _added_summary(table, src_tables, tol: float, margin: float) -> dict:
             "events": len(added.events)}
 
 
-def smooth_changes(x: np.ndarray, weight: np.ndarray, stiffness: float, clamp: int = 2) -> np.ndarray:
+def smooth_changes(x: np.ndarray, weight: np.ndarray, stiffness: float, clamp: int = 2, *,
+                   clamp_start: bool = True, clamp_end: bool = True) -> np.ndarray:
     """A smooth curve through weighted per-frame changes, zero with zero slope at both ends.
 
     Minimises sum_t weight[t] |y[t] - x[t]|^2 + stiffness sum_t |y[t+1] - 2 y[t] + y[t-1]|^2
     (a Whittaker smoother) with y = 0 on the first and last ``clamp`` frames, so that a
     change fades in and out with no jump in angle or speed and with the least acceleration.
+    ``clamp_start`` / ``clamp_end`` False leave that end free: a segment that runs into the
+    clip's first or last frame has nothing to fade into there (else an event at the clip's end
+    could never be treated).
 
     Parameters
     ----------
@@ -310,11 +314,21 @@ def smooth_changes(x: np.ndarray, weight: np.ndarray, stiffness: float, clamp: i
     if N <= 2 * clamp + 1:
         return np.zeros_like(x)
     big = 1e9 * (1.0 + stiffness)
-    w[:clamp] = big
-    w[N - clamp:] = big
     target = x.copy()
-    target[:clamp] = 0.0
-    target[N - clamp:] = 0.0
+    if clamp_start:
+        w[:clamp] = big
+        target[:clamp] = 0.0
+    if clamp_end:
+        w[N - clamp:] = big
+        target[N - clamp:] = 0.0
+    if not w.any():
+        return np.zeros_like(x)
+    if not (clamp_start and clamp_end):
+        # a free end leaves a straight line undetermined by one weighted frame: hold the free
+        # rows at 0 ever so lightly
+        free = w == 0
+        w[free] = 1e-9 * (1.0 + stiffness)
+        target[free] = 0.0
     # D^T D of the second difference (pentadiagonal), in upper banded form for solveh_banded
     d0 = np.full(N, 6.0)
     d0[[0, -1]] = 1.0
@@ -382,7 +396,8 @@ def _solve_events(motion: Motion, body: Humanoid, chains: dict, active: dict, lo
             new = np.zeros_like(delta[s])
             for lo, hi in _segments(treat[s], width[s]):
                 w = np.where(treat[s][lo:hi], weight[s][lo:hi], 0.0)
-                new[lo:hi] = smooth_changes(target[s][lo:hi], w, stiffness)
+                new[lo:hi] = smooth_changes(target[s][lo:hi], w, stiffness,
+                                            clamp_start=lo > 0, clamp_end=hi < T)
             delta[s] = new
         values = motion.values.copy()
         for s in chains:
