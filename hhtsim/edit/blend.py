@@ -1303,17 +1303,17 @@ def _lock_plants(prep: PreparedBlend, motion: Motion, records) -> tuple[Motion, 
     if not on or not legs or not leg_m:
         info["locked"] = False
         return motion, info
-    P_ref = world_points_m(base)
+    P_ref, P_blend = world_points_m(base), world_points_m(motion)
     floor = floor_level_m(P_ref, legs)
     # floor = "keep" leaves the blend where its operations put it: its own floor
-    floor_t = floor if prep.scenario.output.floor != "keep" else floor_level_m(world_points_m(motion), legs)
+    floor_t = floor if prep.scenario.output.floor != "keep" else floor_level_m(P_blend, legs)
     plants = foot_plants(P_ref, legs, leg_m, base.fps, floor)
     out = pin_plants(base, legs, motion, legs, plants, floor_ref_m=floor, floor_m=floor_t,
                      swing_clearance=True)
     info.update({
         "locked": True,
         "plants": {"base": plant_report(P_ref, legs, plants),
-                   "before": plant_report(world_points_m(motion), legs, plants),
+                   "before": plant_report(P_blend, legs, plants),
                    "after": plant_report(world_points_m(out), legs, plants)},
         "near_floor_foot_speed": {"blend_before": near_floor_foot_speed(motion, legs),
                                   "blend": near_floor_foot_speed(out, legs),
