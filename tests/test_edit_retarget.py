@@ -357,11 +357,47 @@ def test_iclone_twist_bones_move_and_the_limbs_stay_exact():
     assert np.allclose(out.values[:, sk.rotation_columns[f]], _raw("cmu/005_02.bvh").values[0, sk.rotation_columns[f]])
 
 
+def _face_pitch_up_deg(m, rest):
+    """(T,) elevation of the face above the chest's forward (degrees, in the chest frame): the
+    face from the eyes where the rig has them, else the captured rest's chest forward carried
+    by the head (which looks ahead in a T-pose)."""
+    sk = m.skeleton
+    r = skeleton_roles(sk)
+    R, P = global_transforms(m)
+    up = P[:, sk.index(r.get("neck", r["head"]))] - P[:, sk.index(r["chest"])]
+    h = sk.index(r["head"])
+    eyes = [j for j, n in enumerate(sk.joint_names) if "eye" in n.lower()]
+    if eyes:
+        face = P[:, eyes].mean(axis=1) - P[:, h]
+    else:
+        R0, P0 = global_transforms(rest.motion())
+        up0 = P0[0, sk.index(r.get("neck", r["head"]))] - P0[0, sk.index(r["chest"])]
+        side0 = P0[0, sk.index(r["left_upperarm"])] - P0[0, sk.index(r["right_upperarm"])]
+        face = np.einsum("tij,j->ti", R[:, h], R0[0, h].T @ np.cross(side0, up0))
+    return 90.0 - _angle_deg(face, up)
+
+
+@pytest.mark.parametrize("rel", ["cmu/005_02.bvh", "cmu/007_01.bvh"])
+def test_perfume_on_the_iclone_rig_carries_her_head_pitch(rel):
+    """Perfume carries her face 15 degrees above her chest's forward (median, against her
+    T-pose); on the iClone rig (no T-pose: its natural posture is the take's mean) the face
+    rises that much above the native take's. Measured: 005_02 native 19.1, retargeted 41.0
+    (+22); 007_01 native 18.0, retargeted 35.8 (+18), against +14.7 expected."""
+    p, out = _perfume_on(rel)
+    raw_p, raw_t = _raw("perfume/aachan.bvh"), _raw(rel)
+    own = float(np.median(_face_pitch_up_deg(p, rest_pose(raw_p))))
+    native = float(np.median(_face_pitch_up_deg(raw_t, rest_pose(raw_t))))
+    got = float(np.median(_face_pitch_up_deg(out, rest_pose(raw_t))))
+    print(f"\n{rel}: face above chest forward: Perfume {own:.1f}, native {native:.1f}, retargeted {got:.1f}")
+    assert abs(got - (native + own)) < 10.0
+
+
 def test_perfume_on_salsa_head_facing_agrees_with_the_source():
     p, out = _perfume_on("cmu/60_01_scaled.bvh")
     rep = out.meta["retarget"]
     assert rep["end_effectors"]["head_facing"]["how"] == "rest forward / face points"
-    assert rep["end_effectors"]["head_facing"]["median_deg"] < END_EFFECTOR_WARN_DEG
+    # before: 12 degrees in every frame (the head kept its relation to the re-aimed neck)
+    assert rep["end_effectors"]["head_facing"]["median_deg"] < 8.0
     assert rep["twist_joints"] == {}
     assert rep["warnings"] == []
 

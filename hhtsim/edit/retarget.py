@@ -42,7 +42,8 @@ without mapped fingers) is not aimed: its children and End Sites need
 not correspond to the source's (Perfume's head-top End Site against iClone's face bones in front
 of the head turned iClone's head by 112 degrees). It keeps the target rig's natural relation to its
 nearest mapped ancestor, turned by what turns the source's joint from its natural relation to
-its rest (nothing when the source rest is a T-pose frame). A captured rest is its own natural
+its rest (nothing when the source rest is a T-pose frame); between two T-pose frames the head
+keeps its world orientation instead (both look ahead; the neck's re-aim would tilt it). A captured rest is its own natural
 posture; for a zero pose read from a take, :func:`rest_pose` records the take's mean relation
 of every joint to its parent (:attr:`RestPose.natural`), which unmapped joints keep as well:
 iClone's zero pose turns the face bones 90 degrees away from the face and lays the feet along
@@ -455,6 +456,13 @@ def _nearest_mapped_ancestor(sk: Skeleton, j: int, mapped: set[int]) -> int | No
     return a if a >= 0 else None
 
 
+def _yaw_part(R: np.ndarray) -> np.ndarray:
+    """(3, 3) the rotation about Z (up) nearest to ``R`` (2-D Procrustes on its XY block)."""
+    a = np.arctan2(R[1, 0] - R[0, 1], R[0, 0] + R[1, 1])
+    c, s = np.cos(a), np.sin(a)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
 def _aligned_target_rest(src_rest: RestPose, tgt_rest: RestPose, pairs: dict[int, int]) -> np.ndarray:
     """(J_t, 3, 3) target rest world rotations re-aimed at the source rest (module notes).
 
@@ -471,6 +479,7 @@ def _aligned_target_rest(src_rest: RestPose, tgt_rest: RestPose, pairs: dict[int
     Lt = local_rotations(posed)[0]
     roles = skeleton_roles(st)
     feet = {st.index(roles[r]) for r in ("left_foot", "right_foot") if r in roles}
+    head = st.index(roles["head"]) if "head" in roles else None
     W = np.empty((st.n_joints, 3, 3))
     for j in range(st.n_joints):
         p = st.parents[j]
@@ -498,6 +507,13 @@ def _aligned_target_rest(src_rest: RestPose, tgt_rest: RestPose, pairs: dict[int
             if lt is not None and ls is not None:
                 W[j] = _best_rotation([_unit(W[j] @ lt)], [_unit(As @ Rs_file[s] @ ls)]) @ W[j]
                 continue
+        if j == head and src_rest.captured and tgt_rest.captured:
+            # Two captured rests both look ahead: the head keeps its world orientation of the
+            # target's rest, turned only as the rest's facing turns. Kept relative to its parent
+            # it took the neck's re-aim: the salsa neck re-aimed at Perfume's tilted the head 12
+            # degrees off the source's in every frame. (Not the hands: T-pose palms differ.)
+            W[j] = _yaw_part(W[0] @ (At @ Rt_file[0]).T) @ At @ Rt_file[j]
+            continue
         # No mapped bone below (a head, a hand without fingers, a foot without toes): the joint
         # keeps the target's natural relation to its nearest mapped ancestor, placed where the
         # source's natural relation is. Its children and End Sites are not aimed at the
