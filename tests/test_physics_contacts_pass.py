@@ -3,8 +3,11 @@ relative to sources: only the contacts a motion adds over its sources are treate
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
+from conftest import DATA_DIR, HAVE_DATA, MISSING_DATA_REASON
 
 import hhtsim
 from hhtsim.errors import ParameterError
@@ -17,6 +20,8 @@ from hhtsim.physics.contacts_pass import (
     smooth_changes,
 )
 from hhtsim.physics.repair import repair
+
+REPO = Path(__file__).resolve().parents[1]
 
 
 @pytest.fixture(scope="module")
@@ -180,3 +185,27 @@ def test_a_change_at_the_clips_end_is_not_faded_out_to_nothing():
     one = np.zeros(N)
     one[-1] = 1.0                                                # one weighted frame, both ends free
     assert np.isfinite(smooth_changes(x, one, 30.0, clamp_start=False, clamp_end=False)).all()
+
+
+@pytest.mark.skipif(not HAVE_DATA, reason=MISSING_DATA_REASON)
+def test_fig2_blend_arms_leave_the_body_where_the_dances_had_no_contact(blend_cache_dir):
+    """Issue 17's acceptance on the shipped Fig. 2 (10 s): the forearm through the thigh and the
+    hand in the buttock are added over the dances (1.4 ratio-s, 86 mm deep); after the pass no
+    added event is past a touch for long (3 passes left a hand 42 mm in a thigh for 2 frames)."""
+    import warnings
+
+    from hhtsim.edit.blend import run_blend
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)
+        r = run_blend(REPO / "scenarios" / "perfume_upper_on_salsa_steps.toml", data_root=DATA_DIR,
+                      cache_dir=blend_cache_dir, progress=False)
+    fixed, info = separate_limbs(r.motion, sources=list(r.sources.values()))
+    assert info["added_severity_before"] > 1.0 and info["added_max_mm_before"] > 60.0
+    assert info["added_severity_after"] < 0.03
+    assert info["added_max_mm_after"] < 20.0
+    assert info["arm_change_rms_deg"] < 5.0
+    sk = r.motion.skeleton
+    changed = {sk.channel_names[c].split("/")[0]
+               for c in np.flatnonzero(np.abs(fixed.values - r.motion.values).max(axis=0) > 0)}
+    assert changed and all(n[0] in "lr" and n[1:] in {"Collar", "Shldr", "ForeArm", "Hand"} for n in changed)

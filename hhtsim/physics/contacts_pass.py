@@ -47,8 +47,9 @@ WEIGHT_DEG = 20.0
 KEEP_WEIGHT_DEG = 10.0
 #: A channel moves at most this far (degrees).
 MAX_DEG = 60.0
-#: Optimisation passes over the frames still penetrating after the smoothing.
-PASSES = 3
+#: Optimisation passes over the frames still penetrating after the smoothing (Fig. 2 blend:
+#: 3 passes left a hand 42 mm in a thigh, added 0.09 ratio-s; 6 passes 12 mm, 0.013; +2 s).
+PASSES = 6
 #: Event frames are padded by this many seconds on each side before solving (a contact
 #: starts below the tolerance: the arm must already be clear when it would cross it).
 PAD_S = 0.05
