@@ -290,17 +290,42 @@ def test_end_effector_agreement_sees_a_turned_head_and_warns():
         end_effector_agreement(src, src.with_values(src.values[:5]), ident)
 
 
-def _face_vs_chest_deg(m):
-    """(T,) angle between the face (head -> mean of the eyes) and the chest's forward
-    (shoulder line x chest -> neck), degrees: what the user measured on iClone takes."""
+def _face_and_chest(m, rest=None):
+    """(T, 3) face direction and (T, 3) chest up, (T, 3) chest forward (shoulder line x chest ->
+    neck) in the file's frame. The face runs from the head to the mean of the eyes where the rig
+    has them, else it is the captured rest's chest forward carried by the head (a T-pose looks
+    ahead)."""
     sk = m.skeleton
     r = skeleton_roles(sk)
-    P = FK(m)
+    R, P = global_transforms(m)
+
+    def chest(P):
+        up = P[..., sk.index(r.get("neck", r["head"])), :] - P[..., sk.index(r["chest"]), :]
+        side = P[..., sk.index(r["left_upperarm"]), :] - P[..., sk.index(r["right_upperarm"]), :]
+        return up, np.cross(side, up)
+
+    up, fwd = chest(P)
+    h = sk.index(r["head"])
     eyes = [j for j, n in enumerate(sk.joint_names) if "eye" in n.lower()]
-    face = P[:, eyes].mean(axis=1) - P[:, sk.index(r["head"])]
-    up = P[:, sk.index(r.get("neck", r["head"]))] - P[:, sk.index(r["chest"])]
-    side = P[:, sk.index(r["left_upperarm"])] - P[:, sk.index(r["right_upperarm"])]
-    return _angle_deg(face, np.cross(side, up))
+    if eyes:
+        face = P[:, eyes].mean(axis=1) - P[:, h]
+    else:
+        R0, P0 = global_transforms(rest.motion())
+        face = np.einsum("tij,j->ti", R[:, h], R0[0, h].T @ chest(P0[0])[1])
+    return face, up, fwd
+
+
+def _face_vs_chest_deg(m, rest=None):
+    """(T,) angle between the face and the chest's forward, degrees: what the user measured on
+    iClone takes."""
+    face, _, fwd = _face_and_chest(m, rest)
+    return _angle_deg(face, fwd)
+
+
+def _face_pitch_up_deg(m, rest=None):
+    """(T,) elevation of the face above the chest's forward (degrees, in the chest frame)."""
+    face, up, _ = _face_and_chest(m, rest)
+    return 90.0 - _angle_deg(face, up)
 
 
 @cache
@@ -318,17 +343,35 @@ def _perfume_on(rel: str, keep_plants: bool = False):
     return p, out
 
 
-@pytest.mark.parametrize("rel", ["cmu/005_02.bvh", "cmu/007_01.bvh"])
-def test_perfume_on_the_iclone_rig_looks_ahead_as_native_takes_do(rel):
-    raw_t = _raw(rel)
-    native = float(np.median(_face_vs_chest_deg(raw_t)))
+#: Native takes of each target rig in ../shared/data.
+_RIG_TAKES = {"iclone": ("cmu/005_02.bvh", "cmu/007_01.bvh"), "salsa": ("cmu/60_01_scaled.bvh", "cmu/61_01_scaled.bvh")}
+
+
+@pytest.mark.parametrize("rel", [t for takes in _RIG_TAKES.values() for t in takes])
+def test_perfume_on_another_rig_looks_ahead_as_its_native_takes_do(rel):
+    """Issue 17: head facing within 20 degrees of the target rig's native takes (the face against
+    the chest's forward, median over frames). Measured: iClone natives 31.1 (005_02) and 19.2
+    (007_01), Perfume on them 46.7 and 41.9 (15.6 and 10.8 from the nearest take); salsa natives
+    45.4 and 53.1, Perfume on them 64.8 and 67.3 (11.7, 14.2). Perfume's own face is 24 degrees
+    off her chest's forward (15 up): against the same take alone 007_01 reads 22.7."""
+    takes = next(t for t in _RIG_TAKES.values() if rel in t)
+    native = []
+    for take in takes:
+        raw = _raw(take)
+        rest = rest_pose(raw)
+        native.append(float(np.median(_face_vs_chest_deg(drop_rest_frame(raw) if rest.captured else raw, rest))))
     p, out = _perfume_on(rel)
-    got = float(np.median(_face_vs_chest_deg(out)))
-    print(f"\n{rel}: face vs chest forward, median: native {native:.1f}, Perfume retargeted {got:.1f}")
-    # before: 84 degrees (the head aimed at Perfume's head-top End Site, the face bones at
-    # their zero pose); native takes 19 (walk) and 31 (dance); Perfume's own head is about
-    # 20 degrees off her T-pose in this part
-    assert abs(got - native) < 25.0
+    got = float(np.median(_face_vs_chest_deg(out, rest_pose(_raw(rel)))))
+    print(f"\n{rel}: face vs chest forward, median: natives {native}, Perfume retargeted {got:.1f}")
+    # before: 84 degrees on iClone (the head aimed at Perfume's head-top End Site, the face
+    # bones at their zero pose)
+    assert min(abs(got - n) for n in native) < 20.0
+
+
+@pytest.mark.parametrize("rel", _RIG_TAKES["iclone"])
+def test_perfume_on_the_iclone_rig_reports_its_head_and_keeps_its_limbs(rel):
+    p, out = _perfume_on(rel)
+    raw_t = _raw(rel)
     rep = out.meta["retarget"]
     assert rep["end_effectors"]["head_facing"]["median_deg"] < END_EFFECTOR_WARN_DEG  # before: 152
     assert not any("head facing" in w for w in rep["warnings"])
@@ -355,26 +398,6 @@ def test_iclone_twist_bones_move_and_the_limbs_stay_exact():
     # the face bones hold the rig's constant rotation of the native take, not the zero pose's
     f = sk.index("CC_Base_FacialBone")
     assert np.allclose(out.values[:, sk.rotation_columns[f]], _raw("cmu/005_02.bvh").values[0, sk.rotation_columns[f]])
-
-
-def _face_pitch_up_deg(m, rest):
-    """(T,) elevation of the face above the chest's forward (degrees, in the chest frame): the
-    face from the eyes where the rig has them, else the captured rest's chest forward carried
-    by the head (which looks ahead in a T-pose)."""
-    sk = m.skeleton
-    r = skeleton_roles(sk)
-    R, P = global_transforms(m)
-    up = P[:, sk.index(r.get("neck", r["head"]))] - P[:, sk.index(r["chest"])]
-    h = sk.index(r["head"])
-    eyes = [j for j, n in enumerate(sk.joint_names) if "eye" in n.lower()]
-    if eyes:
-        face = P[:, eyes].mean(axis=1) - P[:, h]
-    else:
-        R0, P0 = global_transforms(rest.motion())
-        up0 = P0[0, sk.index(r.get("neck", r["head"]))] - P0[0, sk.index(r["chest"])]
-        side0 = P0[0, sk.index(r["left_upperarm"])] - P0[0, sk.index(r["right_upperarm"])]
-        face = np.einsum("tij,j->ti", R[:, h], R0[0, h].T @ np.cross(side0, up0))
-    return 90.0 - _angle_deg(face, up)
 
 
 @pytest.mark.parametrize("rel", ["cmu/005_02.bvh", "cmu/007_01.bvh"])
