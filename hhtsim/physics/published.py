@@ -13,7 +13,7 @@ frame rate that code assumes, so hhtsim's numbers can stand beside the published
   :func:`published_metrics_of_replay` reads those inputs from a :class:`Replay`.
 
 Inputs are metres, Z up, the floor at z = 0, time on the first axis; none is modified. Frame
-rates are resampled (linear interpolation, :func:`hhtsim.physics.metrics._resample`) to the
+rates are resampled (linear interpolation, :func:`hhtsim.physics.pfc.resample_linear`) to the
 rate each metric was published at, because per-frame thresholds and displacements depend on it.
 Non-finite input raises a :class:`~hhtsim.errors.ParameterError` (a NaN frame would otherwise
 turn into a silent NaN or a silently skipped frame); NaN is returned only where a metric is not
@@ -28,7 +28,7 @@ import numpy as np
 
 from .._validate import check_positive
 from ..errors import ParameterError
-from .metrics import PFC_CLIP_S, PFC_FPS, _resample, pfc_clip
+from .pfc import PFC_CLIP_S, PFC_FPS, foot_joint_points, pfc_clip, resample_linear
 
 __all__ = [
     "GMD_FPS",
@@ -94,7 +94,7 @@ def _rate(name: str, value) -> float:
 def _resampled(x: np.ndarray, fps: float, at_fps: float | None) -> tuple[np.ndarray, float]:
     if at_fps is None or len(x) == 0:
         return x, fps
-    return _resample(x, fps, at_fps), at_fps
+    return resample_linear(x, fps, at_fps), at_fps
 
 
 def _moving_mean_zero_padded(x: np.ndarray, w: int) -> np.ndarray:
@@ -295,7 +295,7 @@ def lodge_skate_ratio(ankle_m, toe_m, fps: float, *, at_fps: float | None = LODG
 # --- EDGE ---------------------------------------------------------------------------------
 
 def _pfc_spans(n_frames: int) -> list[tuple[int, int]]:
-    # the windows of hhtsim.physics.metrics.pfc: whole 5 s clips, plus a tail of >= 1 s
+    # the windows of hhtsim.physics.pfc.pfc: whole 5 s clips, plus a tail of >= 1 s
     n = round(PFC_CLIP_S * PFC_FPS)
     spans = [(s, min(s + n, n_frames)) for s in range(0, max(n_frames - n + 1, 1), n)]
     tail = spans[-1][1]
@@ -319,8 +319,8 @@ def edge_pfc_windows(root_m, left_m, right_m, fps: float) -> dict:
     Returns
     -------
     dict
-        ``scores``: np.ndarray [shape=(W,)], 1e4 x :func:`~hhtsim.physics.metrics.pfc_clip`
-        of each window, in time order (the windows of :func:`~hhtsim.physics.metrics.pfc`:
+        ``scores``: np.ndarray [shape=(W,)], 1e4 x :func:`~hhtsim.physics.pfc.pfc_clip`
+        of each window, in time order (the windows of :func:`~hhtsim.physics.pfc.pfc`:
         consecutive 5 s, a motion shorter than 5 s is one window, a remainder of >= 1 s is a
         last, shorter window; their mean is ``pfc``); ``median`` and ``p95`` (linear
         interpolation, ``np.percentile``) over the windows, floats. EDGE reports the mean over
@@ -335,7 +335,7 @@ def edge_pfc_windows(root_m, left_m, right_m, fps: float) -> dict:
     empty = {"scores": np.zeros(0), "median": _NAN, "p95": _NAN}
     if len(root) == 0:
         return empty
-    r, lf, rf = (_resample(x, fps, PFC_FPS) for x in (root, left, right))
+    r, lf, rf = (resample_linear(x, fps, PFC_FPS) for x in (root, left, right))
     if len(r) < 3:
         return empty
     scores = np.array([1e4 * pfc_clip(r[a:b], lf[a:b], rf[a:b]) for a, b in _pfc_spans(len(r))])
@@ -414,10 +414,9 @@ def published_metrics_of_replay(replay, humanoid=None) -> dict:
         As :func:`published_metrics`.
     """
     from .contacts import lowest_points
-    from .metrics import _foot_joint_points
 
     humanoid = replay.humanoid if humanoid is None else humanoid
     lowest = lowest_points(humanoid, replay.geom_xpos, replay.geom_xmat)
-    pts, root = _foot_joint_points(replay, humanoid)
+    pts, root = foot_joint_points(replay, humanoid)
     return published_metrics(lowest if np.isfinite(lowest).all() else None,
                              pts.get("left"), pts.get("right"), root, replay.fps)
