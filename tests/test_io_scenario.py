@@ -100,6 +100,7 @@ def test_full_scenario_loads_into_frozen_dataclasses(tmp_path):
     assert sc.operations[2].get("imfs") == ImfSpec("band", min_hz=1.0)
     assert sc.output.skeleton == "salsa" and sc.base == "salsa" and sc.output.fps == 40.0
     assert sc.output.lock_plants == "auto" and sc.output.keep_root_trend is False
+    assert sc.output.separate_arms is False
     assert sc.check["max_skate_mm"] == 5.0 and sc.check["weights"]["skate"] == 1.0
     with pytest.raises(AttributeError):
         sc.align.length = "crop"  # frozen
@@ -122,6 +123,7 @@ def test_full_scenario_loads_into_frozen_dataclasses(tmp_path):
         (("fps = 40", "fps = 40\nlock_plants = \"yes\""), ["[output] lock_plants = 'yes'", "must be \"auto\", true or false"]),
         (("fps = 40", "fps = 40\nlock_plants = 1"), ["[output] lock_plants = 1", "must be \"auto\", true or false"]),
         (("fps = 40", "fps = 40\nkeep_root_trend = \"yes\""), ["[output] keep_root_trend = 'yes'", "must be true or false"]),
+        (("fps = 40", "fps = 40\nseparate_arms = 1"), ["[output] separate_arms = 1", "must be true or false"]),
         (("length = \"loop\"", "length = \"repeat\""), ["length = 'repeat'", "'crop', 'loop', 'stretch'"]),
         (("tempo_range_bpm = [120, 240]", "tempo_range_bpm = 120"), ["[inputs.salsa.beats]", "[low, high]"]),
         (("start_s = 5.0\nduration_s = 10.0", "start_s = 5.0\nduration_s = 10.0\nend_s = 20.0"), ["end_s or duration_s"]),

@@ -115,10 +115,12 @@ def _validate(args):
 
 def _cmd_blend(args) -> int:
     from ..edit.blend import run_blend, write_blend
+    from ..physics.contacts_pass import blend_arm_pass
 
     scenario, data, out, cache = _validate(args)
     with made_output_dir(out, "-o", parents=True) as out:
-        result = run_blend(scenario, data_root=data, cache_dir=cache, progress=not args.quiet)
+        result = run_blend(scenario, data_root=data, cache_dir=cache, progress=not args.quiet,
+                           arm_pass=blend_arm_pass)
         written = write_blend(result, out)
     _summary(result, written)
     for step in post_steps(args):
@@ -144,6 +146,12 @@ def _summary(result, written) -> None:
                                                      "posture_rms_to_intended_trend_m", "posture_rms_to_base_trend_m")}
         shown = ", ".join(f"{k} {v:.3g}" for k, v in figs.items() if isinstance(v, (int, float)))
         print(f"  {op['label']}: {shown or '-'}")
+    arms = rep["output"].get("arm_pass")
+    if arms:
+        print(f"  arms out of the body: {arms['events_treated']} added contact(s) treated; added "
+              f"self-penetration {arms.get('added_severity_before', 0):.3g} -> "
+              f"{arms.get('added_severity_after', 0):.3g} ratio-s, arms changed "
+              f"{arms['arm_change_rms_deg']:.2f} deg RMS")
     dev = rep["fidelity"].get("untouched_joints_max_dev_m")
     if dev is not None:
         print(f"  joints no operation touched: within {dev:.2g} m of {result.base}")

@@ -1074,7 +1074,7 @@ def _window(op, dec: Decomposition) -> tuple[float, float]:
 # ---------------------------------------------------------------------------------- run
 
 def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_dir=None,
-              progress: bool = True) -> BlendResult:
+              progress: bool = True, arm_pass=None) -> BlendResult:
     """Run a blend scenario (module notes).
 
     Parameters
@@ -1087,6 +1087,15 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
         decomposes without caching.
     progress : bool
         Progress lines per stage (and per IMF while sifting).
+    arm_pass : callable, optional
+        ``arm_pass(motion, sources, reference, progress) -> (motion, info)``, run on the blend
+        after the plants are locked when the scenario's ``[output] separate_arms`` is true:
+        ``sources`` the aligned dances (sequence of Motion), ``reference`` the base dance's
+        whole performance; ``info`` (JSON-able) goes to ``blend.json["output"]["arm_pass"]``
+        and the fidelity is measured on what it returns. The collision-aware pass is physics,
+        a layer above this one: :func:`hhtsim.physics.contacts_pass.blend_arm_pass` (what the
+        ``blend`` command and the batch pass). Without it such a scenario warns and the arms
+        are left as blended.
 
     Returns
     -------
@@ -1113,6 +1122,16 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
             raise _err(sc, "output", f"floor = {sc.output.floor!r} on {prep.base} "
                        f"({prep.dances[prep.base].path.name}): {exc}; set floor = \"keep\"") from None
     motion, plants_info = _lock_plants(prep, motion, records)
+    arm_info = None
+    if sc.output.separate_arms:
+        if arm_pass is None:
+            warnings.warn(f"{sc.source}: [output] separate_arms = true needs the physics arm pass: "
+                          "run_blend(..., arm_pass=hhtsim.physics.contacts_pass.blend_arm_pass) "
+                          "(the blend command and the batch pass it); the arms are left as blended",
+                          UserWarning, stacklevel=2)
+        else:
+            motion, arm_info = arm_pass(motion, [d.aligned for d in prep.dances.values()],
+                                        prep.dances[prep.base].performance, progress)
     motion = Motion(motion.skeleton, motion.values, motion.fps, {
         "source": None, "blend": sc.name, "base": prep.base,
         "length_unit_m": motion.skeleton.length_unit_m,
@@ -1131,6 +1150,7 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
     report = _report(prep, decs, dec_info, result, records, motion, fid, timings)
     report["output"]["floor"] = floor_info
     report["output"]["plants"] = plants_info
+    report["output"]["arm_pass"] = arm_info
     report["beat_alignment"] = beat_alignment_report(prep, motion)
     performances = {n: d.performance for n, d in prep.dances.items()}
     return BlendResult(motion, MappingProxyType(sources), MappingProxyType(performances), prep.base, MappingProxyType(dict(decs)), result,

@@ -106,7 +106,7 @@ DECOMPOSITION_KEYS = (
     "method", "representation", "mode", "joints", "include_positions", "n_dirs",
     "noise_ratio", "seed", "max_imfs", "options",
 )
-OUTPUT_KEYS = ("skeleton", "fps", "floor", "lock_plants", "keep_root_trend")
+OUTPUT_KEYS = ("skeleton", "fps", "floor", "lock_plants", "keep_root_trend", "separate_arms")
 FLOOR_MODES = ("base", "median", "keep")
 REST_FRAME = ("auto", "drop", "keep")
 REST_POSE = ("auto", "zero", "first")
@@ -556,13 +556,17 @@ class OutputSpec:
     operations change the legs or the root (after ``floor``; :mod:`hhtsim.edit.plants`), true
     on any blend, false never. ``keep_root_trend``: true gives the blend the base dance's root
     trend (its travel, facing and pelvis height) whatever the operations took, so a trend swap
-    changes the posture but not where the dancer goes."""
+    changes the posture but not where the dancer goes. ``separate_arms``: true moves hands,
+    forearms and upper arms out of the body where the blend has a contact its dances do not
+    (:func:`hhtsim.physics.contacts_pass.separate_limbs`; run by the ``blend`` command and the
+    batch, which give :func:`hhtsim.edit.blend.run_blend` the physics pass)."""
 
     skeleton: str
     fps: float | None = None
     floor: str = "base"
     lock_plants: str | bool = "auto"
     keep_root_trend: bool = False
+    separate_arms: bool = False
 
 
 @dataclass(frozen=True)
@@ -951,7 +955,9 @@ def _output(w: _Where, o, inputs: Mapping[str, InputSpec]) -> OutputSpec:
     if not (lock == "auto" and isinstance(lock, str)) and not isinstance(lock, bool):
         raise w.error(t, f"lock_plants = {lock!r} must be \"auto\", true or false")
     keep_root = _bool(w, t, "keep_root_trend", o["keep_root_trend"]) if "keep_root_trend" in o else False
-    return OutputSpec(skeleton=base, fps=fps, floor=floor, lock_plants=lock, keep_root_trend=keep_root)
+    arms = _bool(w, t, "separate_arms", o["separate_arms"]) if "separate_arms" in o else False
+    return OutputSpec(skeleton=base, fps=fps, floor=floor, lock_plants=lock, keep_root_trend=keep_root,
+                      separate_arms=arms)
 
 
 def _operation(w: _Where, i: int, op, inputs: Mapping[str, InputSpec]) -> Operation:

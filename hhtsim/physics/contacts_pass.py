@@ -33,7 +33,7 @@ from .mjcf import Humanoid
 from .selfpen import TOUCH_RATIO, PenetrationTable, added_self_penetration, penetration_events
 from .thresholds import Thresholds
 
-__all__ = ["angular_speed_acc", "joint_change_deg", "separate_limbs", "smooth_changes"]
+__all__ = ["angular_speed_acc", "blend_arm_pass", "joint_change_deg", "separate_limbs", "smooth_changes"]
 
 #: Depth (metres, for a 1.70 m figure) a source's contact may deepen before it counts as
 #: added: the blend moves the limb a little from where the source had it.
@@ -266,6 +266,46 @@ def separate_limbs(motion: Motion, humanoid: Humanoid | None = None,
     info = _report(motion, fixed, body, chains, treated, left, frames_treated, src_tables, tol,
                    margin, before_added)
     return fixed, info
+
+
+#: What :func:`blend_arm_pass` keeps of :func:`separate_limbs`' info for ``blend.json``.
+_BLEND_KEYS = ("frames_treated", "frames_changed", "arm_change_rms_deg", "arm_change_max_deg",
+               "within_own_range", "added_severity_before", "added_severity_after",
+               "added_max_mm_before", "added_max_mm_after")
+
+
+def blend_arm_pass(motion: Motion, sources: Sequence[Motion], reference: Motion,
+                   progress: bool = False) -> tuple[Motion, dict]:
+    """The arm pass of a blend, as :func:`hhtsim.edit.blend.run_blend` calls it (``arm_pass=``)
+    for a scenario with ``[output] separate_arms = true``.
+
+    Parameters
+    ----------
+    motion : Motion
+        The blend (on the base dance's skeleton).
+    sources : sequence of Motion
+        The dances aligned onto the blend's skeleton and frames: their own contacts are kept.
+    reference : Motion
+        The base dance's whole unedited performance, which the humanoid is fitted to (as
+        :func:`hhtsim.physics.check.humanoid_for_blend`).
+    progress : bool
+
+    Returns
+    -------
+    motion : Motion
+        The blend with the offending arms moved (:func:`separate_limbs`).
+    info : dict
+        The pass's figures (ratio-seconds, mm, degrees), the number of events treated and left
+        alone; strict-JSON-ready.
+    """
+    from .mjcf import build_model
+
+    body = build_model(motion.skeleton, reference=reference)
+    fixed, info = separate_limbs(motion, body, sources=list(sources), progress=progress)
+    out = {k: info[k] for k in _BLEND_KEYS if k in info}
+    out["events_treated"] = len(info["events"])
+    out["events_left_alone"] = len(info["left_alone"])
+    return fixed.replace(skeleton=motion.skeleton), out
 
 
 def _events(table, src_tables, tol: float, margin: float, min_severity: float) -> list[dict]:
