@@ -33,6 +33,7 @@ def main(argv) -> int:
     from hhtsim.io.scenario import load_scenario
     from hhtsim.physics import check_motion
     from hhtsim.physics.check import humanoid_for_blend
+    from hhtsim.physics.contacts_pass import blend_arm_pass
     from hhtsim.physics.repair import repair
     from hhtsim.physics.thresholds import Thresholds
 
@@ -48,7 +49,7 @@ def main(argv) -> int:
     for path in sorted((ROOT / "scenarios").glob("*.toml")):
         sc = load_scenario(path)
         t0 = time.perf_counter()
-        res = run_blend(sc, data_root=data, cache_dir=cache, progress=False)
+        res = run_blend(sc, data_root=data, cache_dir=cache, progress=False, arm_pass=blend_arm_pass)
         th = Thresholds.from_dict(sc.check, source=f"{path.name} [check]")
         body = humanoid_for_blend(res)  # as hhtsim blend --check: fitted to the whole base clip
         rows = [(f"source {k}", check_motion(m, body, th, progress=False)) for k, m in res.sources.items()]

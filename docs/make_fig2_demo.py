@@ -26,6 +26,7 @@ def main(argv) -> int:
     import hhtsim
     from hhtsim.edit import run_blend
     from hhtsim.motion.demo import demo_motion
+    from hhtsim.physics.contacts_pass import blend_arm_pass
     from hhtsim.render import render_stacked_sheet
 
     out = Path(argv[0]) if argv else ROOT / "docs" / "fig2_stacked_demo.png"
@@ -36,7 +37,7 @@ def main(argv) -> int:
         hhtsim.write_bvh(demo_motion(12.0, bpm=150, fps=30, seed=4), data / "cmu" / "60_01_scaled.bvh")
         hhtsim.write_bvh(demo_motion(16.0, bpm=120, fps=40, seed=5), data / "perfume" / "aachan.bvh")
         result = run_blend(ROOT / "scenarios" / "perfume_upper_on_salsa_steps.toml", data_root=data,
-                           progress=False)
+                           progress=False, arm_pass=blend_arm_pass)
     rows = [result.sources["perfume"], result.motion, result.sources["salsa"]]
     render_stacked_sheet(rows, ["arms from", "blend", "base"], out, size=(150, 200), progress=False)
     print(f"wrote {out}")

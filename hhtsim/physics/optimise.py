@@ -150,6 +150,7 @@ def optimise_blend(scenario, *, data_root=None, cache_dir=None, lam: float = 0.5
     from ..edit.blend import run_blend
     from ..io.scenario import Scenario, load_scenario
     from .check import check_motion, humanoid_for_blend, relative_thresholds
+    from .contacts_pass import blend_arm_pass
 
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario)
@@ -177,7 +178,7 @@ def optimise_blend(scenario, *, data_root=None, cache_dir=None, lam: float = 0.5
         if key in cache:
             return cache[key]
         result = run_blend(with_parameters(scenario, params, x), data_root=data_root,
-                           cache_dir=cache_dir, progress=False)
+                           cache_dir=cache_dir, progress=False, arm_pass=blend_arm_pass)
         if body is None:  # one body and gate for every evaluation: the sources do not change
             body = humanoid_for_blend(result)
             gate = relative_thresholds(th, result.sources.values(), body)
