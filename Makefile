@@ -11,7 +11,7 @@ DEB_PACKAGES := libegl1 libgl1 libegl-mesa0 libosmesa6
 TEST_DEB_PACKAGES := chromium chromium-driver
 OUT    ?= demo_out
 
-.PHONY: demo test bench system system-test venv clean
+.PHONY: demo test docs bench system system-test venv clean
 
 # $(1): Debian packages; $(2): "required" (stop when they cannot be installed) or "optional".
 define deb_install
@@ -49,10 +49,21 @@ demo: venv
 test: system-test $(STAMP)
 	$(PY) -m pytest -q
 
+# The documentation site: API from the docstrings, CLI from the parser, the example gallery run
+# on built-in data; warnings are errors. Output: docs/_build/html/index.html
+DOCS_STAMP := $(VENV)/.docs-installed
+$(DOCS_STAMP): pyproject.toml $(STAMP)
+	@$(PY) -m pip install -q -e '.[docs]'
+	@touch $(DOCS_STAMP)
+
+docs: system $(DOCS_STAMP)
+	$(PY) -m sphinx -W --keep-going -q -b html docs docs/_build/html
+	@echo "docs: docs/_build/html/index.html"
+
 bench: venv
 	@for b in benchmarks/bench_*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
 	@# the physics gate on clean capture: its limits and false alarms, then its detection power
 	@for b in benchmarks/calibrate_physics.py benchmarks/gate_power.py; do echo "== $$b"; $(PY) $$b || exit 1; done
 
 clean:
-	rm -rf $(VENV) $(OUT) .pytest_cache
+	rm -rf $(VENV) $(OUT) .pytest_cache docs/_build docs/generated docs/auto_examples

@@ -198,7 +198,7 @@ def detect_over_decomposition(source, fps: float | None = None, *,
       frequency, i.e. one mode split in two.
     - ``"correlation"``: flag when the Pearson correlation of IMF k and k + 1 (over time and
       channels, edges trimmed) exceeds ``threshold`` (default 0.3). Well-separated IMFs are
-      nearly orthogonal (|r| of a few hundredths); pieces of one split mode move together.
+      nearly orthogonal (``|r|`` of a few hundredths); pieces of one split mode move together.
 
     Parameters
     ----------

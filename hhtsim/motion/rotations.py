@@ -2,12 +2,17 @@
 
 Glossary (fairmotion style)
 ---------------------------
-R      rotation matrix, shape (..., 3, 3); acts on column vectors: v_parent = R @ v_child.
-q      unit quaternion, **scalar last** (x, y, z, w) as in scipy; shape (..., 4).
-rotvec rotation vector (axis * angle), radians, shape (..., 3).
-euler  Euler angles in **degrees**, in the order of a joint's BVH rotation channels.
-order  a string such as "ZXY": the BVH channel order. BVH rotations are *intrinsic*, applied
-       in channel order, so R = R_Z(a) @ R_X(b) @ R_Y(c); this is scipy's uppercase sequence.
+R
+    rotation matrix, shape (..., 3, 3); acts on column vectors: v_parent = R @ v_child.
+q
+    unit quaternion, **scalar last** (x, y, z, w) as in scipy; shape (..., 4).
+rotvec
+    rotation vector (axis * angle), radians, shape (..., 3).
+euler
+    Euler angles in **degrees**, in the order of a joint's BVH rotation channels.
+order
+    a string such as "ZXY": the BVH channel order. BVH rotations are *intrinsic*, applied
+    in channel order, so R = R_Z(a) @ R_X(b) @ R_Y(c); this is scipy's uppercase sequence.
 
 All functions are pure and vectorised over leading axes.
 """

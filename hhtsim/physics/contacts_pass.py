@@ -326,7 +326,7 @@ def smooth_changes(x: np.ndarray, weight: np.ndarray, stiffness: float, clamp: i
                    clamp_start: bool = True, clamp_end: bool = True) -> np.ndarray:
     """A smooth curve through weighted per-frame changes, zero with zero slope at both ends.
 
-    Minimises sum_t weight[t] |y[t] - x[t]|^2 + stiffness sum_t |y[t+1] - 2 y[t] + y[t-1]|^2
+    Minimises ``sum_t weight[t] |y[t] - x[t]|^2 + stiffness sum_t |y[t+1] - 2 y[t] + y[t-1]|^2``
     (a Whittaker smoother) with y = 0 on the first and last ``clamp`` frames, so that a
     change fades in and out with no jump in angle or speed and with the least acceleration.
     ``clamp_start`` / ``clamp_end`` False leave that end free: a segment that runs into the

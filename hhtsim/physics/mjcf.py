@@ -54,24 +54,25 @@ __all__ = [
 #: then reads as touching or shallow, and a limb inside another reads as deep. Sources:
 #: de Leva (1996) J Biomech 29:1223 (segment lengths), Dempster (1955) WADC-TR-55-159 and the
 #: ANSUR II (2012) anthropometric survey (circumferences, depths, breadths) as ratios to stature:
-#: torso 0.055: chest depth 0.12-0.13 H -> half 0.06-0.065; abdominal depth 0.11 H -> 0.055
+#:
+#: - torso 0.055: chest depth 0.12-0.13 H -> half 0.06-0.065; abdominal depth 0.11 H -> 0.055
 #:   (the smaller, so that arms hanging at the sides of narrow-shouldered rigs stay clear);
-#: abdomen 0.045: the spine bone leaving the pelvis; waist breadth 0.15-0.16 H, depth 0.11 H,
+#: - abdomen 0.045: the spine bone leaving the pelvis; waist breadth 0.15-0.16 H, depth 0.11 H,
 #:   less than half the depth so that arms hanging at the sides stay clear of the waist;
-#: pelvis 0.035: the hip-joint-to-hip-joint bone; its surface reaches 0.05 + 0.035 = 0.085 H
+#: - pelvis 0.035: the hip-joint-to-hip-joint bone; its surface reaches 0.05 + 0.035 = 0.085 H
 #:   from the midline = half the bi-iliac breadth (0.16-0.17 H), where hands rest on the hips;
-#: shoulder 0.022: clavicle / trapezius thickness over the shoulder girdle (~3.5-4 cm);
-#: neck 0.030: neck circumference 0.19-0.22 H / 2 pi;
-#: upper_arm 0.025: upper-arm circumference 0.16-0.18 H / 2 pi (biceps, relaxed);
-#: forearm 0.020: mean of forearm (0.15 H) and wrist (0.10 H) circumferences / 2 pi;
-#: arm 0.020: an arm bone not split into upper arm and forearm;
-#: hand 0.012: hand thickness 0.015-0.02 H and breadth 0.05 H (a round capsule in between);
-#: thigh 0.033: mid-thigh circumference 0.30 H / 2 pi = 0.048, knee 0.22 H / 2 pi = 0.035,
+#: - shoulder 0.022: clavicle / trapezius thickness over the shoulder girdle (~3.5-4 cm);
+#: - neck 0.030: neck circumference 0.19-0.22 H / 2 pi;
+#: - upper_arm 0.025: upper-arm circumference 0.16-0.18 H / 2 pi (biceps, relaxed);
+#: - forearm 0.020: mean of forearm (0.15 H) and wrist (0.10 H) circumferences / 2 pi;
+#: - arm 0.020: an arm bone not split into upper arm and forearm;
+#: - hand 0.012: hand thickness 0.015-0.02 H and breadth 0.05 H (a round capsule in between);
+#: - thigh 0.033: mid-thigh circumference 0.30 H / 2 pi = 0.048, knee 0.22 H / 2 pi = 0.035,
 #:   taken at the knee end so that thighs together read as touching;
-#: shin 0.024: calf 0.21 H and ankle 0.13 H circumferences / 2 pi, mean;
-#: leg 0.028: a leg bone not split into thigh and shin;
-#: foot 0.014: foot height at the ball ~0.03 H / 2 (the foot code's own);
-#: head 0.050: head breadth 0.09 H and length 0.115 H, halved and averaged (a sphere).
+#: - shin 0.024: calf 0.21 H and ankle 0.13 H circumferences / 2 pi, mean;
+#: - leg 0.028: a leg bone not split into thigh and shin;
+#: - foot 0.014: foot height at the ball ~0.03 H / 2 (the foot code's own);
+#: - head 0.050: head breadth 0.09 H and length 0.115 H, halved and averaged (a sphere).
 RADIUS_FRACTIONS = MappingProxyType({
     "torso": 0.055, "abdomen": 0.045, "pelvis": 0.035, "shoulder": 0.022, "neck": 0.030,
     "upper_arm": 0.025, "forearm": 0.020, "arm": 0.020, "hand": 0.012,

@@ -6,7 +6,7 @@ The parameters are the gain of every IMF operation (``gain``, ``add``, ``subtrac
 
     J(theta) = penalty(blend(theta)) + lambda * sum_i ((theta_i - r_i) / s_i)^2
 
-with r_i the value the scenario requests (1 where it says nothing) and s_i = max(|r_i|, 1):
+with r_i the value the scenario requests (1 where it says nothing) and s_i = ``max(|r_i|, 1)``:
 the quality penalty of the blend (:mod:`hhtsim.physics.penalty`, judged on a humanoid fitted
 to the base dance's unedited clip) plus lambda times the squared relative deviation from the
 requested blend. It is minimised with scipy.optimize.minimize (Powell, bounded: gains in

@@ -33,7 +33,7 @@ def pfc_clip(root: np.ndarray, left: np.ndarray, right: np.ndarray) -> float:
     Returns
     -------
     float
-        mean_t(vL * vR * a): a = |root acceleration| with its vertical part clamped at >= 0,
+        mean_t(vL * vR * a): a = ``|root acceleration|`` with its vertical part clamped at >= 0,
         divided by its maximum over the clip; vL, vR = the smaller horizontal displacement per
         frame of ankle and toe (not divided by the frame time). A root that never accelerates
         (maximum below :data:`PFC_STILL_M_S2`, i.e. still or at constant velocity up to

@@ -245,7 +245,7 @@ def lodge_skate_ratio(ankle_m, toe_m, fps: float, *, at_fps: float | None = LODG
     at_fps : float or None
         Resampled to this rate first (LODGE's 1 cm per frame is at 30 fps); None keeps ``fps``.
     distance : {"code", "euclidean"}
-        The per-frame horizontal step of a joint. ``"code"``: |mean(dx, dy)|, what LODGE's
+        The per-frame horizontal step of a joint. ``"code"``: ``|mean(dx, dy)|``, what LODGE's
         script computes (``abs(mean(vel[..., [x, z]]))`` with Y up) and what its published
         ratios come from; ``"euclidean"``: hypot(dx, dy), the "1 cm per frame" of the paper
         taken literally. They differ by direction: a 2 cm step along x is 1 cm by the code.

@@ -6,7 +6,7 @@ supply at the root. Checking only its force against one friction cone misses hal
 give) and charges the floor for frames whose contact *label* is off while a sole touches it.
 Here the floor may push at K candidate points per frame (e.g. the sole points of the foot
 spheres), each force inside a linearised friction cone, and the residual is the part of the
-6-D wrench that no admissible set of such forces supplies:
+6-D wrench that no admissible set of such forces supplies::
 
     minimise  |F - sum_k f_k|^2 + |tau - sum_k (p_k - r) x f_k|^2 / L^2
     over      f_k = sum_e lambda_ke d_e,  lambda_ke >= 0,  lambda_k = 0 where the mask is False
@@ -53,7 +53,7 @@ def pyramid_edges(mu: float, n_edges: int = 4) -> np.ndarray:
     Parameters
     ----------
     mu : float
-        Friction coefficient (> 0); the cone is |f_xy| <= mu f_z.
+        Friction coefficient (> 0); the cone is ``|f_xy| <= mu f_z``.
     n_edges : int
         Number of edges (>= 3; 4 or 8 usual). Edge e points at azimuth 2 pi e / n_edges from
         world X, so with 4 edges a force along X or Y is bounded by exactly mu f_z and one at
@@ -266,8 +266,8 @@ def contact_wrench_residual(force_n, torque_nm_world, ref_point_m, contact_point
     Returns
     -------
     dict
-        ``residual_force_n`` (T,) : |F - sum f_k|, newtons.
-        ``residual_torque_nm`` (T,) : |tau - sum (p_k - r) x f_k| about ``ref_point_m``, N m.
+        ``residual_force_n`` (T,) : ``|F - sum f_k|``, newtons.
+        ``residual_torque_nm`` (T,) : ``|tau - sum (p_k - r) x f_k|`` about ``ref_point_m``, N m.
         ``residual_wrench`` (T, 6) : the residual force (N) and torque (N m) vectors.
         ``contact_forces_n`` (T, K, 3) : the solved forces (0 at masked points).
         ``cop_m`` (T, 3) : centre of pressure of the solved forces (vertical-force-weighted

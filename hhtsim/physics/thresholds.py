@@ -147,8 +147,8 @@ def normalised(summary, height_m: float, fps: float, reference_height_m: float =
 class Thresholds:
     """Settings of :func:`hhtsim.physics.check_motion` (lengths and speeds for a 1.70 m figure).
 
-    Detection
-    ---------
+    Parameters
+    ----------
     contact_height_m : a foot is down when its sole (lowest point of its geoms) is within this
         of the clip's floor level (its speed is no part of the definition: it is what skating
         measures; :mod:`hhtsim.physics.footwork`).
@@ -177,8 +177,8 @@ class Thresholds:
 
     Limits (verdict "fail" when any is exceeded): ``max_<summary key>``.
 
-    Relative gate
-    -------------
+    Other Parameters
+    ----------------
     relative : bool
         Judge the motion against its sources (a blend's dances aligned onto its body and frames;
         ``hhtsim check --source``, ``blend --check``, the batch gate): a metric fails when it

@@ -1,0 +1,94 @@
+"""Sphinx configuration of the hhtsim documentation (``make docs``: docs/_build/html).
+
+The API reference is generated from the numpydoc docstrings (autosummary, recursive), the
+command-line reference from the argument parser itself (``_ext/hhtsim_cli.py``), and the
+example gallery by running the scripts of ``examples/`` on built-in data (sphinx-gallery).
+Warnings are errors (``-W`` in the Makefile).
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(Path(__file__).parent / "_ext"))
+os.environ.setdefault("HHTSIM_PROGRESS", "off")  # no progress lines in the gallery's output
+os.environ.setdefault("MPLBACKEND", "Agg")
+
+import hhtsim  # noqa: E402
+
+project = "hhtsim"
+author = "the hhtsim developers"
+copyright = "2026, the hhtsim developers"
+release = version = hhtsim.__version__
+
+extensions = [
+    "sphinx.ext.autodoc",
+    "sphinx.ext.autosummary",
+    "sphinx.ext.mathjax",
+    "sphinx.ext.viewcode",
+    "numpydoc",
+    "myst_parser",
+    "sphinx_gallery.gen_gallery",
+    "hhtsim_cli",
+]
+
+source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
+exclude_patterns = ["_build", "Thumbs.db", ".DS_Store", "**/*.py", "**/*.md5", "**/*.zip",
+                    "auto_examples/*.ipynb"]
+templates_path = ["_templates"]
+root_doc = "index"
+
+# API: one page per module, from the docstrings
+autosummary_generate = True
+autosummary_imported_members = False
+autodoc_default_options = {"members": True, "member-order": "bysource"}
+autodoc_typehints = "none"          # numpydoc's Parameters sections say the types
+autodoc_mock_imports: list[str] = []
+numpydoc_show_class_members = False
+numpydoc_class_members_toctree = False
+numpydoc_validation_checks: set[str] = set()
+numpydoc_xref_param_type = False
+
+myst_heading_anchors = 3
+
+sphinx_gallery_conf = {
+    "examples_dirs": str(ROOT / "examples"),
+    "gallery_dirs": "auto_examples",
+    "filename_pattern": r"/plot_",
+    "download_all_examples": False,
+    "remove_config_comments": True,
+    "matplotlib_animations": False,
+    "image_scrapers": ("matplotlib",),
+    "abort_on_example_error": True,
+    "within_subsection_order": "FileNameSortKey",
+}
+
+html_theme = "alabaster"
+html_title = f"hhtsim {release}"
+html_static_path: list[str] = []
+html_theme_options = {
+    "description": "Physics-validated dance motion synthesis with the Hilbert-Huang transform",
+    "fixed_sidebar": True,
+    "page_width": "1240px",
+    "body_max_width": "none",
+}
+suppress_warnings = ["config.cache"]
+
+
+def _write_top_level_table() -> None:
+    """docs/_toplevel.inc: the ``hhtsim`` top-level names, each linked where it is documented
+    (its layer's module), from the package's own lazy-export table."""
+    lines = [".. autosummary::", ""]
+    for name in sorted(hhtsim._WHERE, key=str.lower):
+        lines.append(f"   ~{hhtsim._WHERE[name]}.{name}")
+    lines += ["", "Errors (:mod:`hhtsim.errors`): " + ", ".join(
+        f":class:`~hhtsim.errors.{n}`" for n in ("HHTSimError", "ParameterError", "BVHError",
+                                                  "ScenarioError", "ConvergenceError")), ""]
+    (Path(__file__).parent / "_toplevel.inc").write_text("\n".join(lines))
+
+
+_write_top_level_table()
