@@ -2,7 +2,7 @@
 
 The API reference is generated from the numpydoc docstrings (autosummary, recursive), the
 command-line reference from the argument parser itself (``_ext/hhtsim_cli.py``), and the
-example gallery by running the scripts of ``examples/`` on built-in data (sphinx-gallery).
+example gallery by running the scripts of ``docs/examples/`` on built-in data (sphinx-gallery).
 Warnings are errors (``-W`` in the Makefile).
 """
 
@@ -56,7 +56,7 @@ numpydoc_xref_param_type = False
 myst_heading_anchors = 3
 
 sphinx_gallery_conf = {
-    "examples_dirs": str(ROOT / "examples"),
+    "examples_dirs": str(Path(__file__).parent / "examples"),
     "gallery_dirs": "auto_examples",
     "filename_pattern": r"/plot_",
     "download_all_examples": False,
