@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .mjcf import Humanoid
+from .humanoid import Humanoid
 from .selfpen import PenetrationTable, penetration_events
 
 __all__ = [

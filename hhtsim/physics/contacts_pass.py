@@ -29,7 +29,7 @@ from ..errors import ParameterError
 from ..motion.kinematics import local_rotations
 from ..motion.motion import Motion
 from .anatomy import anatomy, body_regions, pair_class
-from .mjcf import Humanoid
+from .humanoid import Humanoid
 from .selfpen import TOUCH_RATIO, PenetrationTable, added_self_penetration, penetration_events
 from .thresholds import Thresholds
 

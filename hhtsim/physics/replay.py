@@ -17,7 +17,7 @@ from .._progress import progress as _progress
 from ..errors import ParameterError
 from ..motion.kinematics import local_translations
 from ..motion.motion import Motion
-from .mjcf import (
+from .humanoid import (
     Humanoid,
     JointPlan,
     _quat_wxyz,
