@@ -33,7 +33,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 import hhtsim  # noqa: E402
-from hhtsim.batch.analysis import analyze_motions, format_comparison  # noqa: E402
+from hhtsim.analysis import analyze_motions, format_comparison  # noqa: E402
 
 DATA = Path(os.environ.get("HHTSIM_SHARED_DATA", ROOT.parent / "shared" / "data"))
 

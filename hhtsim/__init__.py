@@ -1,8 +1,10 @@
 """hhtsim: physics-validated dance motion synthesis with the Hilbert-Huang transform.
 
-The names here are the everyday API; each also lives in its layer's package
-(``hhtsim.motion``, ``hhtsim.io``, ``hhtsim.hht``, ``hhtsim.beats``, ``hhtsim.edit``,
-``hhtsim.physics``, ``hhtsim.render``, ``hhtsim.batch``).
+The names here are the everyday API; each also lives in its layer's package. The layers,
+lowest first (a module imports only from layers below its own): ``hhtsim.errors`` and the
+private helpers, ``hhtsim.motion``, ``hhtsim.io``, ``hhtsim.hht`` (arrays only), ``hhtsim.beats``
+and ``hhtsim.edit``, ``hhtsim.physics``, ``hhtsim.render``, ``hhtsim.analysis`` (the paper's
+analysis of dances), ``hhtsim.batch`` (the batch gate on dask), ``hhtsim.cli``.
 They are imported on first use (PEP 562), so ``import hhtsim`` and the command line start
 fast; scipy.signal, numba and librosa load only when something needs them.
 """
@@ -38,7 +40,7 @@ _LAZY = {
     "hhtsim.motion.skeleton": ("Skeleton",),
 }
 _WHERE = {name: module for module, names in _LAZY.items() for name in names}
-_SUBPACKAGES = ("motion", "io", "hht", "beats", "edit", "physics", "render", "batch", "cli")
+_SUBPACKAGES = ("motion", "io", "hht", "beats", "edit", "physics", "render", "analysis", "batch", "cli")
 
 __all__ = sorted(
     ["BVHError", "ConvergenceError", "HHTSimError", "ParameterError", "ScenarioError", *_WHERE]

@@ -179,13 +179,13 @@ def test_outputs_and_audio_checked_before_reading(demo_bvh, tmp_path, capsys, no
 
 
 def test_dirs_checked_against_the_channels_before_sifting(demo_bvh, tmp_path, capsys, monkeypatch):
-    import hhtsim.batch.analysis as batch_analysis
+    import hhtsim.analysis.analyze as analysis_module
     import hhtsim.hht.joint as joint
 
     def forbidden(*args, **kwargs):
         raise AssertionError("sifting started before --dirs was checked")
 
-    monkeypatch.setattr(batch_analysis, "decompose_together", forbidden)
+    monkeypatch.setattr(analysis_module, "decompose_together", forbidden)
     monkeypatch.setattr(joint, "decompose_together", forbidden)
     line = _error_line(capsys, ["analyze", str(demo_bvh), "--dirs", "4", "-o", str(tmp_path / "o")])
     assert line.endswith("--dirs 4: must be at least the number of channels, 5 (3 signal + 2 noise "

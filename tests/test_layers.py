@@ -11,7 +11,7 @@ PKG = Path(__file__).resolve().parents[1] / "hhtsim"
 LAYER = {  # lowest first; equal numbers may import each other
     "errors": 0, "_arrays": 0, "_validate": 0, "_limits": 0, "_headless": 0, "_version": 0, "_progress": 0, "_lazy": 0,
     "motion": 1, "io": 2, "hht": 3, "beats": 4, "edit": 4, "physics": 5, "render": 6,
-    "batch": 7, "cli": 8, "__main__": 8, "__init__": 9,
+    "analysis": 7, "batch": 8, "cli": 9, "__main__": 9, "__init__": 10,
 }
 MODULES = sorted(p for p in PKG.rglob("*.py"))
 

@@ -94,7 +94,7 @@ def _check_method_flags(args) -> None:
 def _check_dirs(args, n_channels: int, n_frames: int) -> None:
     """--dirs against the channel count, with the default explained, and the directions'
     memory against this machine's (before sifting)."""
-    from ..batch.analysis import n_decomposed_channels
+    from ..analysis import n_decomposed_channels
     from ..hht.directions import default_n_dirs
 
     if args.method not in ("na-memd", "memd"):
@@ -195,7 +195,7 @@ def _cmd_analyze(args) -> int:
 
 
 def _analyze_into(args, out: Path, tempo_range) -> int:
-    from ..batch.analysis import analyze_motions, format_comparison, write_analysis
+    from ..analysis import analyze_motions, format_comparison, write_analysis
     from ..motion.represent import to_signals
 
     motions, n_channels, n_frames = {}, {}, {}

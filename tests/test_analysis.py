@@ -8,7 +8,7 @@ from conftest import real_bvh
 
 import hhtsim
 from hhtsim import ParameterError
-from hhtsim.batch.analysis import analyze_motions, comparison_table, format_comparison, write_analysis
+from hhtsim.analysis import analyze_motions, comparison_table, format_comparison, write_analysis
 from hhtsim.cli import main
 from hhtsim.io.jsonio import loads_strict
 
@@ -137,7 +137,7 @@ def test_analyze_command_on_the_demo(tmp_path, capsys):
 
 def test_default_channel_carries_the_rhythm_not_the_heading(perfume):
     """The most energetic hip channel is the slow heading of a turning dancer."""
-    from hhtsim.batch.analysis import rhythm_channel
+    from hhtsim.analysis import rhythm_channel
 
     a = perfume.dances[0]
     dec, w = a.decomposition, hhtsim.wafa(a.decomposition)
