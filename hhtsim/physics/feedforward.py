@@ -1,0 +1,180 @@
+"""The reference as simulation states, and its inverse dynamics with its floor contacts.
+
+``mj_inverse`` with MuJoCo's soft contacts reads the forces off the reference's penetration
+depths, which capture does not get right (a sole 2 cm under the floor pushes several body
+weights; one 2 mm above pushes nothing). So the inverse dynamics run with contacts off, and
+the root wrench they need (what the floor would supply) is distributed over the reference's
+contacts: the foot spheres near the floor and slow, each with a linearised friction cone of
+:data:`CONE_FRICTION` (four edges, non-negative weights; least squares, ``scipy.optimize.nnls``).
+Their forces, mapped through the contact Jacobians, come off the joint torques; what they
+cannot supply stays at the root: the feed-forward part of the residual.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..motion.motion import Motion
+from .dynamics import _lowpass, euler_quat_wxyz, finite_velocities
+
+__all__ = ["CONE_FRICTION", "CUT_SPEED_M_S", "VELOCITY_CUTOFF_HZ", "feedforward_torques",
+           "reference_state", "segment_starts"]
+
+VELOCITY_CUTOFF_HZ = 8.0
+#: Friction coefficient of the planned contact forces (below the model's 1.0, for a margin).
+CONE_FRICTION = 0.8
+#: A reference contact: the sphere's bottom within this fraction of the height of the floor
+#: and its centre slower than :data:`CONTACT_SPEED` x height per second.
+CONTACT_HEIGHT = 0.012
+CONTACT_SPEED = 0.6
+#: A root faster than this (m/s) between two frames is a cut, not motion (a sprinter's
+#: pelvis stays under 10 m/s).
+CUT_SPEED_M_S = 12.0
+
+
+def _ball_adr(model, n_balls: int):
+    """qpos (4 per ball) and dof (3 per ball) addresses of the ball joints (model joints 1..B)."""
+    qa = np.concatenate([model.jnt_qposadr[k + 1] + np.arange(4) for k in range(n_balls)])
+    va = np.concatenate([model.jnt_dofadr[k + 1] + np.arange(3) for k in range(n_balls)])
+    return qa.astype(int), va.astype(int)
+
+
+def reference_state(motion: Motion, sim):
+    """The clip as states of the simulation model.
+
+    Parameters
+    ----------
+    motion : Motion
+        On ``sim``'s skeleton.
+    sim : SimHumanoid
+
+    Returns
+    -------
+    qpos : np.ndarray [shape=(T, nq)]
+    qvel, qacc : np.ndarray [shape=(T, nv)]
+        Finite differences low-passed at :data:`VELOCITY_CUTOFF_HZ`, per segment between cuts.
+    starts : np.ndarray [shape=(T,), dtype=bool]
+        First frame of each segment (:func:`segment_starts`): the simulation restarts there.
+    """
+    import mujoco
+
+    from ..motion.rotations import quat_continuous
+    from .mjcf import joint_plan
+    from .replay import qpos_from_motion
+
+    sk = sim.skeleton
+    hum = sim.humanoid
+    m0 = hum.model()
+    model = sim.model()
+    T = motion.n_frames
+    q0, _, _ = qpos_from_motion(motion, m0, hum.joint_bodies, joint_plan(sk))
+    jid = mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_JOINT, f"{hum.joint_bodies[sim.root]}:free")
+    a = int(m0.jnt_qposadr[jid])
+    qpos = np.zeros((T, model.nq))
+    qpos[:, :7] = q0[:, a: a + 7]
+    qpos[:, 3:7] = quat_continuous(qpos[:, 3:7])
+    qa, _ = _ball_adr(model, len(sim.balls))
+    for k, j in enumerate(sim.balls):
+        q = euler_quat_wxyz(motion.values[:, sk.rotation_columns[j]], sk.rotation_orders[j])
+        qpos[:, qa[4 * k: 4 * k + 4]] = quat_continuous(q)
+    starts = segment_starts(qpos[:, :3], motion.fps)
+    qvel = np.zeros((T, model.nv))
+    qacc = np.zeros((T, model.nv))
+    bounds = list(np.flatnonzero(starts)) + [T]
+    for a, b in zip(bounds[:-1], bounds[1:]):
+        if b - a < 3:  # a lone frame (a calibration pose before the take): no motion
+            continue
+        v_mid = _lowpass(finite_velocities(model, qpos[a:b], motion.fps), motion.fps,
+                         VELOCITY_CUTOFF_HZ)
+        qvel[a + 1: b - 1] = 0.5 * (v_mid[1:] + v_mid[:-1])
+        qvel[a], qvel[b - 1] = v_mid[0], v_mid[-1]
+        qacc[a + 1: b - 1] = np.diff(v_mid, axis=0) * motion.fps
+        qacc[a], qacc[b - 1] = qacc[a + 1], qacc[b - 2]
+    return qpos, qvel, qacc, starts
+
+
+def segment_starts(root_m: np.ndarray, fps: float) -> np.ndarray:
+    """(T,) True at frame 0 and after every cut: a root jump faster than :data:`CUT_SPEED_M_S`
+    (a calibration pose before the take, a spliced clip)."""
+    starts = np.zeros(len(root_m), dtype=bool)
+    starts[0] = True
+    if len(root_m) > 1:
+        starts[1:] = np.linalg.norm(np.diff(root_m, axis=0), axis=1) * fps > CUT_SPEED_M_S
+    return starts
+
+
+def _cone_basis(mu: float) -> np.ndarray:
+    """(4, 3) unit edges of the linearised friction cone about +Z."""
+    e = np.array([[mu, 0, 1], [-mu, 0, 1], [0, mu, 1], [0, -mu, 1]], dtype=float)
+    return e / np.linalg.norm(e, axis=1, keepdims=True)
+
+
+def feedforward_torques(sim, qpos: np.ndarray, qvel: np.ndarray, qacc: np.ndarray,
+                        fps: float | None = None) -> np.ndarray:
+    """(T, nv) generalised forces of the reference with its floor contacts.
+
+    The joint entries are the torques that make the reference with the planned contact
+    forces; the root's six entries are what those contacts cannot supply (world force, N;
+    root-frame torque, N m).
+
+    Parameters
+    ----------
+    sim : SimHumanoid
+    qpos : np.ndarray [shape=(T, nq)]
+    qvel, qacc : np.ndarray [shape=(T, nv)]
+        From :func:`reference_state`.
+    fps : float, optional
+        Frame rate, for the contact speeds (default: no speed test).
+    """
+    import mujoco
+    from scipy.optimize import nnls
+
+    model = sim.model()
+    data = mujoco.MjData(model)
+    T = len(qpos)
+    geoms = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, n)
+             for names in sim.foot_geoms.values() for n in names]
+    radius = model.geom_size[geoms, 0]
+    centres = np.empty((T, len(geoms), 3))
+    for t in range(T):
+        data.qpos[:] = qpos[t]
+        mujoco.mj_kinematics(model, data)
+        centres[t] = data.geom_xpos[geoms]
+    H = sim.height_m
+    near = centres[:, :, 2] - radius - sim.floor_m <= CONTACT_HEIGHT * H
+    if fps is not None and T > 1:
+        speed = np.zeros((T, len(geoms)))
+        speed[1:] = np.linalg.norm(np.diff(centres[:, :, :2], axis=0), axis=2) * fps
+        near &= speed <= CONTACT_SPEED * H
+    basis = _cone_basis(CONE_FRICTION)
+    flags = model.opt.disableflags
+    model.opt.disableflags = flags | int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
+    out = np.empty_like(qvel)
+    jacp = np.zeros((3, model.nv))
+    # force rows in N, torque rows in N m per (height / 2): both matter alike
+    wrow = np.concatenate([np.ones(3), np.full(3, 2.0 / H)])
+    reg = 1e-3
+    try:
+        for t in range(T):
+            data.qpos[:], data.qvel[:], data.qacc[:] = qpos[t], qvel[t], qacc[t]
+            mujoco.mj_inverse(model, data)
+            tau = data.qfrc_inverse.copy()
+            ks = np.flatnonzero(near[t])
+            if ks.size:
+                cols, jts = [], []
+                for k in ks:
+                    point = centres[t, k] - np.array([0.0, 0.0, radius[k]])
+                    mujoco.mj_jac(model, data, jacp, None, point, int(model.geom_bodyid[geoms[k]]))
+                    Jt = jacp.T.copy()  # (nv, 3)
+                    jts.append(Jt)
+                    cols.append(Jt[:6] @ basis.T)  # (6, 4)
+                G = np.concatenate(cols, axis=1)
+                A = np.vstack([G * wrow[:, None], np.sqrt(reg) * np.eye(G.shape[1])])
+                b = np.concatenate([tau[:6] * wrow, np.zeros(G.shape[1])])
+                beta, _ = nnls(A, b, maxiter=50 * G.shape[1])
+                for i, Jt in enumerate(jts):
+                    tau -= Jt @ (basis.T @ beta[4 * i: 4 * i + 4])
+            out[t] = tau
+    finally:
+        model.opt.disableflags = flags
+    return out

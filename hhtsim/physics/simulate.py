@@ -1,0 +1,342 @@
+"""Perform a clip on the simulation-ready humanoid: a tracking controller that steps MuJoCo.
+
+Per 2 ms step (implicitfast): the joint torques are the reference's inverse dynamics
+(``mj_inverse`` at the reference's pose, velocity and acceleration, with its contacts against
+the floor) plus PD feedback towards the reference (kp from the model, kd as the joints' own
+damping so that it is integrated implicitly, plus kd x the reference velocity). The root gets
+a residual wrench (residual force control, Yuan & Kitani 2020, "Residual Force Control for
+Agile Human Behavior Imitation and Extended Motion Synthesis", NeurIPS): its inverse-dynamics
+share plus a PD on the root's pose; its size is the measure of the non-physical help the clip
+needs. Without the residual the character may fall: a fall (the root more than
+:data:`FALL_DISTANCE` x height from the reference's, or the trunk or head on the floor) is
+recorded with its time and cause, and the state is reset to the reference to go on.
+
+The reference runs between frames by linear interpolation (normalised for the quaternions).
+Everything is deterministic: the same input gives the same output bit for bit.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._arrays import readonly
+from .._progress import progress as _progress
+from ..errors import ParameterError
+from ..motion.motion import Motion
+from .dynamics import GRAVITY
+from .feedforward import _ball_adr, feedforward_torques, reference_state
+from .simmodel import SimHumanoid
+
+__all__ = ["FALL_DISTANCE", "Simulation", "simulate"]
+
+#: A fall: the root further than this fraction of the height from the reference's root.
+FALL_DISTANCE = 0.2
+
+
+@dataclass(frozen=True, eq=False)
+class Simulation:
+    """A simulated performance of a clip (read-only arrays; T frames, times of the clip).
+
+    Attributes
+    ----------
+    motion : Motion
+        The simulated motion on the clip's skeleton and channels (merged joints and the
+        position channels below the root keep the clip's values).
+    residual : bool
+        Whether the root residual was on.
+    residual_force_n : np.ndarray [shape=(T, 3)]
+        Root residual force, world frame, N (zeros without the residual).
+    residual_torque_nm : np.ndarray [shape=(T, 3)]
+        Root residual torque, root frame, N m.
+    grf_n : np.ndarray [shape=(T, 2, 3)]
+        Ground reaction force on the left and right foot, world frame, N.
+    zmp_m : np.ndarray [shape=(T, 2)]
+        Where the floor would have to push (contacts + residual), x y metres; NaN airborne.
+    zmp_outside_m : np.ndarray [shape=(T,)]
+        Its distance outside the support polygon of the floor contacts (0 inside; NaN airborne).
+    joint_torque_nm : np.ndarray [shape=(T, B)]
+        Torque magnitude at each ball joint (``sim.balls``), N m.
+    falls : tuple of (float, str)
+        Time (s) and cause of each fall.
+    mass_kg : float
+    sim : SimHumanoid
+    """
+
+    motion: Motion
+    residual: bool
+    residual_force_n: np.ndarray
+    residual_torque_nm: np.ndarray
+    grf_n: np.ndarray
+    zmp_m: np.ndarray
+    zmp_outside_m: np.ndarray
+    joint_torque_nm: np.ndarray
+    falls: tuple
+    mass_kg: float
+    sim: SimHumanoid
+
+    def __post_init__(self):
+        for k in ("residual_force_n", "residual_torque_nm", "grf_n", "zmp_m", "zmp_outside_m",
+                  "joint_torque_nm"):
+            object.__setattr__(self, k, readonly(getattr(self, k)))
+        object.__setattr__(self, "falls", tuple((float(t), str(c)) for t, c in self.falls))
+
+    @property
+    def body_weight_n(self) -> float:
+        return self.mass_kg * GRAVITY
+
+
+def _quat_err(q: np.ndarray, q_ref: np.ndarray) -> np.ndarray:
+    """(N, 3) rotation vector of q^-1 q_ref in q's frame (w-first quaternions (N, 4))."""
+    w0, v0 = q[:, 0], -q[:, 1:]
+    w1, v1 = q_ref[:, 0], q_ref[:, 1:]
+    w = w0 * w1 - np.einsum("ij,ij->i", v0, v1)
+    v = w0[:, None] * v1 + w1[:, None] * v0 + np.cross(v0, v1)
+    s = np.where(w < 0, -1.0, 1.0)
+    w, v = w * s, v * s[:, None]
+    n = np.linalg.norm(v, axis=1)
+    angle = 2 * np.arctan2(n, w)
+    scale = np.where(n > 1e-12, angle / np.maximum(n, 1e-12), 2.0)
+    return v * scale[:, None]
+
+
+def _interp(x: np.ndarray, idx: np.ndarray, w: np.ndarray) -> np.ndarray:
+    wb = w.reshape((-1,) + (1,) * (x.ndim - 1))
+    return (1 - wb) * x[idx] + wb * x[np.minimum(idx + 1, len(x) - 1)]
+
+
+def _support_distance(points: np.ndarray, p: np.ndarray) -> float:
+    """Distance (m) of p outside the convex hull of points (xy), 0 inside."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    pts = np.unique(np.round(points, 9), axis=0)
+    if len(pts) >= 3:
+        try:
+            hull = ConvexHull(pts)
+            eq = hull.equations  # n . x + d <= 0 inside
+            if np.all(eq[:, :2] @ p + eq[:, 2] <= 1e-12):
+                return 0.0
+            pts = pts[hull.vertices]
+            segs = [(pts[i], pts[(i + 1) % len(pts)]) for i in range(len(pts))]
+        except QhullError:
+            segs = [(pts[i], pts[i + 1]) for i in range(len(pts) - 1)]
+    elif len(pts) == 2:
+        segs = [(pts[0], pts[1])]
+    else:
+        return float(np.linalg.norm(p - pts[0]))
+    best = np.inf
+    for a, b in segs:
+        ab = b - a
+        t = np.clip(np.dot(p - a, ab) / max(np.dot(ab, ab), 1e-30), 0, 1)
+        best = min(best, float(np.linalg.norm(p - (a + t * ab))))
+    return best
+
+
+def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
+             feedforward: bool = True, progress: bool = True) -> Simulation:
+    """Perform ``motion`` on ``sim`` with the tracking controller.
+
+    Parameters
+    ----------
+    motion : Motion
+        On the skeleton the model was built for, >= 3 frames.
+    sim : SimHumanoid
+        From :func:`hhtsim.physics.simmodel.build_sim_model`.
+    residual : bool
+        Apply the root residual wrench (False: the character must balance on its own; falls
+        are recorded and reset).
+    feedforward : bool
+        Add the reference's inverse dynamics (with its floor contacts) to the PD torques.
+    progress : bool
+
+    Returns
+    -------
+    Simulation
+    """
+    import mujoco
+
+    if not isinstance(sim, SimHumanoid):
+        raise ParameterError(f"simulate needs a SimHumanoid (build_sim_model), got {type(sim).__name__}")
+    if not isinstance(motion, Motion):
+        raise ParameterError(f"simulate needs a Motion, got {type(motion).__name__}")
+    sim.humanoid.check_motion(motion)
+    if motion.n_frames < 3:
+        raise ParameterError(f"a simulation needs >= 3 frames, the motion has {motion.n_frames}")
+    motion = motion.replace(skeleton=sim.skeleton)
+    model = sim.model()
+    data = mujoco.MjData(model)
+    T, fps, dt = motion.n_frames, motion.fps, float(model.opt.timestep)
+    qref, vref, aref, starts = reference_state(motion, sim)
+    ff = feedforward_torques(sim, qref, vref, aref, fps) if feedforward else np.zeros_like(vref)
+    nb = len(sim.balls)
+    qa, va = _ball_adr(model, nb)
+    kp, kd = sim.kp, sim.kd
+    kp_b, kd_b = kp[va], kd[va]
+    frame_step = np.round(np.arange(T) / (fps * dt)).astype(int)
+    S = int(frame_step[-1]) + 1
+    pos_f = np.minimum(np.arange(S) * dt * fps, T - 1)
+    idx = np.minimum(np.floor(pos_f).astype(int), T - 1)
+    w = pos_f - idx
+    q_steps = _interp(qref, idx, w)
+    v_steps = _interp(vref, idx, w)
+    f_steps = _interp(ff, idx, w)
+    qb_steps = q_steps[:, qa].reshape(S, nb, 4)
+    qb_steps /= np.linalg.norm(qb_steps, axis=2, keepdims=True)
+    qr_steps = q_steps[:, 3:7] / np.linalg.norm(q_steps[:, 3:7], axis=1, keepdims=True)
+    ctrl_ff = f_steps[:, va] + kd_b * v_steps[:, va]
+
+    floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "floor")
+    side_of = np.full(model.ngeom, -1)
+    for k, side in enumerate(("left", "right")):
+        for n in sim.foot_geoms.get(side, ()):
+            side_of[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, n)] = k
+    trunk_bodies = {mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, sim.body_name(j))
+                    for j, s in sim.segments.items() if s in ("trunk", "head")}
+    trunk_geom = np.isin(model.geom_bodyid, list(trunk_bodies))
+    fall_m = FALL_DISTANCE * sim.height_m
+
+    def reset(k: int) -> None:
+        data.qpos[:], data.qvel[:] = qref[k], vref[k]
+        data.qacc_warmstart[:] = 0
+        mujoco.mj_forward(model, data)
+
+    bad_qacc = int(mujoco.mjtWarning.mjWARN_BADQACC)
+    reset(0)
+    qpos_out = np.empty((T, model.nq))
+    res_out = np.zeros((T, 6))
+    grf = np.zeros((T, 2, 3))
+    zmp = np.full((T, 2), np.nan)
+    zmp_out = np.full(T, np.nan)
+    tau_out = np.zeros((T, nb))
+    falls = []
+    f6 = np.zeros(6)
+    rec = 0
+    bw = sim.mass_kg * GRAVITY
+    every = max(1, S // 50)
+    with _progress(f"simulate {T} frames", total=S, unit="step", show=progress) as bar:
+        for s in range(S):
+            q, v = data.qpos, data.qvel
+            err = _quat_err(q[qa].reshape(nb, 4), qb_steps[s]).ravel()
+            data.ctrl[:] = kp_b * err + ctrl_ff[s]
+            if residual:
+                wrench = f_steps[s, :6].copy()
+                wrench[:3] += kp[:3] * (q_steps[s, :3] - q[:3]) + kd[:3] * (v_steps[s, :3] - v[:3])
+                wrench[3:] += (kp[3:6] * _quat_err(q[None, 3:7], qr_steps[s][None])[0]
+                               + kd[3:6] * (v_steps[s, 3:6] - v[3:6]))
+                data.qfrc_applied[:6] = wrench
+            recording = rec < T and s == frame_step[rec]
+            if recording and rec > 0 and starts[rec]:
+                reset(rec)
+            if recording:
+                qpos_out[rec] = q
+                tau_out[rec] = np.linalg.norm(data.ctrl.reshape(nb, 3), axis=1)
+                if residual:
+                    res_out[rec] = data.qfrc_applied[:6]
+            mujoco.mj_step(model, data)
+            if recording:
+                _contacts(model, data, floor, side_of, res_out[rec], rec, grf, zmp, zmp_out, f6, bw)
+                cause = _fall_cause(model, data, floor, trunk_geom, qpos_out[rec], qref[rec], fall_m)
+                if cause and not residual:
+                    falls.append((rec / fps, cause))
+                    reset(min(rec + 1, T - 1))
+                rec += 1
+            if data.warning[bad_qacc].number or not np.all(np.isfinite(data.qpos)):
+                raise ParameterError(f"the simulation diverged at {s * dt:.3f} s (non-finite state)")
+            if (s + 1) % every == 0:
+                bar.update(every)
+        bar.update(S - (S // every) * every)
+    out = _to_motion(motion, sim, qpos_out)
+    return Simulation(motion=out, residual=residual, residual_force_n=res_out[:, :3],
+                      residual_torque_nm=res_out[:, 3:], grf_n=grf, zmp_m=zmp,
+                      zmp_outside_m=zmp_out, joint_torque_nm=tau_out, falls=tuple(falls),
+                      mass_kg=sim.mass_kg, sim=sim)
+
+
+def _contacts(model, data, floor, side_of, wrench, t, grf, zmp, zmp_out, f6, bw) -> None:
+    """Ground reaction per foot and the ZMP of (contacts + residual) at frame t."""
+    import mujoco
+
+    pts, F, M = [], np.zeros(3), np.zeros(3)
+    for i in range(data.ncon):
+        c = data.contact[i]
+        g1, g2 = int(c.geom[0]), int(c.geom[1])
+        if floor not in (g1, g2):
+            continue
+        mujoco.mj_contactForce(model, data, i, f6)
+        f = c.frame.reshape(3, 3).T @ f6[:3]
+        if g1 != floor:  # the force is on geom2; make it the floor's push on the body
+            f = -f
+        body_geom = g2 if g1 == floor else g1
+        k = side_of[body_geom]
+        if k >= 0:
+            grf[t, k] += f
+        F += f
+        M += np.cross(c.pos, f)
+        pts.append(c.pos[:2].copy())
+    # the residual acts at the root's origin, its torque in the root's frame
+    R = data.xmat[1].reshape(3, 3)
+    F_tot = F + wrench[:3]
+    M_tot = M + np.cross(data.xpos[1], wrench[:3]) + R @ wrench[3:]
+    if pts and F_tot[2] > 0.2 * bw:
+        p = np.array([-M_tot[1], M_tot[0]]) / F_tot[2]
+        zmp[t] = p
+        zmp_out[t] = _support_distance(np.array(pts), p)
+
+
+def _fall_cause(model, data, floor, trunk_geom, q, q_ref, fall_m) -> str | None:
+    for i in range(data.ncon):
+        g1, g2 = int(data.contact.geom[i, 0]), int(data.contact.geom[i, 1])
+        if floor in (g1, g2) and trunk_geom[g2 if g1 == floor else g1]:
+            return "trunk or head on the floor"
+    if np.linalg.norm(q[:3] - q_ref[:3]) > fall_m:
+        return f"root more than {fall_m:.2f} m from the reference"
+    return None
+
+
+def _nearest_euler(e: np.ndarray, ref: np.ndarray) -> np.ndarray:
+    """Of the two Euler triples of each rotation (a, b, c) and (a+180, 180-b, c+180), each angle
+    wrapped by 360s, the one nearest the reference's values (degrees, (T, 3))."""
+    alt = np.stack([e[:, 0] + 180.0, 180.0 - e[:, 1], e[:, 2] + 180.0], axis=1)
+    cands = [x + 360.0 * np.round((ref - x) / 360.0) for x in (e, alt)]
+    d = [np.abs(c - ref).sum(axis=1) for c in cands]
+    return np.where((d[1] < d[0])[:, None], cands[1], cands[0])
+
+
+def _to_motion(motion: Motion, sim: SimHumanoid, qpos: np.ndarray) -> Motion:
+    """The simulated states as BVH values on the clip's skeleton."""
+    from ..motion.kinematics import local_translations
+    from ..motion.rotations import euler_to_matrix, matrix_to_euler, quat_to_euler
+    from .mjcf import world_rotation
+
+    sk = motion.skeleton
+    values = motion.values.copy()
+    unit = sk.length_unit_m
+    A = world_rotation(sk)
+    model = sim.model()
+    qa, _ = _ball_adr(model, len(sim.balls))
+    for k, j in enumerate(sim.balls):
+        wxyz = qpos[:, qa[4 * k: 4 * k + 4]]
+        e = quat_to_euler(np.concatenate([wxyz[:, 1:], wxyz[:, :1]], axis=1), sk.rotation_orders[j])
+        cols = sk.rotation_columns[j]
+        values[:, cols] = _nearest_euler(e, motion.values[:, cols])
+    from scipy.spatial.transform import Rotation
+
+    j = sim.root
+    quat = qpos[:, 3:7]
+    R_world = A.T @ Rotation.from_quat(np.concatenate([quat[:, 1:], quat[:, :1]], axis=1)).as_matrix()
+    p_world = (qpos[:, :3] @ A) / unit  # file axes and units
+    par = int(sk.parents[j])
+    if par >= 0:  # under a placeholder root: back into its frame
+        t_par = local_translations(motion)[:, par]
+        R_par = euler_to_matrix(motion.values[:, sk.rotation_columns[par]], sk.rotation_orders[par]) \
+            if sk.has_rotation[par] else np.broadcast_to(np.eye(3), (motion.n_frames, 3, 3))
+        R_world = np.einsum("tba,tbc->tac", R_par, R_world)
+        p_world = np.einsum("tba,tb->ta", R_par, p_world - t_par)
+    if sk.has_rotation[j]:
+        cols = sk.rotation_columns[j]
+        values[:, cols] = _nearest_euler(matrix_to_euler(R_world, sk.rotation_orders[j]),
+                                         motion.values[:, cols])
+    pos_cols = sk.position_columns[j]
+    values[:, pos_cols] = p_world if sk.position_replaces_offset[j] else p_world - sk.offsets[j]
+    return motion.with_values(values, simulated=True)
