@@ -56,6 +56,9 @@ JOINT_ZETA = 1.0
 #: Rotor inertia added to every joint (kg m^2) for a 70 kg, 1.7 m figure (scaled by m H^2).
 ARMATURE_KG_M2 = 0.02
 LIMIT_MARGIN_DEG = 20.0
+#: Every kept body counts a ball of this radius (per height) beside its geoms in its segment's
+#: mass share; a body without geoms carries it as its inertia.
+CORE_RADIUS = 0.03
 
 
 @dataclass(frozen=True, eq=False)
@@ -300,6 +303,7 @@ def build_sim_model(reference: Motion, *, mass_kg: float | None = None,
                              "pos": pos, "quat": quat, "foot": name in foot_names,
                              "volume": _geom_volume(int(m0.geom_type[g]), m0.geom_size[g])})
     H = hum.height_m
+    core_volume = 4 / 3 * np.pi * (CORE_RADIUS * H) ** 3
     total = BODY_MASS_INDEX * H * H if mass_kg is None else float(mass_kg)
     # segment masses shared by volume among the kept bodies of each segment
     groups: dict[str, list[int]] = {}
@@ -310,8 +314,10 @@ def build_sim_model(reference: Motion, *, mass_kg: float | None = None,
     scale = total / sum(present.values())
     body_mass = {}
     for s, js in groups.items():
-        vols = np.array([sum(g["volume"] for g in geoms[j]) for j in js])
-        share = vols / vols.sum() if vols.sum() > 0 else np.full(len(js), 1 / len(js))
+        # a body without geoms (a zero-length chain joint, iClone's hip above its pelvis) gets
+        # the share of a small ball: a massless body between stiff PD loops would not step
+        vols = np.array([sum(g["volume"] for g in geoms[j]) for j in js]) + core_volume
+        share = vols / vols.sum()
         for j, w in zip(js, share):
             body_mass[j] = present[s] * scale * float(w)
     balls = tuple(j for j in sorted(kept) if j != root and sk.has_rotation[j])
@@ -394,6 +400,10 @@ def _sim_xml(sk, hum, root, kept, balls, geoms, body_mass, limits, armature, dam
                               damping=repr(float(damping[j])))
         elems[j] = el
         vol = sum(g["volume"] for g in geoms[j])
+        if vol <= 0:
+            inertia = 0.4 * body_mass[j] * (CORE_RADIUS * hum.height_m) ** 2
+            ET.SubElement(el, "inertial", pos="0 0 0", mass=repr(body_mass[j]),
+                          diaginertia=_fmt([inertia] * 3))
         for g in geoms[j]:
             mass = body_mass[j] * g["volume"] / vol if vol > 0 else 0.0
             if g["foot"] and g["type"] == 3:

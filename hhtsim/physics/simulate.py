@@ -17,6 +17,7 @@ Everything is deterministic: the same input gives the same output bit for bit.
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 
 import numpy as np
@@ -164,7 +165,9 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
     if motion.n_frames < 3:
         raise ParameterError(f"a simulation needs >= 3 frames, the motion has {motion.n_frames}")
     motion = motion.replace(skeleton=sim.skeleton)
-    model = sim.model()
+    # a private copy: with the residual, the root's damping is the model's (implicit) damping
+    model = copy.copy(sim.model())
+    model.dof_damping[:6] = sim.kd[:6] if residual else 0.0
     data = mujoco.MjData(model)
     T, fps, dt = motion.n_frames, motion.fps, float(model.opt.timestep)
     qref, vref, aref, starts = reference_state(motion, sim)
@@ -221,9 +224,9 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
             data.ctrl[:] = kp_b * err + ctrl_ff[s]
             if residual:
                 wrench = f_steps[s, :6].copy()
-                wrench[:3] += kp[:3] * (q_steps[s, :3] - q[:3]) + kd[:3] * (v_steps[s, :3] - v[:3])
+                wrench[:3] += kp[:3] * (q_steps[s, :3] - q[:3]) + kd[:3] * v_steps[s, :3]
                 wrench[3:] += (kp[3:6] * _quat_err(q[None, 3:7], qr_steps[s][None])[0]
-                               + kd[3:6] * (v_steps[s, 3:6] - v[3:6]))
+                               + kd[3:6] * v_steps[s, 3:6])
                 data.qfrc_applied[:6] = wrench
             recording = rec < T and s == frame_step[rec]
             if recording and rec > 0 and starts[rec]:
@@ -231,8 +234,8 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
             if recording:
                 qpos_out[rec] = q
                 tau_out[rec] = np.linalg.norm(data.ctrl.reshape(nb, 3), axis=1)
-                if residual:
-                    res_out[rec] = data.qfrc_applied[:6]
+                if residual:  # the applied part and the root's damping
+                    res_out[rec] = data.qfrc_applied[:6] - kd[:6] * v[:6]
             mujoco.mj_step(model, data)
             if recording:
                 _contacts(model, data, floor, side_of, res_out[rec], rec, grf, zmp, zmp_out, f6, bw)
