@@ -21,7 +21,7 @@ from ._common import Parser, UsageError, one_line_warnings
 __all__ = ["main", "build_parser"]
 
 #: Command modules, in the order ``hhtsim --help`` lists them.
-COMMAND_MODULES = ("analysis", "batch", "blend", "demo", "physics", "render")
+COMMAND_MODULES = ("analysis", "batch", "blend", "demo", "physics", "render", "simulate")
 
 
 def build_parser() -> Parser:

@@ -89,17 +89,22 @@ class Simulation:
 
 
 def _quat_err(q: np.ndarray, q_ref: np.ndarray) -> np.ndarray:
-    """(N, 3) rotation vector of q^-1 q_ref in q's frame (w-first quaternions (N, 4))."""
-    w0, v0 = q[:, 0], -q[:, 1:]
-    w1, v1 = q_ref[:, 0], q_ref[:, 1:]
-    w = w0 * w1 - np.einsum("ij,ij->i", v0, v1)
-    v = w0[:, None] * v1 + w1[:, None] * v0 + np.cross(v0, v1)
-    s = np.where(w < 0, -1.0, 1.0)
-    w, v = w * s, v * s[:, None]
-    n = np.linalg.norm(v, axis=1)
-    angle = 2 * np.arctan2(n, w)
-    scale = np.where(n > 1e-12, angle / np.maximum(n, 1e-12), 2.0)
-    return v * scale[:, None]
+    """(N, 3) rotation vector of q^-1 q_ref in q's frame (w-first quaternions (N, 4)).
+
+    Written out (no ``np.cross``): it runs twice per 2 ms step."""
+    w0, x0, y0, z0 = q[:, 0], -q[:, 1], -q[:, 2], -q[:, 3]
+    w1, x1, y1, z1 = q_ref[:, 0], q_ref[:, 1], q_ref[:, 2], q_ref[:, 3]
+    w = w0 * w1 - x0 * x1 - y0 * y1 - z0 * z1
+    v = np.empty((len(q), 3))
+    v[:, 0] = w0 * x1 + w1 * x0 + y0 * z1 - z0 * y1
+    v[:, 1] = w0 * y1 + w1 * y0 + z0 * x1 - x0 * z1
+    v[:, 2] = w0 * z1 + w1 * z0 + x0 * y1 - y0 * x1
+    s = np.sign(w) + (w == 0)
+    n = np.sqrt((v * v).sum(axis=1))
+    angle = 2 * np.arctan2(n, w * s)
+    scale = s * np.where(n > 1e-12, angle / np.maximum(n, 1e-12), 2.0)
+    v *= scale[:, None]
+    return v
 
 
 def _interp(x: np.ndarray, idx: np.ndarray, w: np.ndarray) -> np.ndarray:
@@ -214,6 +219,7 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
     tau_out = np.zeros((T, nb))
     falls = []
     f6 = np.zeros(6)
+    rot_err = np.zeros(3)
     rec = 0
     bw = sim.mass_kg * GRAVITY
     every = max(1, S // 50)
@@ -225,8 +231,8 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
             if residual:
                 wrench = f_steps[s, :6].copy()
                 wrench[:3] += kp[:3] * (q_steps[s, :3] - q[:3]) + kd[:3] * v_steps[s, :3]
-                wrench[3:] += (kp[3:6] * _quat_err(q[None, 3:7], qr_steps[s][None])[0]
-                               + kd[3:6] * v_steps[s, 3:6])
+                mujoco.mju_subQuat(rot_err, qr_steps[s], q[3:7])
+                wrench[3:] += kp[3:6] * rot_err + kd[3:6] * v_steps[s, 3:6]
                 data.qfrc_applied[:6] = wrench
             recording = rec < T and s == frame_step[rec]
             if recording and rec > 0 and starts[rec]:

@@ -1,0 +1,82 @@
+"""``hhtsim simulate FILE.bvh -o OUTDIR``: perform a clip on a simulated MuJoCo humanoid.
+
+Writes ``simulated.bvh`` (the physics-projected motion, same skeleton and channels),
+``simulation.json`` (``"format": "hhtsim.simulation"``, strict JSON) and ``simulation.png``
+(the figures frame by frame).
+"""
+
+from __future__ import annotations
+
+import time
+
+from ._common import InFile, add_quiet, check_input_file, load_for_decomposition, made_output_dir, number
+
+__all__ = ["register"]
+
+
+def register(sub) -> None:
+    s = sub.add_parser(
+        "simulate", help="perform a BVH on a simulated humanoid (inverse-dynamics + PD tracking, "
+                         "a residual root wrench as the measure): simulated BVH, report, plot")
+    s.add_argument("file", metavar="FILE.bvh")
+    s.add_argument("-o", "--output", metavar="OUTDIR", required=True,
+                   help="folder for simulated.bvh, simulation.json and simulation.png")
+    s.add_argument("--no-residual", action="store_true",
+                   help="no root residual: the character balances on its own; falls are reported")
+    s.add_argument("--mass", metavar="KG", type=number(float, lo=20, hi=300), default=None,
+                   help="body mass in kg (default: BMI 22 x height^2)")
+    s.add_argument("--model", metavar="MODEL.xml", default=None,
+                   help="replay humanoid to start from (default: a models/ humanoid of this "
+                        "skeleton, else one built for it)")
+    s.add_argument("--seconds", metavar="S", type=number(float, lo=0, lo_open=True), default=None,
+                   help="simulate only the first S seconds")
+    s.add_argument("--keep-rest-frame", action="store_true", help="do not drop a detected rest-pose frame 0")
+    s.add_argument("--no-plot", action="store_true", help="do not draw simulation.png")
+    add_quiet(s)
+    s.set_defaults(func=_cmd_simulate)
+
+
+def _cmd_simulate(args) -> int:
+    from ..errors import ParameterError
+    from ..io.bvh import write_bvh
+    from ..io.jsonio import write_json
+    from ..physics.check import require_judgeable
+    from ..physics.mjcf import load_model
+    from ..physics.simmodel import build_sim_model
+    from ..physics.simreport import simulation_report
+    from ..physics.simulate import simulate
+
+    check_input_file(args.file, "FILE.bvh")
+    if args.model is not None:
+        check_input_file(args.model, "--model")
+    body = load_model(args.model) if args.model is not None else None
+    with InFile(args.file):
+        motion = load_for_decomposition(args.file, keep_rest_frame=args.keep_rest_frame)
+        require_judgeable(motion)
+        if args.seconds is not None:
+            motion = motion.with_values(motion.values[: max(3, int(round(args.seconds * motion.fps)))])
+        if motion.n_frames < 3:
+            raise ParameterError(f"{args.file}: {motion.n_frames} frames; a simulation needs >= 3")
+        if body is not None:
+            body.check_motion(motion)
+    with made_output_dir(args.output) as out:
+        with InFile(args.file):
+            sim = build_sim_model(motion, mass_kg=args.mass, humanoid=body)
+            t0 = time.perf_counter()
+            result = simulate(motion, sim, residual=not args.no_residual)
+            compute_s = time.perf_counter() - t0
+        report = simulation_report(motion, result, source=str(args.file), compute_s=compute_s)
+        write_bvh(result.motion, out / "simulated.bvh")
+        write_json(out / "simulation.json", report)
+        if not args.no_plot:
+            from ..render.sim_plot import plot_simulation
+
+            plot_simulation(report, out / "simulation.png")
+    tr = report["tracking_mm"]["global"]["median"]
+    rf = report["residual_force"]["pct_body_weight"]["rms"]
+    falls = report["falls"]
+    when = (" at " + ", ".join(f"{f['time_s']:.2f} s" for f in falls[:5])) if falls else ""
+    print(f"{args.file}: {motion.n_frames} frames simulated; MPJPE median {tr:.1f} mm, "
+          f"residual force RMS {rf:.1f} % of body weight, {len(falls)} fall(s){when}; "
+          f"{report['compute_s_per_motion_s']:.3f} s of compute per s of motion -> {out}")
+    return 0
