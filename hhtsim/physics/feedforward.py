@@ -30,6 +30,8 @@ CONTACT_SPEED = 0.6
 #: A root faster than this (m/s) between two frames is a cut, not motion (a sprinter's
 #: pelvis stays under 10 m/s).
 CUT_SPEED_M_S = 12.0
+#: Weight of the root torque against the force in the contact fit, per height (1/m).
+TORQUE_WEIGHT = 2.0
 
 
 def _ball_adr(model, n_balls: int):
@@ -152,7 +154,7 @@ def feedforward_torques(sim, qpos: np.ndarray, qvel: np.ndarray, qacc: np.ndarra
     out = np.empty_like(qvel)
     jacp = np.zeros((3, model.nv))
     # force rows in N, torque rows in N m per (height / 2): both matter alike
-    wrow = np.concatenate([np.ones(3), np.full(3, 2.0 / H)])
+    wrow = np.concatenate([np.ones(3), np.full(3, TORQUE_WEIGHT / H)])
     reg = 1e-3
     try:
         for t in range(T):

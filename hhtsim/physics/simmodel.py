@@ -53,6 +53,10 @@ FLOOR_FRICTION = 1.0
 #: Natural frequency (Hz) and damping ratio of the joint PD loops.
 JOINT_FREQ_HZ = 6.0
 JOINT_ZETA = 1.0
+#: Natural frequency (Hz) of the root's residual PD loop.
+ROOT_FREQ_HZ = 2.0
+#: Contact softness of the feet on the floor (MuJoCo solref: time constant s, damping ratio).
+CONTACT_SOLREF = (0.02, 1.0)
 #: Rotor inertia added to every joint (kg m^2) for a 70 kg, 1.7 m figure (scaled by m H^2).
 ARMATURE_KG_M2 = 0.02
 LIMIT_MARGIN_DEG = 20.0
@@ -345,8 +349,8 @@ def build_sim_model(reference: Motion, *, mass_kg: float | None = None,
     xml = xml_text(damping)
     model = _compiled(xml)
     kd = model.dof_damping.copy()
-    # the root loop (the residual): about 2 Hz, critically damped, on the whole body
-    wr = 2 * np.pi * 2.0
+    # the root loop (the residual): critically damped, on the whole body
+    wr = 2 * np.pi * ROOT_FREQ_HZ
     kp[:3], kd[:3] = total * wr * wr, 2 * total * wr
     kp[3:6], kd[3:6] = diag[3:6] * wr * wr, 2 * diag[3:6] * wr
     foot_geoms = {side: tuple(mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g)
@@ -378,6 +382,7 @@ def _sim_xml(sk, hum, root, kept, balls, geoms, body_mass, limits, armature, dam
     default = ET.SubElement(top, "default")
     # body geoms collide with the floor only (contype 2 never meets conaffinity 1 of another body)
     ET.SubElement(default, "geom", contype="2", conaffinity="1", condim="3",
+                  solref=_fmt(CONTACT_SOLREF),
                   friction=f"{FLOOR_FRICTION} 0.01 0.001", rgba="0.75 0.72 0.68 1")
     ET.SubElement(default, "joint", armature=repr(armature))
     world = ET.SubElement(top, "worldbody")

@@ -88,55 +88,46 @@ class Simulation:
         return self.mass_kg * GRAVITY
 
 
-def _quat_err(q: np.ndarray, q_ref: np.ndarray) -> np.ndarray:
-    """(N, 3) rotation vector of q^-1 q_ref in q's frame (w-first quaternions (N, 4)).
-
-    Written out (no ``np.cross``): it runs twice per 2 ms step."""
-    w0, x0, y0, z0 = q[:, 0], -q[:, 1], -q[:, 2], -q[:, 3]
-    w1, x1, y1, z1 = q_ref[:, 0], q_ref[:, 1], q_ref[:, 2], q_ref[:, 3]
-    w = w0 * w1 - x0 * x1 - y0 * y1 - z0 * z1
-    v = np.empty((len(q), 3))
-    v[:, 0] = w0 * x1 + w1 * x0 + y0 * z1 - z0 * y1
-    v[:, 1] = w0 * y1 + w1 * y0 + z0 * x1 - x0 * z1
-    v[:, 2] = w0 * z1 + w1 * z0 + x0 * y1 - y0 * x1
-    s = np.sign(w) + (w == 0)
-    n = np.sqrt((v * v).sum(axis=1))
-    angle = 2 * np.arctan2(n, w * s)
-    scale = s * np.where(n > 1e-12, angle / np.maximum(n, 1e-12), 2.0)
-    v *= scale[:, None]
-    return v
-
-
 def _interp(x: np.ndarray, idx: np.ndarray, w: np.ndarray) -> np.ndarray:
     wb = w.reshape((-1,) + (1,) * (x.ndim - 1))
     return (1 - wb) * x[idx] + wb * x[np.minimum(idx + 1, len(x) - 1)]
 
 
+def _hull(points: np.ndarray) -> list:
+    """Convex hull (counter-clockwise vertices) of a few xy points: Andrew's monotone chain
+    (a handful of contacts per frame; cheaper than Qhull's setup)."""
+    pts = sorted({(round(float(x), 9), round(float(y), 9)) for x, y in points})
+    if len(pts) <= 2:
+        return pts
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower, upper = [], []
+    for p in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return lower[:-1] + upper[:-1]
+
+
 def _support_distance(points: np.ndarray, p: np.ndarray) -> float:
     """Distance (m) of p outside the convex hull of points (xy), 0 inside."""
-    from scipy.spatial import ConvexHull, QhullError
-
-    pts = np.unique(np.round(points, 9), axis=0)
-    if len(pts) >= 3:
-        try:
-            hull = ConvexHull(pts)
-            eq = hull.equations  # n . x + d <= 0 inside
-            if np.all(eq[:, :2] @ p + eq[:, 2] <= 1e-12):
-                return 0.0
-            pts = pts[hull.vertices]
-            segs = [(pts[i], pts[(i + 1) % len(pts)]) for i in range(len(pts))]
-        except QhullError:
-            segs = [(pts[i], pts[i + 1]) for i in range(len(pts) - 1)]
-    elif len(pts) == 2:
-        segs = [(pts[0], pts[1])]
-    else:
-        return float(np.linalg.norm(p - pts[0]))
-    best = np.inf
-    for a, b in segs:
-        ab = b - a
-        t = np.clip(np.dot(p - a, ab) / max(np.dot(ab, ab), 1e-30), 0, 1)
-        best = min(best, float(np.linalg.norm(p - (a + t * ab))))
-    return best
+    hull = np.array(_hull(points))
+    if len(hull) == 1:
+        return float(np.linalg.norm(p - hull[0]))
+    a, b = hull, np.roll(hull, -1, axis=0)
+    ab = b - a
+    if len(hull) >= 3:
+        inside = (ab[:, 0] * (p[1] - a[:, 1]) - ab[:, 1] * (p[0] - a[:, 0])) >= 0
+        if inside.all():
+            return 0.0
+    t = np.clip(((p - a) * ab).sum(axis=1) / np.maximum((ab * ab).sum(axis=1), 1e-30), 0, 1)
+    return float(np.linalg.norm(a + t[:, None] * ab - p, axis=1).min())
 
 
 def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
@@ -169,6 +160,7 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
     sim.humanoid.check_motion(motion)
     if motion.n_frames < 3:
         raise ParameterError(f"a simulation needs >= 3 frames, the motion has {motion.n_frames}")
+    skeleton = motion.skeleton  # the output's (a shipped model's may differ in unused OFFSETs)
     motion = motion.replace(skeleton=sim.skeleton)
     # a private copy: with the residual, the root's damping is the model's (implicit) damping
     model = copy.copy(sim.model())
@@ -178,9 +170,9 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
     qref, vref, aref, starts = reference_state(motion, sim)
     ff = feedforward_torques(sim, qref, vref, aref, fps) if feedforward else np.zeros_like(vref)
     nb = len(sim.balls)
-    qa, va = _ball_adr(model, nb)
+    qa, _ = _ball_adr(model, nb)  # the ball dofs are 6..nv-1, in order
     kp, kd = sim.kp, sim.kd
-    kp_b, kd_b = kp[va], kd[va]
+    kp_b, kd_b = kp[6:], kd[6:]
     frame_step = np.round(np.arange(T) / (fps * dt)).astype(int)
     S = int(frame_step[-1]) + 1
     pos_f = np.minimum(np.arange(S) * dt * fps, T - 1)
@@ -190,9 +182,14 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
     v_steps = _interp(vref, idx, w)
     f_steps = _interp(ff, idx, w)
     qb_steps = q_steps[:, qa].reshape(S, nb, 4)
-    qb_steps /= np.linalg.norm(qb_steps, axis=2, keepdims=True)
-    qr_steps = q_steps[:, 3:7] / np.linalg.norm(q_steps[:, 3:7], axis=1, keepdims=True)
-    ctrl_ff = f_steps[:, va] + kd_b * v_steps[:, va]
+    q_steps[:, qa] = (qb_steps / np.linalg.norm(qb_steps, axis=2, keepdims=True)).reshape(S, -1)
+    q_steps[:, 3:7] /= np.linalg.norm(q_steps[:, 3:7], axis=1, keepdims=True)
+    ctrl_ff = f_steps[:, 6:] + kd_b * v_steps[:, 6:]
+    # the residual's feed-forward: what the planned contacts cannot supply, plus kd x v_ref
+    # (the -kd x v part is the root's implicit damping)
+    root_ff = f_steps[:, :6] + kd[:6] * v_steps[:, :6]
+    kp_root = kp[:6]
+    err = np.zeros(model.nv)
 
     floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "floor")
     side_of = np.full(model.ngeom, -1)
@@ -204,8 +201,16 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
     trunk_geom = np.isin(model.geom_bodyid, list(trunk_bodies))
     fall_m = FALL_DISTANCE * sim.height_m
 
+    feet = np.flatnonzero(side_of >= 0)
+
     def reset(k: int) -> None:
+        """Start from the reference at frame k, lifted out of the floor (a sole below it would
+        start with a kick of several body weights)."""
         data.qpos[:], data.qvel[:] = qref[k], vref[k]
+        mujoco.mj_kinematics(model, data)
+        if feet.size:
+            low = float((data.geom_xpos[feet, 2] - model.geom_size[feet, 0]).min())
+            data.qpos[2] += max(0.0, sim.floor_m - low)
         data.qacc_warmstart[:] = 0
         mujoco.mj_forward(model, data)
 
@@ -219,24 +224,20 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
     tau_out = np.zeros((T, nb))
     falls = []
     f6 = np.zeros(6)
-    rot_err = np.zeros(3)
     rec = 0
     bw = sim.mass_kg * GRAVITY
     every = max(1, S // 50)
     with _progress(f"simulate {T} frames", total=S, unit="step", show=progress) as bar:
         for s in range(S):
-            q, v = data.qpos, data.qvel
-            err = _quat_err(q[qa].reshape(nb, 4), qb_steps[s]).ravel()
-            data.ctrl[:] = kp_b * err + ctrl_ff[s]
-            if residual:
-                wrench = f_steps[s, :6].copy()
-                wrench[:3] += kp[:3] * (q_steps[s, :3] - q[:3]) + kd[:3] * v_steps[s, :3]
-                mujoco.mju_subQuat(rot_err, qr_steps[s], q[3:7])
-                wrench[3:] += kp[3:6] * rot_err + kd[3:6] * v_steps[s, 3:6]
-                data.qfrc_applied[:6] = wrench
             recording = rec < T and s == frame_step[rec]
             if recording and rec > 0 and starts[rec]:
                 reset(rec)
+            q, v = data.qpos, data.qvel
+            # PD errors of every dof in one call: world position and local rotation vectors
+            mujoco.mj_differentiatePos(model, err, 1.0, q, q_steps[s])
+            data.ctrl[:] = kp_b * err[6:] + ctrl_ff[s]
+            if residual:
+                data.qfrc_applied[:6] = kp_root * err[:6] + root_ff[s]
             if recording:
                 qpos_out[rec] = q
                 tau_out[rec] = np.linalg.norm(data.ctrl.reshape(nb, 3), axis=1)
@@ -255,7 +256,7 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
             if (s + 1) % every == 0:
                 bar.update(every)
         bar.update(S - (S // every) * every)
-    out = _to_motion(motion, sim, qpos_out)
+    out = _to_motion(motion, sim, qpos_out).replace(skeleton=skeleton)
     return Simulation(motion=out, residual=residual, residual_force_n=res_out[:, :3],
                       residual_torque_nm=res_out[:, 3:], grf_n=grf, zmp_m=zmp,
                       zmp_outside_m=zmp_out, joint_torque_nm=tau_out, falls=tuple(falls),
@@ -266,31 +267,35 @@ def _contacts(model, data, floor, side_of, wrench, t, grf, zmp, zmp_out, f6, bw)
     """Ground reaction per foot and the ZMP of (contacts + residual) at frame t."""
     import mujoco
 
-    pts, F, M = [], np.zeros(3), np.zeros(3)
-    for i in range(data.ncon):
-        c = data.contact[i]
-        g1, g2 = int(c.geom[0]), int(c.geom[1])
-        if floor not in (g1, g2):
-            continue
-        mujoco.mj_contactForce(model, data, i, f6)
-        f = c.frame.reshape(3, 3).T @ f6[:3]
-        if g1 != floor:  # the force is on geom2; make it the floor's push on the body
-            f = -f
-        body_geom = g2 if g1 == floor else g1
-        k = side_of[body_geom]
-        if k >= 0:
-            grf[t, k] += f
-        F += f
-        M += np.cross(c.pos, f)
-        pts.append(c.pos[:2].copy())
+    n = data.ncon
+    if n == 0:
+        return
+    geom = data.contact.geom
+    on_floor = np.flatnonzero((geom[:, 0] == floor) | (geom[:, 1] == floor))
+    if not on_floor.size:
+        return
+    frames = data.contact.frame[on_floor].reshape(-1, 3, 3)
+    pos = data.contact.pos[on_floor]
+    forces = np.empty((len(on_floor), 3))
+    for k, i in enumerate(on_floor):
+        mujoco.mj_contactForce(model, data, int(i), f6)
+        forces[k] = f6[:3]
+    f = np.einsum("kji,kj->ki", frames, forces)  # contact frame (rows) -> world
+    g1, g2 = geom[on_floor, 0], geom[on_floor, 1]
+    f[g1 != floor] *= -1  # the force acts on geom2: make it the floor's push on the body
+    side = side_of[np.where(g1 == floor, g2, g1)]
+    for k in (0, 1):
+        grf[t, k] = f[side == k].sum(axis=0)
+    F = f.sum(axis=0)
+    M = np.cross(pos, f).sum(axis=0)
     # the residual acts at the root's origin, its torque in the root's frame
     R = data.xmat[1].reshape(3, 3)
     F_tot = F + wrench[:3]
     M_tot = M + np.cross(data.xpos[1], wrench[:3]) + R @ wrench[3:]
-    if pts and F_tot[2] > 0.2 * bw:
+    if F_tot[2] > 0.2 * bw:
         p = np.array([-M_tot[1], M_tot[0]]) / F_tot[2]
         zmp[t] = p
-        zmp_out[t] = _support_distance(np.array(pts), p)
+        zmp_out[t] = _support_distance(pos[:, :2], p)
 
 
 def _fall_cause(model, data, floor, trunk_geom, q, q_ref, fall_m) -> str | None:
