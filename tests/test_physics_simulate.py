@@ -70,13 +70,17 @@ def test_the_simulation_is_deterministic(demo_run):
     assert np.array_equal(again.grf_n, r.grf_n)
 
 
-def test_the_feet_carry_the_body_and_the_residual_is_small_on_a_clean_clip(demo_run):
-    m, sim, r = demo_run
+def test_the_feet_carry_the_body_and_the_residual_is_small_on_a_clean_clip():
+    m = _clip("perfume/C_test.bvh", 2.0)
+    sim = build_sim_model(m)
+    r = simulate(m, sim, progress=False)
     bw = r.body_weight_n
     support = np.linalg.norm(r.grf_n.sum(axis=1), axis=1) / bw
     assert 0.7 < np.median(support) < 1.3
     res = np.linalg.norm(r.residual_force_n, axis=1) / bw
-    assert np.median(res) < 0.3
+    assert np.median(res) < 0.15
+    g, _ = mpjpe_mm(m, r.motion, sim.segments)
+    assert np.median(g) < 20.0
 
 
 def test_a_lowered_clip_needs_more_residual(demo_run):

@@ -4,7 +4,7 @@
 depths, which capture does not get right (a sole 2 cm under the floor pushes several body
 weights; one 2 mm above pushes nothing). So the inverse dynamics run with contacts off, and
 the root wrench they need (what the floor would supply) is distributed over the reference's
-contacts: the foot spheres near the floor and slow, each with a linearised friction cone of
+contacts: the geoms (foot spheres, and any other part in floor work) near the floor and slow, each with a linearised friction cone of
 :data:`CONE_FRICTION` (four edges, non-negative weights; least squares, ``scipy.optimize.nnls``).
 Their forces, mapped through the contact Jacobians, come off the joint torques; what they
 cannot supply stays at the root: the feed-forward part of the residual.
@@ -134,14 +134,20 @@ def feedforward_torques(sim, qpos: np.ndarray, qvel: np.ndarray, qacc: np.ndarra
     model = sim.model()
     data = mujoco.MjData(model)
     T = len(qpos)
-    geoms = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, n)
-             for names in sim.foot_geoms.values() for n in names]
+    # every body geom may be planned as a contact (feet, and hands, knees or the back in floor
+    # work): its lowest point, a sphere's bottom or a capsule's lower cap
+    floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "floor")
+    geoms = [g for g in range(model.ngeom) if g != floor and model.geom_bodyid[g] > 0]
     radius = model.geom_size[geoms, 0]
+    half = np.where(model.geom_type[geoms] == int(mujoco.mjtGeom.mjGEOM_CAPSULE),
+                    model.geom_size[geoms, 1], 0.0)
     centres = np.empty((T, len(geoms), 3))
     for t in range(T):
         data.qpos[:] = qpos[t]
         mujoco.mj_kinematics(model, data)
-        centres[t] = data.geom_xpos[geoms]
+        axis = data.geom_xmat[geoms].reshape(-1, 3, 3)[:, :, 2]  # capsule axis, world
+        ends = data.geom_xpos[geoms][:, None] + np.array([-1.0, 1.0])[None, :, None] * (half[:, None] * axis)[:, None]
+        centres[t] = ends[np.arange(len(geoms)), ends[:, :, 2].argmin(axis=1)]
     H = sim.height_m
     near = centres[:, :, 2] - radius - sim.floor_m <= CONTACT_HEIGHT * H
     if fps is not None and T > 1:

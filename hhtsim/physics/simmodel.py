@@ -51,7 +51,7 @@ SEGMENT_MASS_FRACTIONS = MappingProxyType({
 TIMESTEP_S = 0.002
 FLOOR_FRICTION = 1.0
 #: Natural frequency (Hz) and damping ratio of the joint PD loops.
-JOINT_FREQ_HZ = 6.0
+JOINT_FREQ_HZ = 20.0
 JOINT_ZETA = 1.0
 #: Natural frequency (Hz) of the root's residual PD loop.
 ROOT_FREQ_HZ = 2.0
