@@ -128,3 +128,17 @@ def test_warnings_are_one_line_each(folder, capsys, blend_cache_dir, tmp_path):
     want = ("hhtsim: warning: beat alignment of b onto a skipped: 1 and 17 beat(s) found in their parts "
             "(at least 2 each needed); b keeps its own speed")
     assert err == [want], err
+
+
+def test_blend_simulate_writes_the_simulation_beside_the_blend(folder, blend_cache_dir, tmp_path, capsys):
+    from hhtsim.io.bvh import read_bvh
+
+    scen = _scenario(folder, "sim")
+    out = tmp_path / "out"
+    assert main(["blend", str(scen), "-o", str(out), "--cache", str(blend_cache_dir), "--simulate", "-q"]) == 0
+    assert "simulation of the blend" in capsys.readouterr().out
+    rep = loads_strict((out / "simulation.json").read_text())
+    blend = read_bvh(out / "blend.bvh")
+    assert rep["format"] == "hhtsim.simulation" and rep["frames"] == blend.n_frames
+    assert read_bvh(out / "simulated.bvh").n_frames == blend.n_frames
+    assert (out / "simulation.png").is_file()

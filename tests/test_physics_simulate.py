@@ -141,3 +141,4 @@ def test_cli_simulate_bad_input_is_one_line_exit_2(tmp_path, capsys):
     bad.write_text("HIERARCHY\nROOT Hips\n{\n")
     one_line_error(capsys, main(["simulate", str(bad), "-o", str(tmp_path / "o2")]), "bad.bvh")
     assert not (tmp_path / "o").exists() and not (tmp_path / "o2").exists()
+

@@ -59,6 +59,9 @@ def _add_post_step_arguments(b) -> None:
     from .render import add_blend_render_arguments
 
     add_blend_render_arguments(b)
+    from .simulate import add_blend_simulate_argument
+
+    add_blend_simulate_argument(b)
 
 
 def _validate_post_steps(args) -> None:
@@ -79,6 +82,10 @@ def post_steps(args) -> list[PostStep]:
         from .physics import blend_check_step
 
         steps.append(blend_check_step)
+    if getattr(args, "simulate", False):
+        from .simulate import blend_simulate_step
+
+        steps.append(blend_simulate_step)
     if getattr(args, "render", False):  # last: it shows what the steps before delivered
         from .render import blend_render_step
 

@@ -11,7 +11,7 @@ import time
 
 from ._common import InFile, add_quiet, check_input_file, load_for_decomposition, made_output_dir, number
 
-__all__ = ["register"]
+__all__ = ["add_blend_simulate_argument", "blend_simulate_step", "register"]
 
 
 def register(sub) -> None:
@@ -36,15 +36,61 @@ def register(sub) -> None:
     s.set_defaults(func=_cmd_simulate)
 
 
-def _cmd_simulate(args) -> int:
-    from ..errors import ParameterError
+def add_blend_simulate_argument(b) -> None:
+    """``--simulate`` for ``hhtsim blend``."""
+    b.add_argument("--simulate", action="store_true",
+                   help="perform the blend on a simulated humanoid fitted to the base dance "
+                        "(residual on): OUTDIR/simulated.bvh, simulation.json, simulation.png")
+
+
+def blend_simulate_step(args, result, written) -> None:
+    """Simulate the blend (``written["simulated_bvh"]``, ``["simulation"]``, ``["simulation_plot"]``)."""
+    from pathlib import Path
+
+    from ..physics.check import humanoid_for_blend
+    from ..physics.simmodel import build_sim_model
+
+    out = Path(written["bvh"]).parent
+    sim = build_sim_model(result.motion, humanoid=humanoid_for_blend(result))
+    paths = _simulate_and_write(result.motion, sim, out, source=str(written["bvh"]),
+                                residual=True, plot=True, progress=not getattr(args, "quiet", False))
+    written.update(paths)
+    print(f"\nsimulation of the blend: {paths['line']}")
+
+
+def _simulate_and_write(motion, sim, out, *, source: str, residual: bool, plot: bool,
+                        progress: bool) -> dict:
+    """Simulate, write simulated.bvh, simulation.json (and .png); the paths and a summary line."""
     from ..io.bvh import write_bvh
     from ..io.jsonio import write_json
+    from ..physics.simreport import simulation_report
+    from ..physics.simulate import simulate
+
+    t0 = time.perf_counter()
+    result = simulate(motion, sim, residual=residual, progress=progress)
+    compute_s = time.perf_counter() - t0
+    report = simulation_report(motion, result, source=source, compute_s=compute_s)
+    paths = {"simulated_bvh": write_bvh(result.motion, out / "simulated.bvh"),
+             "simulation": write_json(out / "simulation.json", report)}
+    if plot:
+        from ..render.sim_plot import plot_simulation
+
+        paths["simulation_plot"] = plot_simulation(report, out / "simulation.png")
+    tr = report["tracking_mm"]["global"]["median"]
+    rf = report["residual_force"]["pct_body_weight"]["rms"]
+    falls = report["falls"]
+    when = (" at " + ", ".join(f"{f['time_s']:.2f} s" for f in falls[:5])) if falls else ""
+    paths["line"] = (f"{motion.n_frames} frames simulated; MPJPE median {tr:.1f} mm, residual "
+                     f"force RMS {rf:.1f} % of body weight, {len(falls)} fall(s){when}; "
+                     f"{report['compute_s_per_motion_s']:.3f} s of compute per s of motion -> {out}")
+    return paths
+
+
+def _cmd_simulate(args) -> int:
+    from ..errors import ParameterError
     from ..physics.check import require_judgeable
     from ..physics.mjcf import load_model
     from ..physics.simmodel import build_sim_model
-    from ..physics.simreport import simulation_report
-    from ..physics.simulate import simulate
 
     check_input_file(args.file, "FILE.bvh")
     if args.model is not None:
@@ -62,21 +108,8 @@ def _cmd_simulate(args) -> int:
     with made_output_dir(args.output) as out:
         with InFile(args.file):
             sim = build_sim_model(motion, mass_kg=args.mass, humanoid=body)
-            t0 = time.perf_counter()
-            result = simulate(motion, sim, residual=not args.no_residual)
-            compute_s = time.perf_counter() - t0
-        report = simulation_report(motion, result, source=str(args.file), compute_s=compute_s)
-        write_bvh(result.motion, out / "simulated.bvh")
-        write_json(out / "simulation.json", report)
-        if not args.no_plot:
-            from ..render.sim_plot import plot_simulation
-
-            plot_simulation(report, out / "simulation.png")
-    tr = report["tracking_mm"]["global"]["median"]
-    rf = report["residual_force"]["pct_body_weight"]["rms"]
-    falls = report["falls"]
-    when = (" at " + ", ".join(f"{f['time_s']:.2f} s" for f in falls[:5])) if falls else ""
-    print(f"{args.file}: {motion.n_frames} frames simulated; MPJPE median {tr:.1f} mm, "
-          f"residual force RMS {rf:.1f} % of body weight, {len(falls)} fall(s){when}; "
-          f"{report['compute_s_per_motion_s']:.3f} s of compute per s of motion -> {out}")
+            paths = _simulate_and_write(motion, sim, out, source=str(args.file),
+                                        residual=not args.no_residual, plot=not args.no_plot,
+                                        progress=not args.quiet)
+    print(f"{args.file}: {paths['line']}")
     return 0

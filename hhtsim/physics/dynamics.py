@@ -156,6 +156,20 @@ def finite_velocities(model, qpos: np.ndarray, fps: float) -> np.ndarray:
     return v
 
 
+def velocities_accelerations(model, qpos: np.ndarray, fps: float, cutoff_hz: float):
+    """(T, nv) velocities and (T, nv) accelerations at the frames of ``qpos`` (T >= 3): the
+    low-passed finite differences, averaged to the frames, and their differences."""
+    v_mid = _lowpass(finite_velocities(model, qpos, fps), fps, cutoff_hz)
+    T = len(qpos)
+    qvel = np.empty((T, model.nv))
+    qvel[1:-1] = 0.5 * (v_mid[1:] + v_mid[:-1])
+    qvel[0], qvel[-1] = v_mid[0], v_mid[-1]
+    qacc = np.empty((T, model.nv))
+    qacc[1:-1] = np.diff(v_mid, axis=0) * fps
+    qacc[0], qacc[-1] = qacc[1], qacc[-2]
+    return qvel, qacc
+
+
 def _lowpass(x: np.ndarray, fps: float, cutoff_hz: float) -> np.ndarray:
     from scipy.signal import butter, filtfilt
 
@@ -191,15 +205,8 @@ def root_wrench(motion: Motion, humanoid: Humanoid, *, cutoff_hz: float = 6.0,
     motion = motion.replace(skeleton=humanoid.skeleton)
     model = _twin_model(humanoid)
     qpos, mpos, mquat = _ball_qpos(motion, humanoid, model)
-    fps = motion.fps
-    v_mid = _lowpass(finite_velocities(model, qpos, fps), fps, cutoff_hz)
+    qvel, qacc = velocities_accelerations(model, qpos, motion.fps, cutoff_hz)
     T = motion.n_frames
-    qvel = np.empty((T, model.nv))
-    qvel[1:-1] = 0.5 * (v_mid[1:] + v_mid[:-1])
-    qvel[0], qvel[-1] = v_mid[0], v_mid[-1]
-    qacc = np.empty((T, model.nv))
-    qacc[1:-1] = np.diff(v_mid, axis=0) * fps
-    qacc[0], qacc[-1] = qacc[1], qacc[-2]
 
     sk = motion.skeleton
     plan = joint_plan(sk)

@@ -15,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..motion.motion import Motion
-from .dynamics import _lowpass, euler_quat_wxyz, finite_velocities
+from .dynamics import euler_quat_wxyz, velocities_accelerations
 
 __all__ = ["CONE_FRICTION", "CUT_SPEED_M_S", "VELOCITY_CUTOFF_HZ", "feedforward_torques",
            "reference_state", "segment_starts"]
@@ -86,12 +86,8 @@ def reference_state(motion: Motion, sim):
     for a, b in zip(bounds[:-1], bounds[1:]):
         if b - a < 3:  # a lone frame (a calibration pose before the take): no motion
             continue
-        v_mid = _lowpass(finite_velocities(model, qpos[a:b], motion.fps), motion.fps,
-                         VELOCITY_CUTOFF_HZ)
-        qvel[a + 1: b - 1] = 0.5 * (v_mid[1:] + v_mid[:-1])
-        qvel[a], qvel[b - 1] = v_mid[0], v_mid[-1]
-        qacc[a + 1: b - 1] = np.diff(v_mid, axis=0) * motion.fps
-        qacc[a], qacc[b - 1] = qacc[a + 1], qacc[b - 2]
+        qvel[a:b], qacc[a:b] = velocities_accelerations(model, qpos[a:b], motion.fps,
+                                                        VELOCITY_CUTOFF_HZ)
     return qpos, qvel, qacc, starts
 
 
