@@ -27,11 +27,10 @@ from hhtsim.io.bvh import read_bvh
 from hhtsim.motion.ops import drop_rest_frame
 from hhtsim.physics.artefacts import drift_root, leg_jitter, shift_floor
 from hhtsim.physics.simmodel import build_sim_model
-from hhtsim.physics.simreport import mpjpe_mm
+from hhtsim.physics.simreport import PERFORMED_MM, mpjpe_mm
 from hhtsim.physics.simulate import simulate
 
 SHARED = Path(__file__).resolve().parents[1].parent / "shared"
-PERFORMED_MM = 100.0
 ARTEFACTS = {
     "lowered 5 cm": lambda m: shift_floor(m, -0.05),
     "drift 8 mm/frame": lambda m: drift_root(m, 8.0),

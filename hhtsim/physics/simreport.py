@@ -14,7 +14,11 @@ from ..motion.kinematics import forward_kinematics
 from ..motion.motion import Motion
 from .simulate import Simulation
 
-__all__ = ["TORQUE_LIMITS_NM", "mpjpe_mm", "simulation_report"]
+__all__ = ["PERFORMED_MM", "TORQUE_LIMITS_NM", "mpjpe_mm", "simulation_report"]
+
+#: A clip counts as performed when its global MPJPE median stays under this (mm) and, without
+#: the residual, the character never fell.
+PERFORMED_MM = 100.0
 
 #: Plausible peak joint torque (N m) for a 75 kg adult, by the segment the joint moves (scaled
 #: by body mass): rounded-up peak isometric / dynamic strengths from the biomechanics
@@ -91,7 +95,7 @@ def simulation_report(reference: Motion, result: Simulation, *, source: str = "m
                   "mass_kg": float(sim.mass_kg), "height_m": float(sim.height_m),
                   "timestep_s": float(sim.model().opt.timestep), "integrator": "implicitfast",
                   "floor_m": float(sim.floor_m)},
-        "performed": bool(result.residual or not result.falls),
+        "performed": bool(np.median(g) <= PERFORMED_MM and not result.falls),
         "falls": [{"time_s": t, "cause": c} for t, c in result.falls],
         "tracking_mm": {"global": _stats(g), "local": _stats(loc)},
         "residual_force": {"n": _stats(f), "pct_body_weight": _stats(f / bw * 100)},
