@@ -3,8 +3,10 @@
 For each rig, the first 20 s of a clip (after a detected rest frame): the seconds to build the
 simulation model, and the seconds of compute per second of motion of ``simulate`` (reference
 states, contact-distributed inverse dynamics, 2 ms implicitfast steps with the PD + residual
-controller in Python, the per-frame figures). One core (MuJoCo runs single-threaded). Best of
-2 runs after a warm-up. Target: <= 0.1 s per s (10x real time) on the Perfume rig.
+controller in Python, the per-frame figures). One core (MuJoCo runs single-threaded): the
+figure is the process's CPU time (``time.process_time``), which other work on a shared machine
+does not inflate the way it inflates the wall time (printed beside it). Best of 2 runs after a
+warm-up. Target: <= 0.1 s per s (10x real time) on the Perfume rig.
 Run: ``PYTHONPATH=. .venv/bin/python benchmarks/bench_simulate.py [--seconds S]``.
 """
 
@@ -35,7 +37,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seconds", type=float, default=20.0)
     args = ap.parse_args()
-    print(f"{'rig':24s} {'motion s':>8s} {'build s':>8s} {'compute s / motion s':>22s} {'x real time':>12s}")
+    print(f"{'rig':24s} {'motion s':>8s} {'build s':>8s} {'CPU s / motion s':>17s} {'x real time':>12s} "
+          f"{'wall s / motion s':>18s}")
     for label, rel in RIGS.items():
         if rel is None:
             m = demo_motion(args.seconds)
@@ -50,15 +53,16 @@ def main() -> None:
         build_s = time.perf_counter() - t0
         short = m.with_values(m.values[: min(m.n_frames, int(m.fps))])
         simulate(short, sim, progress=False)  # warm-up (imports, first compile)
-        best = min(_timed(m, sim) for _ in range(2))
-        per = best / m.duration_s
-        print(f"{label:24s} {m.duration_s:8.1f} {build_s:8.2f} {per:22.3f} {1 / per:12.1f}")
+        cpu, wall = min(_timed(m, sim) for _ in range(2))
+        per = cpu / m.duration_s
+        print(f"{label:24s} {m.duration_s:8.1f} {build_s:8.2f} {per:17.3f} {1 / per:12.1f} "
+              f"{wall / m.duration_s:18.3f}")
 
 
-def _timed(m, sim) -> float:
-    t0 = time.perf_counter()
+def _timed(m, sim) -> tuple[float, float]:
+    t0, w0 = time.process_time(), time.perf_counter()
     simulate(m, sim, progress=False)
-    return time.perf_counter() - t0
+    return time.process_time() - t0, time.perf_counter() - w0
 
 
 if __name__ == "__main__":

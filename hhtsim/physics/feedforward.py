@@ -17,7 +17,7 @@ import numpy as np
 from ..motion.motion import Motion
 from .dynamics import euler_quat_wxyz, velocities_accelerations
 
-__all__ = ["CONE_FRICTION", "CUT_SPEED_M_S", "VELOCITY_CUTOFF_HZ", "feedforward_torques",
+__all__ = ["CONE_FRICTION", "CUT_SPEED_M_S", "VELOCITY_CUTOFF_HZ", "contact_share", "feedforward_torques",
            "reference_state", "segment_starts"]
 
 VELOCITY_CUTOFF_HZ = 8.0
@@ -107,6 +107,50 @@ def _cone_basis(mu: float) -> np.ndarray:
     return e / np.linalg.norm(e, axis=1, keepdims=True)
 
 
+_BASIS = _cone_basis(CONE_FRICTION)
+
+
+def contact_share(model, data, points: np.ndarray, bodies, wrench: np.ndarray, height_m: float,
+                  jacp: np.ndarray | None = None) -> np.ndarray:
+    """(nv,) generalised force of the floor contact forces that best supply a root wrench.
+
+    Parameters
+    ----------
+    model, data
+        MuJoCo model and data at the pose (``mj_kinematics`` done).
+    points : np.ndarray [shape=(K, 3)]
+        Contact points, world, metres; ``bodies`` (K,) their body ids.
+    wrench : np.ndarray [shape=(6,)]
+        The root's generalised force to supply (world force N, root-frame torque N m).
+    height_m : float
+        Figure height: the torque rows count per (height / 2).
+
+    Returns
+    -------
+    np.ndarray [shape=(nv,)]
+        Sum of J^T f over the contacts; its first six entries are the part of ``wrench`` they
+        supply, each force in its linearised friction cone (non-negative least squares).
+    """
+    import mujoco
+    from scipy.optimize import nnls
+
+    jacp = np.zeros((3, model.nv)) if jacp is None else jacp
+    jts = []
+    for p, b in zip(points, bodies):
+        mujoco.mj_jac(model, data, jacp, None, p, int(b))
+        jts.append(jacp.T @ _BASIS.T)  # (nv, 4): each cone edge's generalised force
+    E = np.concatenate(jts, axis=1)
+    wrow = np.concatenate([np.ones(3), np.full(3, TORQUE_WEIGHT / height_m)])
+    n = E.shape[1]
+    A = np.vstack([E[:6] * wrow[:, None], np.sqrt(_REG) * np.eye(n)])
+    beta, _ = nnls(A, np.concatenate([wrench * wrow, np.zeros(n)]), maxiter=50 * n)
+    return E @ beta
+
+
+#: Ridge weight of the contact fit (N^2 per unit edge force^2): spreads the load over contacts.
+_REG = 1e-3
+
+
 def feedforward_torques(sim, qpos: np.ndarray, qvel: np.ndarray, qacc: np.ndarray,
                         fps: float | None = None) -> np.ndarray:
     """(T, nv) generalised forces of the reference with its floor contacts.
@@ -150,14 +194,10 @@ def feedforward_torques(sim, qpos: np.ndarray, qvel: np.ndarray, qacc: np.ndarra
         speed = np.zeros((T, len(geoms)))
         speed[1:] = np.linalg.norm(np.diff(centres[:, :, :2], axis=0), axis=2) * fps
         near &= speed <= CONTACT_SPEED * H
-    basis = _cone_basis(CONE_FRICTION)
     flags = model.opt.disableflags
     model.opt.disableflags = flags | int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
     out = np.empty_like(qvel)
     jacp = np.zeros((3, model.nv))
-    # force rows in N, torque rows in N m per (height / 2): both matter alike
-    wrow = np.concatenate([np.ones(3), np.full(3, TORQUE_WEIGHT / H)])
-    reg = 1e-3
     try:
         for t in range(T):
             data.qpos[:], data.qvel[:], data.qacc[:] = qpos[t], qvel[t], qacc[t]
@@ -165,19 +205,9 @@ def feedforward_torques(sim, qpos: np.ndarray, qvel: np.ndarray, qacc: np.ndarra
             tau = data.qfrc_inverse.copy()
             ks = np.flatnonzero(near[t])
             if ks.size:
-                cols, jts = [], []
-                for k in ks:
-                    point = centres[t, k] - np.array([0.0, 0.0, radius[k]])
-                    mujoco.mj_jac(model, data, jacp, None, point, int(model.geom_bodyid[geoms[k]]))
-                    Jt = jacp.T.copy()  # (nv, 3)
-                    jts.append(Jt)
-                    cols.append(Jt[:6] @ basis.T)  # (6, 4)
-                G = np.concatenate(cols, axis=1)
-                A = np.vstack([G * wrow[:, None], np.sqrt(reg) * np.eye(G.shape[1])])
-                b = np.concatenate([tau[:6] * wrow, np.zeros(G.shape[1])])
-                beta, _ = nnls(A, b, maxiter=50 * G.shape[1])
-                for i, Jt in enumerate(jts):
-                    tau -= Jt @ (basis.T @ beta[4 * i: 4 * i + 4])
+                points = centres[t, ks] - radius[ks, None] * np.array([0.0, 0.0, 1.0])
+                tau -= contact_share(model, data, points, model.geom_bodyid[np.array(geoms)[ks]],
+                                     tau[:6], H, jacp)
             out[t] = tau
     finally:
         model.opt.disableflags = flags

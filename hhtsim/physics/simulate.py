@@ -27,13 +27,18 @@ from .._progress import progress as _progress
 from ..errors import ParameterError
 from ..motion.motion import Motion
 from .dynamics import GRAVITY
-from .feedforward import _ball_adr, feedforward_torques, reference_state
+from .feedforward import _ball_adr, contact_share, feedforward_torques, reference_state
 from .simmodel import SimHumanoid
 
 __all__ = ["FALL_DISTANCE", "Simulation", "simulate"]
 
 #: A fall: the root further than this fraction of the height from the reference's root.
 FALL_DISTANCE = 0.2
+#: Steps between two shares of the root's PD correction among the floor contacts (0: none).
+FEEDBACK_EVERY = 4
+FEEDBACK_AXES = np.array([1.0, 1.0, 1.0, 0.0, 0.0, 0.0])
+#: The share falls to 0 as the root's error grows to this fraction of the height.
+SHARE_OFF = 0.03
 
 
 @dataclass(frozen=True, eq=False)
@@ -190,6 +195,9 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
     root_ff = f_steps[:, :6] + kd[:6] * v_steps[:, :6]
     kp_root = kp[:6]
     err = np.zeros(model.nv)
+    share = np.zeros(model.nv)
+    share_off_m = SHARE_OFF * sim.height_m
+    jacp = np.zeros((3, model.nv))
 
     floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "floor")
     side_of = np.full(model.ngeom, -1)
@@ -237,7 +245,23 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
             mujoco.mj_differentiatePos(model, err, 1.0, q, q_steps[s])
             data.ctrl[:] = kp_b * err[6:] + ctrl_ff[s]
             if residual:
-                data.qfrc_applied[:6] = kp_root * err[:6] + root_ff[s]
+                if FEEDBACK_EVERY and s % FEEDBACK_EVERY == 0:
+                    share[:] = 0.0
+                    on = np.flatnonzero(data.contact.geom[: data.ncon] == floor)
+                    # legs that cannot deliver it let the root drift: the further the root is
+                    # from the reference, the less of the correction is theirs
+                    trust = 1.0 - np.sqrt(err[0] ** 2 + err[1] ** 2 + err[2] ** 2) / share_off_m
+                    if on.size and trust > 0:
+                        # the root's PD correction, as far as the legs can push it through the
+                        # floor contacts: joint torques, not residual
+                        k = on // 2
+                        other = data.contact.geom[k, 1 - on % 2]
+                        w_fb = (kp_root * err[:6] + kd[:6] * (v_steps[s, :6] - v[:6])) * FEEDBACK_AXES
+                        share[:] = trust * contact_share(model, data, data.contact.pos[k],
+                                                         model.geom_bodyid[other], w_fb,
+                                                         sim.height_m, jacp)
+                data.ctrl[:] -= share[6:]
+                data.qfrc_applied[:6] = kp_root * err[:6] + root_ff[s] - share[:6]
             if recording:
                 qpos_out[rec] = q
                 tau_out[rec] = np.linalg.norm(data.ctrl.reshape(nb, 3), axis=1)
