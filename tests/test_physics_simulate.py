@@ -142,3 +142,15 @@ def test_cli_simulate_bad_input_is_one_line_exit_2(tmp_path, capsys):
     one_line_error(capsys, main(["simulate", str(bad), "-o", str(tmp_path / "o2")]), "bad.bvh")
     assert not (tmp_path / "o").exists() and not (tmp_path / "o2").exists()
 
+
+
+def test_check_simulate_adds_the_simulation_group_to_the_report(tmp_path, capsys):
+    from hhtsim.physics.report import read_report
+
+    walk = real_bvh("bandai/dataset-1_walk_normal_001.bvh")
+    out = tmp_path / "q.json"
+    assert main(["check", str(walk), "--simulate", "--report", str(out), "-q"]) == 0
+    assert "simulation   MPJPE median" in capsys.readouterr().out
+    sim = loads_strict(out.read_text())["simulation"]
+    assert sim["tracking_mm"]["global"]["median"] > 0 and "per_frame" not in sim
+    assert read_report(out).simulation["residual"] is True

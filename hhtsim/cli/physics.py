@@ -32,6 +32,9 @@ def register(sub) -> None:
     c.add_argument("--plot", metavar="OUT.png", default=None,
                    help="draw the findings frame by frame (feet, skating, floor, self-penetration, "
                         "root force) with the limits")
+    c.add_argument("--simulate", action="store_true",
+                   help="also perform the clip on the simulated humanoid (hhtsim simulate) and add "
+                        "its figures to the report as the 'simulation' group (not in the verdict)")
     c.set_defaults(func=_cmd_check)
 
     r = sub.add_parser(
@@ -140,8 +143,15 @@ def _cmd_check(args) -> int:
     with InFile(args.file):
         report = check_motion(motion, body, th, sources=sources or None, progress=not args.quiet,
                               dynamics=not args.no_dynamics)
+    if getattr(args, "simulate", False):
+        from .simulate import simulation_group
+
+        with InFile(args.file):
+            report, line = simulation_group(report, motion, body, source=str(args.file))
     print(_frames_line(args.file, motion))
     print(report.format_summary())
+    if getattr(args, "simulate", False):
+        print(f"simulation   {line}")
     if args.report:
         report.write(args.report)
         print(f"wrote {args.report}")

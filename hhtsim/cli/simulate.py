@@ -11,7 +11,7 @@ import time
 
 from ._common import InFile, add_quiet, check_input_file, load_for_decomposition, made_output_dir, number
 
-__all__ = ["add_blend_simulate_argument", "blend_simulate_step", "register"]
+__all__ = ["add_blend_simulate_argument", "blend_simulate_step", "register", "simulation_group"]
 
 
 def register(sub) -> None:
@@ -56,6 +56,24 @@ def blend_simulate_step(args, result, written) -> None:
                                 residual=True, plot=True, progress=not getattr(args, "quiet", False))
     written.update(paths)
     print(f"\nsimulation of the blend: {paths['line']}")
+
+
+def simulation_group(report, motion, body, *, source: str):
+    """(the quality report with its ``simulation`` group, a summary line) for ``check --simulate``."""
+    import dataclasses
+
+    from ..physics.simmodel import build_sim_model
+    from ..physics.simreport import simulation_report, simulation_summary
+    from ..physics.simulate import simulate
+
+    sim = build_sim_model(motion, humanoid=body)
+    t0 = time.perf_counter()
+    result = simulate(motion, sim)
+    rep = simulation_report(motion, result, source=source, compute_s=time.perf_counter() - t0)
+    line = (f"MPJPE median {rep['tracking_mm']['global']['median']:.1f} mm, residual force RMS "
+            f"{rep['residual_force']['pct_body_weight']['rms']:.1f} % of body weight "
+            f"(p95 {rep['residual_force']['pct_body_weight']['p95']:.1f} %)")
+    return dataclasses.replace(report, simulation=simulation_summary(rep)), line
 
 
 def _simulate_and_write(motion, sim, out, *, source: str, residual: bool, plot: bool,

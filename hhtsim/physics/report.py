@@ -114,6 +114,9 @@ class QualityReport:
     penalty_terms : Mapping
     humanoid : Mapping
         Height, mass, model sha256 and how it was built.
+    simulation : Mapping
+        Optional (``hhtsim check --simulate``): the physics simulation's figures
+        (:func:`hhtsim.physics.simreport.simulation_summary`); informational, not in the verdict.
     """
 
     fingerprint: Mapping
@@ -128,6 +131,7 @@ class QualityReport:
     penalty_terms: Mapping = field(default_factory=dict)
     humanoid: Mapping = field(default_factory=dict)
     missing: tuple = ()
+    simulation: Mapping = field(default_factory=dict)
 
     def __post_init__(self):
         series = {}
@@ -167,6 +171,7 @@ class QualityReport:
             "humanoid": dict(self.humanoid),
             "self_penetration_events": list(self.self_penetration_events),
             "series": {k: v.tolist() for k, v in self.series.items()},
+            **({"simulation": dict(self.simulation)} if self.simulation else {}),
         }
 
     @classmethod
@@ -185,6 +190,7 @@ class QualityReport:
                 limits=d["limits"], verdict=d["verdict"], failures=d.get("failures", []),
                 penalty=float(d["penalty"]), penalty_terms=d.get("penalty_terms", {}),
                 humanoid=d.get("humanoid", {}), missing=d.get("missing", []),
+                simulation=d.get("simulation", {}),
             )
         except (KeyError, TypeError, ValueError) as exc:
             raise ParameterError(f"{source}: malformed quality report ({type(exc).__name__}: {exc})") from None

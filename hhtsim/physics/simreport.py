@@ -14,7 +14,7 @@ from ..motion.kinematics import forward_kinematics
 from ..motion.motion import Motion
 from .simulate import Simulation
 
-__all__ = ["PERFORMED_MM", "TORQUE_LIMITS_NM", "mpjpe_mm", "simulation_report"]
+__all__ = ["PERFORMED_MM", "TORQUE_LIMITS_NM", "mpjpe_mm", "simulation_report", "simulation_summary"]
 
 #: A clip counts as performed when its global MPJPE median stays under this (mm) and, without
 #: the residual, the character never fell.
@@ -117,3 +117,12 @@ def simulation_report(reference: Motion, result: Simulation, *, source: str = "m
         },
     }
     return report
+
+
+def simulation_summary(report: dict) -> dict:
+    """The figures of a simulation report without its per-frame series and torque table (the
+    ``simulation`` group of a quality report)."""
+    keep = ("residual", "performed", "falls", "tracking_mm", "residual_force", "residual_torque_nm",
+            "ground_reaction_n", "zmp_outside_support_mm", "joints_over_plausible",
+            "compute_s_per_motion_s", "model")
+    return {k: report[k] for k in keep if k in report}
