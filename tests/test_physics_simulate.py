@@ -126,6 +126,9 @@ def test_cli_simulate_writes_bvh_json_and_plot(tmp_path, capsys):
     assert rep["format"] == "hhtsim.simulation" and rep["frames"] == 15
     assert read_bvh(out / "simulated.bvh").n_frames == 15
     assert (out / "simulation.png").stat().st_size > 1000
+    import mujoco
+
+    assert mujoco.MjModel.from_xml_path(str(out / "simhumanoid.xml")).opt.timestep == 0.002
 
 
 def test_cli_simulate_bad_input_is_one_line_exit_2(tmp_path, capsys):

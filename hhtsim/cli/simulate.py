@@ -1,8 +1,8 @@
 """``hhtsim simulate FILE.bvh -o OUTDIR``: perform a clip on a simulated MuJoCo humanoid.
 
 Writes ``simulated.bvh`` (the physics-projected motion, same skeleton and channels),
-``simulation.json`` (``"format": "hhtsim.simulation"``, strict JSON) and ``simulation.png``
-(the figures frame by frame).
+``simulation.json`` (``"format": "hhtsim.simulation"``, strict JSON), ``simulation.png``
+(the figures frame by frame) and ``simhumanoid.xml`` (the simulation model's MJCF).
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ def register(sub) -> None:
                          "a residual root wrench as the measure): simulated BVH, report, plot")
     s.add_argument("file", metavar="FILE.bvh")
     s.add_argument("-o", "--output", metavar="OUTDIR", required=True,
-                   help="folder for simulated.bvh, simulation.json and simulation.png")
+                   help="folder for simulated.bvh, simulation.json, simulation.png and simhumanoid.xml")
     s.add_argument("--no-residual", action="store_true",
                    help="no root residual: the character balances on its own; falls are reported")
     s.add_argument("--mass", metavar="KG", type=number(float, lo=20, hi=300), default=None,
@@ -88,8 +88,11 @@ def _simulate_and_write(motion, sim, out, *, source: str, residual: bool, plot: 
     result = simulate(motion, sim, residual=residual, progress=progress)
     compute_s = time.perf_counter() - t0
     report = simulation_report(motion, result, source=source, compute_s=compute_s)
+    from ..io.atomic import atomic_write_text
+
     paths = {"simulated_bvh": write_bvh(result.motion, out / "simulated.bvh"),
-             "simulation": write_json(out / "simulation.json", report)}
+             "simulation": write_json(out / "simulation.json", report),
+             "sim_model": atomic_write_text(out / "simhumanoid.xml", sim.xml)}
     if plot:
         from ..render.sim_plot import plot_simulation
 

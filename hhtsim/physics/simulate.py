@@ -7,7 +7,11 @@ damping so that it is integrated implicitly, plus kd x the reference velocity). 
 a residual wrench (residual force control, Yuan & Kitani 2020, "Residual Force Control for
 Agile Human Behavior Imitation and Extended Motion Synthesis", NeurIPS): its inverse-dynamics
 share plus a PD on the root's pose; its size is the measure of the non-physical help the clip
-needs. Without the residual the character may fall: a fall (the root more than
+needs. The vertical force of that PD, as far as the legs can push it through the floor
+contacts of the moment (:func:`hhtsim.physics.feedforward.contact_share`, every
+:data:`FEEDBACK_EVERY` steps), is asked of the leg joints instead, and less of it the further
+the root strays (:data:`SHARE_OFF`): holding the body up is the legs' job, not the residual's.
+Without the residual the character may fall: a fall (the root more than
 :data:`FALL_DISTANCE` x height from the reference's, or the trunk or head on the floor) is
 recorded with its time and cause, and the state is reset to the reference to go on.
 
@@ -36,7 +40,9 @@ __all__ = ["FALL_DISTANCE", "Simulation", "simulate"]
 FALL_DISTANCE = 0.2
 #: Steps between two shares of the root's PD correction among the floor contacts (0: none).
 FEEDBACK_EVERY = 4
-FEEDBACK_AXES = np.array([1.0, 1.0, 1.0, 0.0, 0.0, 0.0])
+#: Which of the root PD's six components are shared (the vertical force: sharing the
+#: horizontal ones too let walks drift away, 126 mm MPJPE on Bandai walk_feminine).
+FEEDBACK_AXES = np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
 #: The share falls to 0 as the root's error grows to this fraction of the height.
 SHARE_OFF = 0.03
 
