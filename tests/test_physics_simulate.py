@@ -157,3 +157,18 @@ def test_check_simulate_adds_the_simulation_group_to_the_report(tmp_path, capsys
     sim = loads_strict(out.read_text())["simulation"]
     assert sim["tracking_mm"]["global"]["median"] > 0 and "per_frame" not in sim
     assert read_report(out).simulation["residual"] is True
+
+
+@pytest.mark.parametrize("name", ["bandai/dataset-1_walk_normal_001.bvh", "cmu/005_02.bvh", "demo"])
+def test_the_state_mapping_round_trips_the_reference(name):
+    """The reference as simulation states, written back as BVH values, poses every joint where
+    the clip does (a placeholder root, merged fingers and twist bones, Y-up files)."""
+    from hhtsim.motion.kinematics import forward_kinematics
+    from hhtsim.physics.feedforward import reference_state
+    from hhtsim.physics.simulate import _to_motion
+
+    m = _clip(name, 0.5)
+    sim = build_sim_model(m)
+    qpos, _, _, _ = reference_state(m.replace(skeleton=sim.skeleton), sim)
+    back = _to_motion(m.replace(skeleton=sim.skeleton), sim, qpos)
+    assert np.abs(forward_kinematics(back) - forward_kinematics(m)).max() < 1e-6
