@@ -1,0 +1,386 @@
+"""Perform a clip on the simulation-ready humanoid: a tracking controller that steps MuJoCo.
+
+Per 2 ms step (implicitfast): the joint torques are the reference's inverse dynamics
+(``mj_inverse`` at the reference's pose, velocity and acceleration, with its contacts against
+the floor) plus PD feedback towards the reference (kp from the model, kd as the joints' own
+damping so that it is integrated implicitly, plus kd x the reference velocity). The root gets
+a residual wrench (residual force control, Yuan & Kitani 2020, "Residual Force Control for
+Agile Human Behavior Imitation and Extended Motion Synthesis", NeurIPS): its inverse-dynamics
+share plus a PD on the root's pose; its size is the measure of the non-physical help the clip
+needs. The vertical force of that PD, as far as the legs can push it through the floor
+contacts of the moment (:func:`hhtsim.physics.feedforward.contact_share`, every
+:data:`FEEDBACK_EVERY` steps), is asked of the leg joints instead, and less of it the further
+the root strays (:data:`SHARE_OFF`): holding the body up is the legs' job, not the residual's.
+Without the residual the character may fall: a fall (the root more than
+:data:`FALL_DISTANCE` x height from the reference's, or the trunk or head on the floor) is
+recorded with its time and cause, and the state is reset to the reference to go on.
+
+The reference runs between frames by linear interpolation (normalised for the quaternions).
+Everything is deterministic: the same input gives the same output bit for bit.
+"""
+
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._arrays import readonly
+from .._progress import progress as _progress
+from ..errors import ParameterError
+from ..motion.motion import Motion
+from .dynamics import GRAVITY
+from .feedforward import _ball_adr, contact_share, feedforward_torques, reference_state
+from .simmodel import SimHumanoid
+
+__all__ = ["FALL_DISTANCE", "Simulation", "simulate"]
+
+#: A fall: the root further than this fraction of the height from the reference's root.
+FALL_DISTANCE = 0.2
+#: Steps between two shares of the root's PD correction among the floor contacts (0: none).
+FEEDBACK_EVERY = 4
+#: Which of the root PD's six components are shared (the vertical force: sharing the
+#: horizontal ones too let walks drift away, 126 mm MPJPE on Bandai walk_feminine).
+FEEDBACK_AXES = np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
+#: The share falls to 0 as the root's error grows to this fraction of the height.
+SHARE_OFF = 0.03
+
+
+@dataclass(frozen=True, eq=False)
+class Simulation:
+    """A simulated performance of a clip (read-only arrays; T frames, times of the clip).
+
+    Attributes
+    ----------
+    motion : Motion
+        The simulated motion on the clip's skeleton and channels (merged joints and the
+        position channels below the root keep the clip's values).
+    residual : bool
+        Whether the root residual was on.
+    residual_force_n : np.ndarray [shape=(T, 3)]
+        Root residual force, world frame, N (zeros without the residual).
+    residual_torque_nm : np.ndarray [shape=(T, 3)]
+        Root residual torque, root frame, N m.
+    grf_n : np.ndarray [shape=(T, 2, 3)]
+        Ground reaction force on the left and right foot, world frame, N.
+    zmp_m : np.ndarray [shape=(T, 2)]
+        Where the floor would have to push (contacts + residual), x y metres; NaN airborne.
+    zmp_outside_m : np.ndarray [shape=(T,)]
+        Its distance outside the support polygon of the floor contacts (0 inside; NaN airborne).
+    joint_torque_nm : np.ndarray [shape=(T, B)]
+        Torque magnitude at each ball joint (``sim.balls``), N m.
+    falls : tuple of (float, str)
+        Time (s) and cause of each fall.
+    mass_kg : float
+    sim : SimHumanoid
+    """
+
+    motion: Motion
+    residual: bool
+    residual_force_n: np.ndarray
+    residual_torque_nm: np.ndarray
+    grf_n: np.ndarray
+    zmp_m: np.ndarray
+    zmp_outside_m: np.ndarray
+    joint_torque_nm: np.ndarray
+    falls: tuple
+    mass_kg: float
+    sim: SimHumanoid
+
+    def __post_init__(self):
+        for k in ("residual_force_n", "residual_torque_nm", "grf_n", "zmp_m", "zmp_outside_m",
+                  "joint_torque_nm"):
+            object.__setattr__(self, k, readonly(getattr(self, k)))
+        object.__setattr__(self, "falls", tuple((float(t), str(c)) for t, c in self.falls))
+
+    @property
+    def body_weight_n(self) -> float:
+        return self.mass_kg * GRAVITY
+
+
+def _interp(x: np.ndarray, idx: np.ndarray, w: np.ndarray) -> np.ndarray:
+    wb = w.reshape((-1,) + (1,) * (x.ndim - 1))
+    return (1 - wb) * x[idx] + wb * x[np.minimum(idx + 1, len(x) - 1)]
+
+
+def _hull(points: np.ndarray) -> list:
+    """Convex hull (counter-clockwise vertices) of a few xy points: Andrew's monotone chain
+    (a handful of contacts per frame; cheaper than Qhull's setup)."""
+    pts = sorted({(round(float(x), 9), round(float(y), 9)) for x, y in points})
+    if len(pts) <= 2:
+        return pts
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower, upper = [], []
+    for p in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    for p in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return lower[:-1] + upper[:-1]
+
+
+def _support_distance(points: np.ndarray, p: np.ndarray) -> float:
+    """Distance (m) of p outside the convex hull of points (xy), 0 inside."""
+    hull = np.array(_hull(points))
+    if len(hull) == 1:
+        return float(np.linalg.norm(p - hull[0]))
+    a, b = hull, np.roll(hull, -1, axis=0)
+    ab = b - a
+    if len(hull) >= 3:
+        inside = (ab[:, 0] * (p[1] - a[:, 1]) - ab[:, 1] * (p[0] - a[:, 0])) >= 0
+        if inside.all():
+            return 0.0
+    t = np.clip(((p - a) * ab).sum(axis=1) / np.maximum((ab * ab).sum(axis=1), 1e-30), 0, 1)
+    return float(np.linalg.norm(a + t[:, None] * ab - p, axis=1).min())
+
+
+def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
+             feedforward: bool = True, progress: bool = True) -> Simulation:
+    """Perform ``motion`` on ``sim`` with the tracking controller.
+
+    Parameters
+    ----------
+    motion : Motion
+        On the skeleton the model was built for, >= 3 frames.
+    sim : SimHumanoid
+        From :func:`hhtsim.physics.simmodel.build_sim_model`.
+    residual : bool
+        Apply the root residual wrench (False: the character must balance on its own; falls
+        are recorded and reset).
+    feedforward : bool
+        Add the reference's inverse dynamics (with its floor contacts) to the PD torques.
+    progress : bool
+
+    Returns
+    -------
+    Simulation
+    """
+    import mujoco
+
+    if not isinstance(sim, SimHumanoid):
+        raise ParameterError(f"simulate needs a SimHumanoid (build_sim_model), got {type(sim).__name__}")
+    if not isinstance(motion, Motion):
+        raise ParameterError(f"simulate needs a Motion, got {type(motion).__name__}")
+    sim.humanoid.check_motion(motion)
+    if motion.n_frames < 3:
+        raise ParameterError(f"a simulation needs >= 3 frames, the motion has {motion.n_frames}")
+    skeleton = motion.skeleton  # the output's (a shipped model's may differ in unused OFFSETs)
+    motion = motion.replace(skeleton=sim.skeleton)
+    # a private copy: with the residual, the root's damping is the model's (implicit) damping
+    model = copy.copy(sim.model())
+    model.dof_damping[:6] = sim.kd[:6] if residual else 0.0
+    data = mujoco.MjData(model)
+    T, fps, dt = motion.n_frames, motion.fps, float(model.opt.timestep)
+    qref, vref, aref, starts = reference_state(motion, sim)
+    ff = feedforward_torques(sim, qref, vref, aref, fps) if feedforward else np.zeros_like(vref)
+    nb = len(sim.balls)
+    qa, _ = _ball_adr(model, nb)  # the ball dofs are 6..nv-1, in order
+    kp, kd = sim.kp, sim.kd
+    kp_b, kd_b = kp[6:], kd[6:]
+    frame_step = np.round(np.arange(T) / (fps * dt)).astype(int)
+    S = int(frame_step[-1]) + 1
+    pos_f = np.minimum(np.arange(S) * dt * fps, T - 1)
+    idx = np.minimum(np.floor(pos_f).astype(int), T - 1)
+    w = pos_f - idx
+    q_steps = _interp(qref, idx, w)
+    v_steps = _interp(vref, idx, w)
+    f_steps = _interp(ff, idx, w)
+    qb_steps = q_steps[:, qa].reshape(S, nb, 4)
+    q_steps[:, qa] = (qb_steps / np.linalg.norm(qb_steps, axis=2, keepdims=True)).reshape(S, -1)
+    q_steps[:, 3:7] /= np.linalg.norm(q_steps[:, 3:7], axis=1, keepdims=True)
+    ctrl_ff = f_steps[:, 6:] + kd_b * v_steps[:, 6:]
+    # the residual's feed-forward: what the planned contacts cannot supply, plus kd x v_ref
+    # (the -kd x v part is the root's implicit damping)
+    root_ff = f_steps[:, :6] + kd[:6] * v_steps[:, :6]
+    kp_root = kp[:6]
+    err = np.zeros(model.nv)
+    share = np.zeros(model.nv)
+    share_off_m = SHARE_OFF * sim.height_m
+    jacp = np.zeros((3, model.nv))
+
+    floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "floor")
+    side_of = np.full(model.ngeom, -1)
+    for k, side in enumerate(("left", "right")):
+        for n in sim.foot_geoms.get(side, ()):
+            side_of[mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, n)] = k
+    trunk_bodies = {mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, sim.body_name(j))
+                    for j, s in sim.segments.items() if s in ("trunk", "head")}
+    trunk_geom = np.isin(model.geom_bodyid, list(trunk_bodies))
+    fall_m = FALL_DISTANCE * sim.height_m
+
+    feet = np.flatnonzero(side_of >= 0)
+
+    def reset(k: int) -> None:
+        """Start from the reference at frame k, lifted out of the floor (a sole below it would
+        start with a kick of several body weights)."""
+        data.qpos[:], data.qvel[:] = qref[k], vref[k]
+        mujoco.mj_kinematics(model, data)
+        if feet.size:
+            low = float((data.geom_xpos[feet, 2] - model.geom_size[feet, 0]).min())
+            data.qpos[2] += max(0.0, sim.floor_m - low)
+        data.qacc_warmstart[:] = 0
+        mujoco.mj_forward(model, data)
+
+    bad_qacc = int(mujoco.mjtWarning.mjWARN_BADQACC)
+    reset(0)
+    qpos_out = np.empty((T, model.nq))
+    res_out = np.zeros((T, 6))
+    grf = np.zeros((T, 2, 3))
+    zmp = np.full((T, 2), np.nan)
+    zmp_out = np.full(T, np.nan)
+    tau_out = np.zeros((T, nb))
+    falls = []
+    f6 = np.zeros(6)
+    rec = 0
+    bw = sim.mass_kg * GRAVITY
+    every = max(1, S // 50)
+    with _progress(f"simulate {T} frames", total=S, unit="step", show=progress) as bar:
+        for s in range(S):
+            recording = rec < T and s == frame_step[rec]
+            if recording and rec > 0 and starts[rec]:
+                reset(rec)
+            q, v = data.qpos, data.qvel
+            # PD errors of every dof in one call: world position and local rotation vectors
+            mujoco.mj_differentiatePos(model, err, 1.0, q, q_steps[s])
+            data.ctrl[:] = kp_b * err[6:] + ctrl_ff[s]
+            if residual:
+                if FEEDBACK_EVERY and s % FEEDBACK_EVERY == 0:
+                    share[:] = 0.0
+                    on = np.flatnonzero(data.contact.geom[: data.ncon] == floor)
+                    # legs that cannot deliver it let the root drift: the further the root is
+                    # from the reference, the less of the correction is theirs
+                    trust = 1.0 - np.sqrt(err[0] ** 2 + err[1] ** 2 + err[2] ** 2) / share_off_m
+                    if on.size and trust > 0:
+                        # the root's PD correction, as far as the legs can push it through the
+                        # floor contacts: joint torques, not residual
+                        k = on // 2
+                        other = data.contact.geom[k, 1 - on % 2]
+                        w_fb = (kp_root * err[:6] + kd[:6] * (v_steps[s, :6] - v[:6])) * FEEDBACK_AXES
+                        share[:] = trust * contact_share(model, data, data.contact.pos[k],
+                                                         model.geom_bodyid[other], w_fb,
+                                                         sim.height_m, jacp)
+                data.ctrl[:] -= share[6:]
+                data.qfrc_applied[:6] = kp_root * err[:6] + root_ff[s] - share[:6]
+            if recording:
+                qpos_out[rec] = q
+                tau_out[rec] = np.linalg.norm(data.ctrl.reshape(nb, 3), axis=1)
+                if residual:  # the applied part and the root's damping
+                    res_out[rec] = data.qfrc_applied[:6] - kd[:6] * v[:6]
+            mujoco.mj_step(model, data)
+            if recording:
+                _contacts(model, data, floor, side_of, res_out[rec], rec, grf, zmp, zmp_out, f6, bw)
+                cause = _fall_cause(model, data, floor, trunk_geom, qpos_out[rec], qref[rec], fall_m)
+                if cause and not residual:
+                    falls.append((rec / fps, cause))
+                    reset(min(rec + 1, T - 1))
+                rec += 1
+            if data.warning[bad_qacc].number or not np.all(np.isfinite(data.qpos)):
+                raise ParameterError(f"the simulation diverged at {s * dt:.3f} s (non-finite state)")
+            if (s + 1) % every == 0:
+                bar.update(every)
+        bar.update(S - (S // every) * every)
+    out = _to_motion(motion, sim, qpos_out).replace(skeleton=skeleton)
+    return Simulation(motion=out, residual=residual, residual_force_n=res_out[:, :3],
+                      residual_torque_nm=res_out[:, 3:], grf_n=grf, zmp_m=zmp,
+                      zmp_outside_m=zmp_out, joint_torque_nm=tau_out, falls=tuple(falls),
+                      mass_kg=sim.mass_kg, sim=sim)
+
+
+def _contacts(model, data, floor, side_of, wrench, t, grf, zmp, zmp_out, f6, bw) -> None:
+    """Ground reaction per foot and the ZMP of (contacts + residual) at frame t."""
+    import mujoco
+
+    n = data.ncon
+    if n == 0:
+        return
+    geom = data.contact.geom
+    on_floor = np.flatnonzero((geom[:, 0] == floor) | (geom[:, 1] == floor))
+    if not on_floor.size:
+        return
+    frames = data.contact.frame[on_floor].reshape(-1, 3, 3)
+    pos = data.contact.pos[on_floor]
+    forces = np.empty((len(on_floor), 3))
+    for k, i in enumerate(on_floor):
+        mujoco.mj_contactForce(model, data, int(i), f6)
+        forces[k] = f6[:3]
+    f = np.einsum("kji,kj->ki", frames, forces)  # contact frame (rows) -> world
+    g1, g2 = geom[on_floor, 0], geom[on_floor, 1]
+    f[g1 != floor] *= -1  # the force acts on geom2: make it the floor's push on the body
+    side = side_of[np.where(g1 == floor, g2, g1)]
+    for k in (0, 1):
+        grf[t, k] = f[side == k].sum(axis=0)
+    F = f.sum(axis=0)
+    M = np.cross(pos, f).sum(axis=0)
+    # the residual acts at the root's origin, its torque in the root's frame
+    R = data.xmat[1].reshape(3, 3)
+    F_tot = F + wrench[:3]
+    M_tot = M + np.cross(data.xpos[1], wrench[:3]) + R @ wrench[3:]
+    if F_tot[2] > 0.2 * bw:
+        p = np.array([-M_tot[1], M_tot[0]]) / F_tot[2]
+        zmp[t] = p
+        zmp_out[t] = _support_distance(pos[:, :2], p)
+
+
+def _fall_cause(model, data, floor, trunk_geom, q, q_ref, fall_m) -> str | None:
+    for i in range(data.ncon):
+        g1, g2 = int(data.contact.geom[i, 0]), int(data.contact.geom[i, 1])
+        if floor in (g1, g2) and trunk_geom[g2 if g1 == floor else g1]:
+            return "trunk or head on the floor"
+    if np.linalg.norm(q[:3] - q_ref[:3]) > fall_m:
+        return f"root more than {fall_m:.2f} m from the reference"
+    return None
+
+
+def _nearest_euler(e: np.ndarray, ref: np.ndarray) -> np.ndarray:
+    """Of the two Euler triples of each rotation (a, b, c) and (a+180, 180-b, c+180), each angle
+    wrapped by 360s, the one nearest the reference's values (degrees, (T, 3))."""
+    alt = np.stack([e[:, 0] + 180.0, 180.0 - e[:, 1], e[:, 2] + 180.0], axis=1)
+    cands = [x + 360.0 * np.round((ref - x) / 360.0) for x in (e, alt)]
+    d = [np.abs(c - ref).sum(axis=1) for c in cands]
+    return np.where((d[1] < d[0])[:, None], cands[1], cands[0])
+
+
+def _to_motion(motion: Motion, sim: SimHumanoid, qpos: np.ndarray) -> Motion:
+    """The simulated states as BVH values on the clip's skeleton."""
+    from ..motion.kinematics import local_translations
+    from ..motion.rotations import euler_to_matrix, matrix_to_euler, quat_to_euler
+    from .mjcf import world_rotation
+
+    sk = motion.skeleton
+    values = motion.values.copy()
+    unit = sk.length_unit_m
+    A = world_rotation(sk)
+    model = sim.model()
+    qa, _ = _ball_adr(model, len(sim.balls))
+    for k, j in enumerate(sim.balls):
+        wxyz = qpos[:, qa[4 * k: 4 * k + 4]]
+        e = quat_to_euler(np.concatenate([wxyz[:, 1:], wxyz[:, :1]], axis=1), sk.rotation_orders[j])
+        cols = sk.rotation_columns[j]
+        values[:, cols] = _nearest_euler(e, motion.values[:, cols])
+    from scipy.spatial.transform import Rotation
+
+    j = sim.root
+    quat = qpos[:, 3:7]
+    R_world = A.T @ Rotation.from_quat(np.concatenate([quat[:, 1:], quat[:, :1]], axis=1)).as_matrix()
+    p_world = (qpos[:, :3] @ A) / unit  # file axes and units
+    par = int(sk.parents[j])
+    if par >= 0:  # under a placeholder root: back into its frame
+        t_par = local_translations(motion)[:, par]
+        R_par = euler_to_matrix(motion.values[:, sk.rotation_columns[par]], sk.rotation_orders[par]) \
+            if sk.has_rotation[par] else np.broadcast_to(np.eye(3), (motion.n_frames, 3, 3))
+        R_world = np.einsum("tba,tbc->tac", R_par, R_world)
+        p_world = np.einsum("tba,tb->ta", R_par, p_world - t_par)
+    if sk.has_rotation[j]:
+        cols = sk.rotation_columns[j]
+        values[:, cols] = _nearest_euler(matrix_to_euler(R_world, sk.rotation_orders[j]),
+                                         motion.values[:, cols])
+    pos_cols = sk.position_columns[j]
+    values[:, pos_cols] = p_world if sk.position_replaces_offset[j] else p_world - sk.offsets[j]
+    return motion.with_values(values, simulated=True)
