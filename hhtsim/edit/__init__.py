@@ -3,7 +3,10 @@
 * :mod:`hhtsim.edit.retarget` - rest-pose-corrected transfer of world rotations between rigs.
 * :mod:`hhtsim.edit.align` - time maps (resample, stretch, beat warp), loops, root placement.
 * :mod:`hhtsim.edit.ops` - gain, drop, add, subtract, replace, exchange, trend, paste, cut, merge.
-* :mod:`hhtsim.edit.blend` - :func:`run_blend` of a scenario, :func:`write_blend`.
+* :mod:`hhtsim.edit.blend` - :func:`run_blend` of a scenario, :func:`write_blend`; its steps in
+  :mod:`~hhtsim.edit.checks`, :mod:`~hhtsim.edit.clips`, :mod:`~hhtsim.edit.blend_beats`,
+  :mod:`~hhtsim.edit.prepare`, :mod:`~hhtsim.edit.decompose`, :mod:`~hhtsim.edit.apply`,
+  :mod:`~hhtsim.edit.floor` and :mod:`~hhtsim.edit.report`.
 * :mod:`hhtsim.edit.fidelity` - what a blend holds of what its scenario asked for.
 """
 
