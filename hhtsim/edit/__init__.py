@@ -1,6 +1,8 @@
 """Motion editing and blending from IMFs: retargeting, alignment, decomposition algebra, scenarios.
 
-* :mod:`hhtsim.edit.retarget` - rest-pose-corrected transfer of world rotations between rigs.
+* :mod:`hhtsim.edit.retarget` - rest-pose-corrected transfer of world rotations between rigs;
+  with :mod:`~hhtsim.edit.roles`, :mod:`~hhtsim.edit.rest_poses`, :mod:`~hhtsim.edit.rig_geometry`,
+  :mod:`~hhtsim.edit.twist` and :mod:`~hhtsim.edit.agreement`.
 * :mod:`hhtsim.edit.align` - time maps (resample, stretch, beat warp), loops, root placement.
 * :mod:`hhtsim.edit.ops` - gain, drop, add, subtract, replace, exchange, trend, paste, cut, merge.
 * :mod:`hhtsim.edit.blend` - :func:`run_blend` of a scenario, :func:`write_blend`; its steps in

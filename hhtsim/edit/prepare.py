@@ -62,8 +62,6 @@ __all__ = ["PreparedBlend", "PreparedDance", "prepare_blend"]
 
 #: A signal channel whose values vary less than this (rad, m or deg) is still.
 _STILL = 1e-9
-
-
 #: A decomposed channel whose range is below this in every dance, by unit suffix, is carried in
 #: the trend, not sifted: about a tenth of optical motion-capture noise (0.06 deg, 0.1 mm), so
 #: no gain makes it visible. Large rigs are full of such channels (iClone's toes, twist and
