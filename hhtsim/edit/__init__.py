@@ -9,7 +9,8 @@
   :mod:`~hhtsim.edit.checks`, :mod:`~hhtsim.edit.clips`, :mod:`~hhtsim.edit.blend_beats`,
   :mod:`~hhtsim.edit.prepare`, :mod:`~hhtsim.edit.decompose`, :mod:`~hhtsim.edit.apply`,
   :mod:`~hhtsim.edit.floor` and :mod:`~hhtsim.edit.report`.
-* :mod:`hhtsim.edit.fidelity` - what a blend holds of what its scenario asked for.
+* :mod:`hhtsim.edit.fidelity` - what a blend holds of what its scenario asked for; with
+  :mod:`~hhtsim.edit.measures` and :mod:`~hhtsim.edit.imf_fidelity`.
 """
 
 from .blend import BlendResult, prepare_blend, run_blend, write_blend
