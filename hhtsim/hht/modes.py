@@ -19,10 +19,10 @@ import numpy as np
 
 from .._arrays import readonly as _ro
 from ..errors import ParameterError
-from .decomposition import Decomposition
-from .spectra import _as_imfs
-from .wafa import WAFA, wafa
 from ._repr import brief, short_repr
+from .analytic import _as_imfs
+from .decomposition import Decomposition
+from .wafa import WAFA, wafa
 
 __all__ = [
     "OverDecompositionReport",

@@ -13,9 +13,9 @@ import numpy as np
 from scipy import signal
 
 from ..errors import ParameterError
-from .decomposition import Decomposition
-from .spectra import _check_fps
 from ._repr import short_repr
+from .analytic import _check_fps
+from .decomposition import Decomposition
 
 __all__ = ["STFTSpectrogram", "stft_spectrogram"]
 

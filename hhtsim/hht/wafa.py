@@ -47,8 +47,8 @@ import numpy as np
 
 from .._arrays import readonly as _ro
 from ..errors import ParameterError
-from .spectra import _as_instantaneous
 from ._repr import brief, short_repr
+from .analytic import _as_instantaneous
 
 __all__ = ["WAFA", "wafa", "segment_bounds"]
 
