@@ -103,3 +103,21 @@ def test_the_command_line_starts_light():
             "'trimesh') if m in sys.modules]; print(heavy)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+#: Packages whose modules are held to one job each (issue 21); a module past this many lines
+#: holds several: split it along its jobs.
+SPLIT_PACKAGES = ("edit", "io", "hht")
+MAX_MODULE_LINES = 600
+SPLIT_MODULES = sorted(p for pkg in SPLIT_PACKAGES for p in (PKG / pkg).glob("*.py"))
+
+
+@pytest.mark.parametrize("path", SPLIT_MODULES, ids=[p.relative_to(PKG).as_posix() for p in SPLIT_MODULES])
+def test_no_module_holds_several_jobs(path):
+    n = len(path.read_text().splitlines())
+    assert n <= MAX_MODULE_LINES, f"{path.relative_to(PKG)} has {n} lines (at most {MAX_MODULE_LINES}): split it"
+
+
+@pytest.mark.parametrize("path", SPLIT_MODULES, ids=[p.relative_to(PKG).as_posix() for p in SPLIT_MODULES])
+def test_every_module_says_what_it_holds(path):
+    assert ast.get_docstring(ast.parse(path.read_text())), f"{path.relative_to(PKG)} has no module docstring"
