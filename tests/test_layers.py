@@ -182,3 +182,20 @@ def test_no_import_circle():
     assert _cycles(graph) == []
     # the check itself finds a circle
     assert _cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
+
+
+#: Every module is held to one job (issue 21); a module past this many lines holds several:
+#: split it along its jobs.
+MAX_MODULE_LINES = 600
+SPLIT_MODULES = MODULES
+
+
+@pytest.mark.parametrize("path", SPLIT_MODULES, ids=[p.relative_to(PKG).as_posix() for p in SPLIT_MODULES])
+def test_no_module_holds_several_jobs(path):
+    n = len(path.read_text().splitlines())
+    assert n <= MAX_MODULE_LINES, f"{path.relative_to(PKG)} has {n} lines (at most {MAX_MODULE_LINES}): split it"
+
+
+@pytest.mark.parametrize("path", SPLIT_MODULES, ids=[p.relative_to(PKG).as_posix() for p in SPLIT_MODULES])
+def test_every_module_says_what_it_holds(path):
+    assert ast.get_docstring(ast.parse(path.read_text())), f"{path.relative_to(PKG)} has no module docstring"
