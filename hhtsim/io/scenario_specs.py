@@ -53,7 +53,7 @@ class ImfSpec:
     max_hz: float | None = None
 
     def max_abs_index(self) -> int:
-        """The largest |index| the spec names (0 when it names none): for the pre-check."""
+        """The largest ``|index|`` the spec names (0 when it names none): for the pre-check."""
         vals = list(self.indices) + [v for v in (self.first, self.last, self.count) if v is not None]
         return max((abs(v) for v in vals), default=0)
 
