@@ -21,7 +21,7 @@ from .envelopes import Envelope, _count_extrema, _envelope
 from .memd_config import MEMDConfig
 
 
-#: A mode whose max |value| is below this fraction of the (mean-removed) input's is not sifted.
+#: A mode whose largest absolute value is below this fraction of the (mean-removed) input's is not sifted.
 SMALL_MODE = 1e-10
 
 
