@@ -949,7 +949,8 @@ def decompose_prepared(prep: PreparedBlend, *, cache_dir=None, progress_on: bool
             raise _err(prep.scenario, "decomposition", str(exc)) from None
         out.update({n: _with_still_channels(prep, n, dec) for n, dec in zip(group, decs)})
     info = {"calls": len(groups), "keys": keys,
-            "cache": None if cache is None else {"dir": str(cache.root), **cache.stats.as_dict()}}
+            "cache": None if cache is None else {"dir": str(cache.root), **cache.stats.as_dict(),
+                                                 "incidents": list(cache.incidents)}}
     return out, info
 
 
@@ -1074,7 +1075,8 @@ def _window(op, dec: Decomposition) -> tuple[float, float]:
 # ---------------------------------------------------------------------------------- run
 
 def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_dir=None,
-              progress: bool = True) -> BlendResult:
+              progress: bool = True, prepared: PreparedBlend | None = None,
+              decomposed: tuple[Mapping[str, Decomposition], dict] | None = None) -> BlendResult:
     """Run a blend scenario (module notes).
 
     Parameters
@@ -1087,6 +1089,10 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
         decomposes without caching.
     progress : bool
         Progress lines per stage (and per IMF while sifting).
+    prepared, decomposed : optional
+        :func:`prepare_blend`'s and :func:`decompose_prepared`'s results for this scenario,
+        when the caller already has them (the batch hands them from stage to stage): not
+        computed, or read from the cache, again.
 
     Returns
     -------
@@ -1095,10 +1101,11 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
     from .fidelity import bvh_round_trip_m, measure_fidelity
 
     t_all = time.perf_counter()
-    prep = prepare_blend(scenario, data_root=data_root, cache_dir=cache_dir, progress_on=progress)
+    prep = prepared or prepare_blend(scenario, data_root=data_root, cache_dir=cache_dir, progress_on=progress)
     sc = prep.scenario
     t0 = time.perf_counter()
-    decs, dec_info = decompose_prepared(prep, cache_dir=cache_dir, progress_on=progress)
+    decs, dec_info = decomposed or decompose_prepared(prep, cache_dir=cache_dir, progress_on=progress)
+    decs = dict(decs)
     t_dec = time.perf_counter() - t0
     t0 = time.perf_counter()
     result, records = _apply(prep, decs)

@@ -12,7 +12,9 @@ while the second waits on the lock, then finds the entry and reads it, so the da
 decomposed once. A lock held by a process that dies is released by the kernel.
 
 Corruption: an entry whose checksum, key or layout does not match (a truncated copy, a flipped
-bit) is reported with a :class:`CacheWarning`, never used, and recomputed.
+bit) is reported with a :class:`CacheWarning` (and in ``incidents``), never used, and
+recomputed, once: every process re-reads the entry after taking its lock, so those that
+waited while one recomputed it read the new entry.
 """
 
 from __future__ import annotations
@@ -115,6 +117,9 @@ class DecompositionCache:
         ``hits``, ``misses`` and ``recomputed_corrupt`` of decompositions, by this object.
     record_stats : CacheStats
         The same for small JSON records (:meth:`get_or_compute_record`).
+    incidents : list of str
+        One line per corrupt entry this object met (also warned as :class:`CacheWarning`):
+        a batch worker's warnings stay on its stderr, its rows carry these.
 
     Examples
     --------
@@ -141,6 +146,7 @@ class DecompositionCache:
             raise HHTSimError(f"cache {self.root}: not a writable folder")
         self.stats = CacheStats()
         self.record_stats = CacheStats()
+        self.incidents: list[str] = []
 
     def path_for(self, key: Mapping) -> Path:
         """The entry file of ``key`` (it may not exist)."""
@@ -180,17 +186,20 @@ class DecompositionCache:
             found = self._read(path, canon)
         except _Corrupt as exc:
             found, corrupt = None, True
-            warnings.warn(f"cache entry {path} is corrupt ({exc}); recomputing it", CacheWarning, stacklevel=2)
+            self._report_corrupt(path, exc)
         if found is not None:
             self.stats.hits += 1
             return found
         path.parent.mkdir(parents=True, exist_ok=True)
         with self._lock(path):
-            try:  # another process may have written it while we waited
-                found = None if corrupt else self._read(path, canon)
+            # read again under the lock: another process may have written the entry (or
+            # replaced the corrupt one) while this one waited, so it is computed once
+            try:
+                found = self._read(path, canon)
             except _Corrupt as exc:
-                corrupt = True
-                warnings.warn(f"cache entry {path} is corrupt ({exc}); recomputing it", CacheWarning, stacklevel=2)
+                if not corrupt:
+                    self._report_corrupt(path, exc)
+                corrupt, found = True, None
             if found is not None:
                 self.stats.hits += 1
                 return found
@@ -205,6 +214,11 @@ class DecompositionCache:
             self.stats.misses += 1
         return result
 
+    def _report_corrupt(self, path: Path, exc: Exception) -> None:
+        message = f"cache entry {path} is corrupt ({exc}); recomputing it"
+        self.incidents.append(message)
+        warnings.warn(message, CacheWarning, stacklevel=3)
+
     def get_or_compute_record(self, key: Mapping, compute: Callable[[], Mapping]) -> dict:
         """Like :meth:`get_or_compute` for a small JSON-serialisable result (e.g. a beat
         grid): stored as checksummed JSON in ``root/records/``, counted in ``record_stats``."""
@@ -215,7 +229,7 @@ class DecompositionCache:
             found = self._read_record(path, canon)
         except _Corrupt as exc:
             found = None
-            warnings.warn(f"cache entry {path} is corrupt ({exc}); recomputing it", CacheWarning, stacklevel=2)
+            self._report_corrupt(path, exc)
         if found is None:
             path.parent.mkdir(parents=True, exist_ok=True)
             with self._lock(path):
