@@ -5,7 +5,9 @@ A job's name says what its stages do: ``bad*`` fails in ``load`` with a Scenario
 scenario's own fault), ``crash*`` raises an unexpected error in ``work`` every time,
 ``flaky*`` raises one the first time only, ``kill*`` kills its worker process with SIGKILL
 the first time (``killall*`` every time), anything else sleeps ``STANDIN_SLEEP`` seconds
-(default 0.2). Every run of ``work`` appends ``name pid`` to ``OUT/executions.log``.
+(default 0.2), then writes ``work.txt`` in its output folder. Every run of ``work`` appends
+``name pid`` to ``OUT/executions.log``. The jobs' scenario files (empty) are in ``OUT/inputs``,
+beside the markers of what happened the first time (``NAME.killed``, ``NAME.flaked``).
 
 Run as a script (``python batch_standins.py OUT N``) it runs N jobs on a local cluster of two
 workers, as ``hhtsim batch`` would; the Ctrl-C test sends it SIGINT.
@@ -24,7 +26,7 @@ from hhtsim.errors import ScenarioError
 
 
 def _marker(job: Job, what: str) -> Path:
-    return Path(job.out_dir) / f".{what}"
+    return Path(job.path).with_suffix(f".{what}")  # not in the output folder: a retry starts afresh
 
 
 def load(job, settings):
@@ -35,7 +37,7 @@ def load(job, settings):
 
 
 def work(job, settings, loaded):
-    with open(Path(job.out_dir).parents[1] / "executions.log", "a") as log:
+    with open(Path(job.path).parents[1] / "executions.log", "a") as log:
         log.write(f"{job.name} {os.getpid()}\n")
     if job.name.startswith("crash"):
         raise RuntimeError("disk on fire")
@@ -46,13 +48,15 @@ def work(job, settings, loaded):
         _marker(job, "killed").write_text(str(os.getpid()))
         os.kill(os.getpid(), signal.SIGKILL)
     time.sleep(float(os.environ.get("STANDIN_SLEEP", "0.2")))
-    return {"pid": os.getpid(), "size": loaded["size"]}
+    (Path(job.out_dir) / "work.txt").write_text(f"{job.name}\n")
+    return {"pid": os.getpid(), "size": loaded["size"], "outputs": {"work": str(Path(job.out_dir) / "work.txt")}}
 
 
 def summarise(job, settings, loaded, worked):
     size = worked["size"]
     return {"verdict": "pass" if size % 2 == 0 else "fail", "penalty": size / 10.0,
-            "metrics": {"size": size, "skate_ratio": 1.0 / size}, "pid": worked["pid"]}
+            "metrics": {"size": size, "skate_ratio": 1.0 / size}, "pid": worked["pid"],
+            "outputs": worked["outputs"]}
 
 
 PIPELINE = Pipeline((Stage("load", load), Stage("work", work, ("load",)),
@@ -61,7 +65,10 @@ PIPELINE = Pipeline((Stage("load", load), Stage("work", work, ("load",)),
 
 def jobs(out, names) -> list[Job]:
     out = Path(out).resolve()
-    return [Job(n, f"/scenarios/{n}.toml", f"sha-{n}", str(out / "scenarios" / n), {"index": i})
+    (out / "inputs").mkdir(parents=True, exist_ok=True)
+    for n in names:
+        (out / "inputs" / f"{n}.toml").touch()
+    return [Job(n, str(out / "inputs" / f"{n}.toml"), f"sha-{n}", str(out / "scenarios" / n), {"index": i})
             for i, n in enumerate(names)]
 
 

@@ -13,10 +13,13 @@ from batch_standins import DEMO_BASE, DEMO_FPS, DEMO_SECONDS, write_demo_scenari
 
 from hhtsim.batch.cluster import open_client
 from hhtsim.batch.jobs import find_scenarios, make_jobs
-from hhtsim.batch.results import RESULTS_NAME, read_rows
+from hhtsim.batch.report import page_data
+from hhtsim.batch.results import RESULTS_NAME, describe_failure, read_rows
 from hhtsim.batch.runner import run_batch
+from hhtsim.batch.schema import row_problems
 from hhtsim.batch.stages import BatchSettings
 from hhtsim.batch.sweep import parse_grid, write_sweep
+from hhtsim.hht.decomposition import Decomposition
 from hhtsim.io.bvh import read_bvh
 from hhtsim.io.jsonio import read_json
 from hhtsim.motion.demo import demo_motion
@@ -59,6 +62,31 @@ def test_two_workers_asking_for_one_decomposition_at_once_compute_it_once(client
     assert sorted([stats_a["misses"], stats_b["misses"]]) == [0, 1]
     assert sorted([stats_a["hits"], stats_b["hits"]]) == [0, 1]  # the other waited, then read
     assert sum_a == sum_b
+
+
+def test_a_corrupt_entry_read_by_two_workers_at_once_is_recomputed_once(client, tmp_path):
+    """Both find the entry corrupt before the lock; the one that waited re-reads it after the
+    lock and uses the entry the other has just rewritten."""
+    from hhtsim.hht.cache import DecompositionCache
+
+    root, log = tmp_path / "cache", tmp_path / "log"
+    cache = DecompositionCache(root)
+    x = np.sin(np.linspace(0, 10, 100))[:, None]
+    key = {"dance": "shared", "seed": 0}
+    cache.get_or_compute(key, lambda: (Decomposition(np.stack([x - 0.1]), np.full_like(x, 0.1), 30.0, ("c",),
+                                                     "test", {}),))
+    entry = cache.path_for(key)
+    entry.write_bytes(entry.read_bytes()[:-200])  # truncated, as by a full disk
+    workers = list(client.scheduler_info()["workers"])
+    start = time.time() + 0.5
+    futs = [client.submit(_ask_cache, str(root), str(log), start, workers=[w], pure=False) for w in workers]
+    (pid_a, stats_a, sum_a), (pid_b, stats_b, sum_b) = client.gather(futs)
+    assert pid_a != pid_b
+    assert len(log.read_text().split()) == 1  # one recompute, by one worker
+    assert sorted([stats_a["recomputed_corrupt"], stats_b["recomputed_corrupt"]]) == [0, 1]
+    assert sorted([stats_a["hits"], stats_b["hits"]]) == [0, 1] and stats_a["misses"] == stats_b["misses"] == 0
+    assert sum_a == sum_b
+    assert key in DecompositionCache(root)  # the rewritten entry is sound
 
 
 @pytest.fixture(scope="module")
@@ -127,6 +155,13 @@ def test_batch_of_a_sweep_decomposes_the_shared_dances_once(first_batch):
     assert outcome.exit_status == 2
     html = (out / "report.html").read_text()
     assert html.count("data:image/png;base64,") == 6  # a thumbnail and a spectrum per blend
+    for r in outcome.rows:
+        assert row_problems(r) == [], (r["scenario"], row_problems(r))
+    failing = [r for r in outcome.rows if r["status"] == "fail"]
+    for r in failing:  # the reasons reach the summary
+        assert r["failures"] and all(f["value"] > f["limit"] for f in r["failures"])
+    summary = (out / "summary.csv").read_text()
+    assert all(describe_failure(r["failures"][0]) in summary for r in failing)
 
 
 def test_corrupt_cache_entry_is_detected_and_recomputed_and_videos_are_linked(client, sweep, first_batch):
@@ -139,14 +174,18 @@ def test_corrupt_cache_entry_is_detected_and_recomputed_and_videos_are_linked(cl
     out = root / "again"
     jobs = make_jobs([paths[1]], out)
     settings = BatchSettings(cache_dir=str(root / "cache"), render="video", repair="never")
-    outcome = run_batch(jobs, settings, out, client=client, progress=False)
+    said = []
+    outcome = run_batch(jobs, settings, out, client=client, progress=False, log=said.append)
     (row,) = outcome.rows
     assert (out / row["outputs"]["video"]).stat().st_size > 1000
-    page = (out / "report.html").read_text()
-    assert f'href="{row["outputs"]["video"]}"' in page
+    (page,) = page_data([row], out_dir=out)["rows"]
+    assert page["href"]["preview"] == row["outputs"]["video"]  # the thumbnail opens the video
     assert (out / row["outputs"]["findings"]).stat().st_size > 10_000  # the findings, drawn
-    assert f'href="{row["outputs"]["findings"]}">findings plot</a>' in page
+    assert page["href"]["findings"] == row["outputs"]["findings"]
     assert row["cache"]["recomputed_corrupt"] == 1 and row["cache"]["hits"] == 0
+    (incident,) = row["incidents"]  # the worker's warning reaches the row (and the client's output)
+    assert incident["kind"] == "cache" and " is corrupt (" in incident["message"]
+    assert said == [f"{row['scenario']}: cache: {incident['message']}"]
     before = read_bvh(out1 / f"scenarios/{row['scenario']}/blend.bvh").values
     assert np.array_equal(read_bvh(out / row["outputs"]["blend_bvh"]).values, before)  # same blend
     assert len(read_rows(out / RESULTS_NAME)) == 1

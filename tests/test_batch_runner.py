@@ -17,6 +17,7 @@ import pytest
 from hhtsim.batch.cluster import client_info, open_client
 from hhtsim.batch.results import RESULTS_NAME, read_rows
 from hhtsim.batch.runner import run_batch
+from hhtsim.batch.schema import row_problems
 from hhtsim.batch.stages import BatchSettings
 from hhtsim.errors import HHTSimError
 from hhtsim.io.jsonio import read_json
@@ -63,8 +64,21 @@ def test_failing_scenarios_become_error_rows_and_the_others_finish(client, tmp_p
     assert rows["aa"]["outputs"]["result"] == "scenarios/aa/result.json"
     assert set(rows["aa"]["timings_s"]) == {"load", "work", "summarise"}
     summary = (tmp_path / "summary.csv").read_text().splitlines()
-    assert summary[0].split(",")[:5] == ["scenario", "status", "verdict", "penalty", "param:index"]
+    header = summary[0].split(",")
+    assert header[:9] == ["scenario", "status", "verdict", "penalty [1]", "blend_verdict", "blend_penalty [1]",
+                          "repaired", "failures", "param:index"]
+    assert header[-6:] == ["incidents", "error", "stage_time [s]", "wall_time [s]", "worker", "path"]
+    assert "skate_ratio [fraction]" in header and "cache_misses [count]" in header
     assert len(summary) == 1 + len(names)
+    for r in outcome.rows:  # every row, pass or error, has the documented keys and types
+        assert row_problems(r) == [], (r["scenario"], row_problems(r))
+        if r["scenario"] != "crash1":  # a crash's row is made on the client: no run facts
+            assert r["wall_s"] >= sum(r["timings_s"].values()) - 1e-6 and r["started_at"]
+    assert rows["bad1"]["failures"] is None and rows["bad1"]["metrics"] is None
+    # one task per scenario: work and its files stay on one worker, in a folder renamed when done
+    assert (tmp_path / "scenarios" / "aa" / "work.txt").read_text() == "aa\n"
+    assert rows["aa"]["outputs"]["work"] == "scenarios/aa/work.txt"
+    assert not (tmp_path / "scenarios" / ".partial").exists()
 
 
 def test_exit_status_fail_without_errors(client, tmp_path):
@@ -77,7 +91,7 @@ def test_worker_killed_mid_task_is_retried_and_the_batch_completes(client, tmp_p
     names = ["kill1", "aa", "bb", "cc"]
     outcome = _run(client, tmp_path, names, retries=0)  # a dead worker is no retry: it is rescheduled
     assert [r["status"] for r in outcome.rows] == ["fail", "pass", "pass", "pass"]  # by name length
-    killed_pid = int((tmp_path / "scenarios" / "kill1" / ".killed").read_text())
+    killed_pid = int((tmp_path / "inputs" / "kill1.killed").read_text())
     row = outcome.rows[0]
     assert row["pid"] != killed_pid  # finished by another (or the restarted) worker process
     assert sb.executions(tmp_path).count("kill1") == 2
@@ -103,9 +117,11 @@ def test_interrupt_keeps_finished_rows_and_resume_runs_only_the_rest(client, tmp
             raise KeyboardInterrupt
 
     first = _run(client, tmp_path, names, on_row=stop_after_two)
-    assert first.interrupted and len(first.rows) == 2 and first.n_missing == 4
+    # the rows of tasks that had finished when it stopped are kept too (their folders are there)
+    assert first.interrupted and len(first.rows) == len(seen) >= 2 and first.n_missing == 6 - len(seen)
     assert [r["scenario"] for r in read_rows(tmp_path / RESULTS_NAME)] == seen
-    assert (tmp_path / "summary.csv").read_text().count("\n") == 3
+    assert (tmp_path / "summary.csv").read_text().count("\n") == 1 + len(seen)
+    assert "interrupted: " + f"{len(seen)} of 6 finished" in (tmp_path / "report.html").read_text()
     with pytest.raises(HHTSimError, match="--resume"):
         _run(client, tmp_path, names)
     done_before = set(sb.executions(tmp_path))
@@ -128,6 +144,10 @@ def test_resume_reruns_errors_and_changed_files(client, tmp_path):
     assert len(read_rows(tmp_path / RESULTS_NAME)) == 5  # nothing rewritten, only appended
 
 
+def _tree(root: Path) -> dict:
+    return {str(p.relative_to(root)): (p.stat().st_size, p.stat().st_mtime_ns) for p in root.rglob("*")}
+
+
 def test_ctrl_c_in_a_terminal_keeps_partial_results(client, tmp_path):
     """SIGINT to the whole process group, as a terminal's Ctrl-C does: the workers ignore it,
     the client keeps every finished row, writes the summary and exits 130; resume finishes."""
@@ -147,6 +167,11 @@ def test_ctrl_c_in_a_terminal_keeps_partial_results(client, tmp_path):
     kept = read_rows(results)
     assert 2 <= len(kept) < 8 and f"rows={len(kept)} interrupted=True" in out
     assert (tmp_path / "summary.csv").read_text().count("\n") == 1 + len(kept)
+    # once the client has exited nothing more is written, and no scenario folder lacks its row
+    before = _tree(tmp_path)
+    time.sleep(1.5)  # over two stand-in stages' sleep: a task still running would have written
+    assert _tree(tmp_path) == before
+    assert sorted(p.name for p in (tmp_path / "scenarios").iterdir()) == sorted(r["scenario"] for r in kept)
     names = [f"s{i:02d}" for i in range(8)]
     outcome = _run(client, tmp_path, names, resume=True)
     assert outcome.n_skipped == len(kept) and [r["scenario"] for r in outcome.rows] == names
@@ -166,9 +191,12 @@ def running_cluster(tmp_path):
                               env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)]
     try:
         deadline = time.monotonic() + 30
-        while not sched_file.exists() and time.monotonic() < deadline:
-            time.sleep(0.05)
-        address = read_json(sched_file)["address"]
+        address = None
+        while address is None and time.monotonic() < deadline:
+            try:
+                address = read_json(sched_file)["address"]
+            except (OSError, ValueError):  # not there yet, or being written
+                time.sleep(0.05)
         procs.append(subprocess.Popen([sys.executable, "-m", "dask", "worker", address, "--nworkers", "2",
                                        "--nthreads", "1", "--memory-limit", "1GB", "--no-dashboard"],
                                       env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL))
@@ -194,3 +222,28 @@ def test_results_folder_of_another_batch_needs_resume(tmp_path):
     (tmp_path / RESULTS_NAME).write_text('{"scenario": "x"}\n')
     with pytest.raises(HHTSimError, match=r"holds the results of an earlier batch.*--resume"):
         run_batch(sb.jobs(tmp_path, ["aa"]), SETTINGS, tmp_path, pipeline=sb.PIPELINE, progress=False)
+
+
+def test_tasks_left_running_on_a_remote_cluster_after_ctrl_c_keep_nothing(running_cluster, tmp_path):
+    """The remote workers outlive the client: a task still running stops at its next stage,
+    removes its partial folder and renames nothing, so a resume cannot race it."""
+    names = [f"s{i}" for i in range(6)]
+
+    def stop_at_once(row):
+        deadline = time.monotonic() + 10
+        while len(sb.executions(tmp_path)) < 2 and time.monotonic() < deadline:
+            time.sleep(0.01)  # until another scenario is in its work stage
+        raise KeyboardInterrupt
+
+    first = run_batch(sb.jobs(tmp_path, names), SETTINGS, tmp_path, pipeline=sb.PIPELINE, scheduler=running_cluster,
+                      connect_timeout_s=30, progress=False, on_row=stop_at_once)
+    assert first.interrupted and 1 <= len(first.rows) < len(names)
+    deadline = time.monotonic() + 10
+    partial = tmp_path / "scenarios" / ".partial"
+    while time.monotonic() < deadline and partial.exists() and any(partial.iterdir()):
+        time.sleep(0.1)
+    time.sleep(0.5)
+    assert not partial.exists() or not any(partial.iterdir())
+    folders = sorted(p.name for p in (tmp_path / "scenarios").iterdir() if p.name != ".partial")
+    assert folders == sorted(r["scenario"] for r in read_rows(tmp_path / RESULTS_NAME))  # each with its row
+    assert len(sb.executions(tmp_path)) >= 2  # another scenario was running when the client left

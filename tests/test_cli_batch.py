@@ -52,7 +52,8 @@ def _free_loopback_port() -> int:
 def test_unreachable_scheduler_on_loopback(scenario, tmp_path, capsys):
     address = f"tcp://127.0.0.1:{_free_loopback_port()}"  # nothing listens there
     t0 = time.monotonic()
-    rc = main(["batch", str(scenario), "--scheduler", address, "--connect-timeout", "1", "-o", str(tmp_path / "out")])
+    rc = main(["batch", str(scenario), "--scheduler", address, "--connect-timeout", "1", "-o", str(tmp_path / "out"),
+               "--cache", str(tmp_path / "cache")])
     assert rc == 2 and time.monotonic() - t0 < 15
     _one_line_error(capsys, f"--scheduler {address}: cannot connect within 1 s", "dask scheduler")
     assert not (tmp_path / "out").exists()
@@ -61,6 +62,9 @@ def test_unreachable_scheduler_on_loopback(scenario, tmp_path, capsys):
 @pytest.mark.parametrize("extra, needle", [
     (["--scheduler", "127.0.0.1"], "--scheduler 127.0.0.1: use an address such as tcp://HOST:8786"),
     (["--scheduler", "tcp://127.0.0.1:8786", "--workers", "2"], "--workers applies to the local cluster"),
+    (["--scheduler", "tcp://127.0.0.1:8786"], "--scheduler needs --cache DIR (or $HHTSIM_CACHE), a folder every "
+                                              "worker sees at the same path: without it each machine would use "
+                                              "its own ~/.cache"),
     (["--workers", "0"], "argument --workers: 0: must be >= 1"),
     (["--memory-per-worker", "lots"], "--memory-per-worker lots: use a size such as 4GB"),
     (["--memory-per-worker", "1MB"], "at least 100MB per worker"),
@@ -69,7 +73,8 @@ def test_unreachable_scheduler_on_loopback(scenario, tmp_path, capsys):
     (["--connect-timeout", "0"], "argument --connect-timeout: 0: must be > 0"),
     (["--lock-sliding", "--repair", "never"], "--lock-sliding needs a repair"),
 ])
-def test_bad_arguments(scenario, tmp_path, capsys, extra, needle):
+def test_bad_arguments(scenario, tmp_path, capsys, monkeypatch, extra, needle):
+    monkeypatch.delenv("HHTSIM_CACHE", raising=False)
     assert main(["batch", str(scenario), "-o", str(tmp_path / "out"), *extra]) == 2
     _one_line_error(capsys, needle)
 

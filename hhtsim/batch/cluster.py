@@ -11,8 +11,10 @@ worker, and a task that kills ``distributed.scheduler.allowed-failures + 1`` wor
 
 A remote cluster (``dask scheduler`` / ``dask worker tcp://HOST:8786``) needs, on every worker,
 the same hhtsim version (``pip install hhtsim``) and the data root, cache and output folders
-at the same paths (a shared file system): this module checks the version and the data root on
-every worker before any scenario is sent.
+at the same paths (a shared file system): :func:`check_workers` has every worker confirm the
+version, the data root, every scenario file, the client's cache (the same folder: a marker
+file's token) and OUTDIR, both writable, before any scenario is sent. :class:`WorkerSetup`
+gives external workers the local cluster's one-thread numba and llvmpipe.
 """
 
 from __future__ import annotations
@@ -31,7 +33,9 @@ from ..errors import HHTSimError, ParameterError
 __all__ = [
     "ClusterInfo",
     "WorkerSetup",
+    "cache_token",
     "check_scheduler_address",
+    "check_workers",
     "client_info",
     "default_memory_per_worker",
     "open_client",
@@ -94,11 +98,97 @@ def check_scheduler_address(address: str, flag: str = "--scheduler") -> str:
     return address
 
 
-def _worker_check(data_root):
+CACHE_MARKER = ".hhtsim-cache-id"
+
+
+def cache_token(cache_dir: str | os.PathLike) -> str:
+    """The cache folder's identity: a random token in its marker file (made on first use), so
+    a worker can tell the client's cache from a folder of the same name of its own."""
+    import uuid
+
+    from ..io.atomic import atomic_write_text
+
+    marker = os.path.join(cache_dir, CACHE_MARKER)
+    try:
+        with open(marker, encoding="utf-8") as fh:
+            token = fh.read().strip()
+    except FileNotFoundError:
+        token = ""
+    if not token:
+        token = uuid.uuid4().hex
+        atomic_write_text(marker, token + "\n")
+    return token
+
+
+def _writable(folder: str) -> bool:
+    import tempfile
+
+    try:
+        fd, probe = tempfile.mkstemp(prefix=".hhtsim-probe-", dir=folder)
+    except OSError:
+        return False
+    os.close(fd)
+    os.unlink(probe)
+    return True
+
+
+def _read_text(path: str) -> str | None:
+    try:
+        with open(path, encoding="utf-8") as fh:
+            return fh.read()
+    except OSError:
+        return None
+
+
+def _worker_check(data_root, paths, cache_dir, token, out_dir, marker, marker_text):
     """Run on each worker (imported there by reference, so ``__version__`` is the worker's):
-    hhtsim's version, and whether the data root is there."""
-    return {"version": __version__, "pid": os.getpid(),
-            "data_root_ok": data_root is None or os.path.isdir(data_root)}
+    what the batch needs there, as a list of problems (empty: all well)."""
+    problems = []
+    if data_root is not None and not os.path.isdir(data_root):
+        problems.append(f"does not see --data {data_root}; mount the data root at the same path on every worker")
+    unread = [p for p in paths if not os.access(p, os.R_OK)]
+    if unread:
+        problems.append(f"cannot read {len(unread)} of the {len(paths)} scenario files (e.g. {unread[0]}); "
+                        "put them in a folder every worker sees at the same path")
+    if cache_dir is not None:
+        if _read_text(os.path.join(cache_dir, CACHE_MARKER)) != token + "\n":
+            problems.append(f"sees another --cache {cache_dir} than this client (its {CACHE_MARKER} differs or "
+                            "is missing); give a folder shared by every worker at the same path")
+        elif not _writable(cache_dir):
+            problems.append(f"cannot write in --cache {cache_dir}; make it writable for the workers' user")
+    if _read_text(marker) != marker_text:
+        problems.append(f"does not see OUTDIR {out_dir} of this client; give an -o shared by every worker "
+                        "at the same path")
+    elif not _writable(os.path.join(out_dir)):
+        problems.append(f"cannot write in OUTDIR {out_dir}; make it writable for the workers' user")
+    return {"version": __version__, "pid": os.getpid(), "problems": problems}
+
+
+def check_workers(client, settings, jobs, out_dir, marker, where: str | None = None) -> None:
+    """Have every worker confirm, before any scenario is sent: the same hhtsim version, the data
+    root, every scenario file, the client's cache (by its marker token) and OUTDIR (by the run's
+    live ``marker`` file), both writable.
+
+    Raises
+    ------
+    HHTSimError
+        Naming the worker, what it lacks and how to fix it (``where``: ``--scheduler ADDRESS``).
+    """
+    where = f"--scheduler {where}" if where else "the cluster"
+    token = cache_token(settings.cache_dir) if settings.cache_dir else None
+    marker = os.fspath(marker)
+    try:
+        found = client.run(_worker_check, settings.data_root, [j.path for j in jobs], settings.cache_dir,
+                           token, os.fspath(out_dir), marker, _read_text(marker))
+    except Exception as exc:  # noqa: BLE001 - a worker without hhtsim fails in any way
+        raise HHTSimError(f"{where}: a worker cannot run hhtsim ({exc}); "
+                          f"install hhtsim {__version__} on every worker") from None
+    for worker, info in sorted(found.items()):
+        if info["version"] != __version__:
+            raise HHTSimError(f"{where}: worker {worker} has hhtsim {info['version']}, "
+                              f"this client {__version__}; install the same version on every worker")
+        if info["problems"]:
+            raise HHTSimError(f"{where}: worker {worker} {info['problems'][0]}")
 
 
 class WorkerSetup(WorkerPlugin):
@@ -106,7 +196,10 @@ class WorkerSetup(WorkerPlugin):
 
     - Ctrl-C in a terminal reaches the workers as well (same process group); the client alone
       handles it (keeps the results, closes the cluster), so workers ignore SIGINT;
-    - workers print no progress lines: the client's bar over scenarios is the progress.
+    - workers print no progress lines: the client's bar over scenarios is the progress;
+    - numba and Mesa llvmpipe get one thread per worker process, as on the local cluster
+      (an external ``dask worker`` would otherwise run numba with a thread per core in each
+      of its processes), unless the worker's environment sets them.
     """
 
     name = "hhtsim-worker-setup"
@@ -118,23 +211,10 @@ class WorkerSetup(WorkerPlugin):
         from .. import _progress
 
         _progress.set_enabled(False)
+        # read by numba and llvmpipe when first imported, which is in the first stage
+        os.environ.update(_one_thread_env())
         if threading.current_thread() is threading.main_thread():
             signal.signal(signal.SIGINT, signal.SIG_IGN)
-
-
-def _check_workers(client, data_root, address: str) -> None:
-    try:
-        found = client.run(_worker_check, data_root)
-    except Exception as exc:  # noqa: BLE001 - a worker without hhtsim fails in any way
-        raise HHTSimError(f"--scheduler {address}: a worker cannot run hhtsim ({exc}); "
-                          f"install hhtsim {__version__} on every worker") from None
-    for worker, info in sorted(found.items()):
-        if info["version"] != __version__:
-            raise HHTSimError(f"--scheduler {address}: worker {worker} has hhtsim {info['version']}, "
-                              f"this client {__version__}; install the same version on every worker")
-        if not info["data_root_ok"]:
-            raise HHTSimError(f"--scheduler {address}: worker {worker} does not see --data {data_root}; "
-                              f"mount the data root at the same path on every worker")
 
 
 def client_info(client, kind: str = "remote", address: str | None = None) -> ClusterInfo:
@@ -164,8 +244,7 @@ def _start_method() -> str:
 
 @contextmanager
 def open_client(*, workers: int | None = None, scheduler: str | None = None,
-                memory_per_worker: int | None = None, data_root: str | None = None,
-                connect_timeout_s: float = 10.0):
+                memory_per_worker: int | None = None, connect_timeout_s: float = 10.0):
     """A dask ``Client`` for a batch, and a :class:`ClusterInfo`; closed on exit.
 
     Parameters
@@ -176,8 +255,6 @@ def open_client(*, workers: int | None = None, scheduler: str | None = None,
         Address of a running scheduler (``tcp://HOST:8786``).
     memory_per_worker : int, optional
         Bytes; local default :func:`default_memory_per_worker`.
-    data_root : str, optional
-        Checked on every worker of a remote cluster.
     connect_timeout_s : float
         How long to try to reach the scheduler and to wait for its first worker.
     """
@@ -197,7 +274,6 @@ def open_client(*, workers: int | None = None, scheduler: str | None = None,
             except TimeoutError:
                 raise HHTSimError(f"--scheduler {scheduler}: no worker joined within {connect_timeout_s:g} s; "
                                   f"start some with `dask worker {scheduler}`") from None
-            _check_workers(client, data_root, scheduler)
             yield client, client_info(client, "remote", scheduler)
         finally:
             client.close()

@@ -13,7 +13,8 @@ Each stage is a plain function ``(job, settings, *upstream values)`` run on a da
     and when two workers need the same one at the same moment, one computes while the other
     waits on the entry's lock and then reads it.
 ``blend``
-    :func:`hhtsim.edit.blend.run_blend` (its decomposition now a cache hit): ``blend.bvh``,
+    :func:`hhtsim.edit.blend.run_blend` on the decompositions handed over by ``decompose``
+    (in the same process: the entry is read once per scenario): ``blend.bvh``,
     ``blend.json`` and ``spectrum.png``, the Hilbert spectrum of the edited decomposition in its
     most energetic channel.
 ``check``
@@ -26,8 +27,9 @@ Each stage is a plain function ``(job, settings, *upstream values)`` run on a da
     ``thumbnail.png`` (and ``preview.mp4`` with ``render = "video"``) of the delivered motion
     with its quality overlays.
 ``summarise``
-    The row: the delivered motion's verdict, penalty and metrics, the blend's own verdict and
-    penalty before repair, the cache's hits and misses, and every output file.
+    The row: the delivered motion's verdict, penalty, metrics and failures, the blend's own
+    verdict and penalty before repair, the cache's hits, misses and incidents (corrupt entries),
+    and every output file.
 """
 
 from __future__ import annotations
@@ -38,7 +40,7 @@ from typing import Any
 
 from .stages import BatchSettings, Job, Pipeline, Stage
 
-__all__ = ["Blended", "Delivered", "default_pipeline"]
+__all__ = ["Blended", "Decomposed", "Delivered", "default_pipeline"]
 
 #: Summary entries that describe the clip and body rather than judge the motion.
 _NOT_METRICS = ("penalty", "n_frames", "duration_s", "height_m", "mass_kg")
@@ -83,27 +85,35 @@ def load(job: Job, settings: BatchSettings):
     return scenario
 
 
-def decompose(job: Job, settings: BatchSettings, scenario) -> dict:
-    if settings.cache_dir is None:  # nothing to share: run_blend decomposes in the blend stage
-        return {"calls": 0, "keys": [], "cache": None}
+@dataclass(frozen=True)
+class Decomposed:
+    """What the decompose stage hands to the blend stage (same worker: never shipped)."""
+
+    prepared: Any  # hhtsim.edit.blend.PreparedBlend
+    decompositions: dict
+    info: dict  # calls, keys, cache (hits, misses, recomputed_corrupt, incidents) or None
+
+
+def decompose(job: Job, settings: BatchSettings, scenario) -> Decomposed:
     from ..edit.blend import decompose_prepared, prepare_blend
 
-    prep = prepare_blend(scenario, data_root=settings.data_root, progress_on=False)
-    _, info = decompose_prepared(prep, cache_dir=settings.cache_dir, progress_on=False)
-    return info
+    prep = prepare_blend(scenario, data_root=settings.data_root, cache_dir=settings.cache_dir, progress_on=False)
+    decs, info = decompose_prepared(prep, cache_dir=settings.cache_dir, progress_on=False)
+    return Decomposed(prep, decs, info)
 
 
-def blend(job: Job, settings: BatchSettings, scenario, decomposed: dict) -> Blended:
+def blend(job: Job, settings: BatchSettings, scenario, decomposed: Decomposed) -> Blended:
     from ..edit.blend import run_blend, write_blend
     from ..physics.check import humanoid_for_blend
     from ..render.plots import plot_decomposition_spectrum
 
-    result = run_blend(scenario, data_root=settings.data_root, cache_dir=settings.cache_dir, progress=False)
+    result = run_blend(scenario, data_root=settings.data_root, cache_dir=settings.cache_dir, progress=False,
+                       prepared=decomposed.prepared, decomposed=(decomposed.decompositions, decomposed.info))
     files = write_blend(result, job.out_dir)
     spectrum = plot_decomposition_spectrum(result.result, Path(job.out_dir) / "spectrum.png")
     return Blended(result.motion, {"blend_bvh": str(files["bvh"]), "blend_json": str(files["json"]),
                                    "spectrum": str(spectrum)},
-                   dict(result.fidelity), dict(decomposed), humanoid_for_blend(result),
+                   dict(result.fidelity), dict(decomposed.info), humanoid_for_blend(result),
                    tuple(result.sources.values()))
 
 
@@ -158,11 +168,11 @@ def render(job: Job, settings: BatchSettings, delivered: Delivered) -> dict:
     return files
 
 
-def summarise(job: Job, settings: BatchSettings, decomposed: dict, blended: Blended, checked,
+def summarise(job: Job, settings: BatchSettings, decomposed: Decomposed, blended: Blended, checked,
               delivered: Delivered, rendered: dict) -> dict:
     blend_report, _ = checked
     rep = delivered.report
-    cache = decomposed.get("cache") or {}
+    cache = decomposed.info.get("cache") or {}
     return {
         "verdict": rep.verdict,
         "penalty": rep.penalty,
@@ -173,7 +183,8 @@ def summarise(job: Job, settings: BatchSettings, decomposed: dict, blended: Blen
         "blend_verdict": blend_report.verdict,
         "blend_penalty": blend_report.penalty,
         "cache": {"hits": cache.get("hits"), "misses": cache.get("misses"),
-                  "recomputed_corrupt": cache.get("recomputed_corrupt"), "keys": decomposed.get("keys")},
+                  "recomputed_corrupt": cache.get("recomputed_corrupt"), "keys": decomposed.info.get("keys")},
+        "incidents": [{"kind": "cache", "message": m} for m in cache.get("incidents") or ()],
         "fidelity": blended.fidelity,
         "outputs": {**blended.outputs, **delivered.outputs, **rendered},
     }

@@ -1,12 +1,13 @@
-"""Run many scenarios on dask.distributed: one small task graph per scenario.
+"""Run many scenarios on dask.distributed: one task per scenario.
 
-:func:`run_batch` submits, per scenario, one task per stage of a :class:`Pipeline` (the real
-one: :func:`hhtsim.batch.pipeline.default_pipeline`), each depending on the stages it needs,
-so the scheduler runs different scenarios on different workers and keeps one scenario's
-intermediate values (motions, decompositions) on the worker that made them. Only the last
-task's small result (the row) comes back to the client, which appends it to ``results.jsonl``
-at once and writes ``scenarios/<name>/result.json``; ``summary.csv`` and ``report.html`` are
-rebuilt from all rows at the end, also after Ctrl-C.
+:func:`run_batch` first has every worker confirm what the batch needs
+(:func:`hhtsim.batch.cluster.check_workers`), then submits one task per scenario
+(:func:`hhtsim.batch.task.run_scenario`): all stages of a :class:`Pipeline` (the real one:
+:func:`hhtsim.batch.pipeline.default_pipeline`) run in order on one worker, so the motions and
+decompositions stay where they were computed and only the row comes back. The client appends
+the row to ``results.jsonl`` at once and writes ``scenarios/<name>/result.json``;
+``summary.csv`` and ``report.html`` are rebuilt from all rows at the end, also after Ctrl-C
+(the report then says how many scenarios finished).
 
 Scenarios are submitted in a window (twice the worker threads), so the memory held in the
 cluster does not grow with the size of the batch.
@@ -18,27 +19,30 @@ Fault tolerance:
   other scenarios go on;
 - any other exception in a stage is retried ``retries`` times, then becomes an error row;
 - a worker that dies mid-task (killed, out of memory) is replaced by its nanny and the task
-  rerun elsewhere; only a task that kills several workers in a row becomes an error row;
-- Ctrl-C stops the batch; every finished row is kept and ``resume=True`` runs only the
-  scenarios without a pass/fail row for the same file content (errors are run again).
+  rerun elsewhere (an incident of the row, printed by the client); only a task that kills
+  several workers in a row becomes an error row;
+- Ctrl-C stops the batch; every finished row is kept, no task writes into OUTDIR after the
+  client has gone (:mod:`hhtsim.batch.task`), and ``resume=True`` runs only the scenarios
+  without a pass/fail row for the same file content (errors are run again).
 """
 
 from __future__ import annotations
 
 import os
 import signal
+import sys
 import threading
 import time
 import uuid
 from collections.abc import Callable, Sequence
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from dataclasses import dataclass
 from pathlib import Path
 
 from .._progress import progress as _progress
 from ..errors import HHTSimError, ParameterError
 from ..io.jsonio import write_json
-from .cluster import ClusterInfo, WorkerSetup, client_info, open_client
+from .cluster import ClusterInfo, WorkerSetup, check_workers, client_info, open_client
 from .results import (
     RESULTS_NAME,
     SUMMARY_NAME,
@@ -52,7 +56,8 @@ from .results import (
     read_rows,
     write_summary_csv,
 )
-from .stages import BatchSettings, Job, Pipeline, StageCrash, run_stage
+from .stages import BatchSettings, Job, Pipeline, StageCrash
+from .task import clear_partials, dead_attempts, live_marker, run_scenario
 
 __all__ = ["REPORT_NAME", "BatchOutcome", "check_results_folder", "run_batch"]
 
@@ -128,19 +133,23 @@ def _relative_outputs(row: dict, out_dir: Path) -> dict:
     return row
 
 
-def _crash_row(job: Job, exc: BaseException, stage_of_key: dict, memory: int | None) -> dict:
+def _crash_row(job: Job, exc: BaseException, run_id: str, memory: int | None) -> dict:
     from distributed import KilledWorker
 
     if isinstance(exc, StageCrash):
-        return error_row(job, exc.stage, exc.kind, exc.message)
+        return error_row(job, exc.stage, exc.kind, exc.message, incidents=dead_attempts(job, run_id))
     if isinstance(exc, KilledWorker):
-        stage = stage_of_key.get(getattr(exc, "task", None))
+        deaths = dead_attempts(job, run_id)
         mem = f"{memory / 1e9:.1f} GB" if memory else "no bound"
-        n = getattr(exc, "allowed_failures", None)
-        return error_row(job, stage, "KilledWorker",
-                         f"the worker running it died {'' if n is None else n + 1} times in a row "
-                         f"(out of memory? memory per worker: {mem})")
+        times = f"{len(deaths)} times" if deaths else "several times"
+        return error_row(job, deaths[-1]["stage"] if deaths else None, "KilledWorker",
+                         f"the worker running it died {times} in a row (out of memory? memory per worker: {mem})",
+                         incidents=deaths)
     return error_row(job, None, type(exc).__name__, str(exc) or type(exc).__name__)
+
+
+def _say(message: str) -> None:
+    print(f"hhtsim batch: {message}", file=sys.stderr, flush=True)
 
 
 def run_batch(
@@ -159,6 +168,7 @@ def run_batch(
     progress: bool = True,
     write_report: bool = True,
     on_row: Callable[[dict], None] | None = None,
+    log: Callable[[str], None] | None = None,
 ) -> BatchOutcome:
     """Run ``jobs`` through ``pipeline`` on a dask cluster; rows go to ``out_dir``.
 
@@ -182,6 +192,9 @@ def run_batch(
         Keep the rows of an earlier run in ``out_dir`` and skip the scenarios they finished.
     on_row : callable, optional
         Called on the client with each new row once it is written.
+    log : callable, optional
+        Gets one line per incident (a corrupt cache entry, a worker that died) as its row
+        arrives; default: printed on stderr.
 
     Returns
     -------
@@ -197,6 +210,7 @@ def run_batch(
     names = [j.name for j in jobs]
     if len(set(names)) != len(names):
         raise ParameterError("job names must be unique")
+    log = log or _say
     out = Path(out_dir)
     results = check_results_folder(out, resume=resume)
     before = read_rows(results, repair_tail=True) if resume else []
@@ -204,6 +218,7 @@ def run_batch(
     todo = [j for j in jobs if (j.name, j.sha256) not in done]
     t0 = time.perf_counter()
     run_id = uuid.uuid4().hex[:8]
+    live = live_marker(out, run_id)
     new_rows: list[dict] = []
     interrupted = False
     info = None
@@ -217,6 +232,8 @@ def run_batch(
         write_json(row_dir / "result.json", row)
         append_row(results, row)
         new_rows.append(row)
+        for inc in row.get("incidents") or ():
+            log(f"{row['scenario']}: {inc.get('kind')}: {inc.get('message')}")
         bar.update(1)
         c = counts(new_rows)
         bar.set_postfix_str(f"{c['pass']} pass, {c['fail']} fail, {c['error']} error")
@@ -225,11 +242,17 @@ def run_batch(
 
     def run(client, info):
         nonlocal bar
-        bar = _progress("batch", total=len(todo), unit="scenarios", show=progress)
         out.mkdir(parents=True, exist_ok=True)  # made once a cluster is there to fill it
         if settings.cache_dir:
             Path(settings.cache_dir).mkdir(parents=True, exist_ok=True)
-        return _run_on(client, info, pipeline, todo, settings, retries, run_id, record, stop)
+        write_json(live, {"run": run_id, "pid": os.getpid()})
+        client.register_plugin(WorkerSetup())  # also on workers that join or restart later
+        check_workers(client, settings, todo, out, live, where=info.address if info.kind == "remote" else None)
+        bar = _progress("batch", total=len(todo), unit="scenarios", show=progress)
+        try:
+            return _run_on(client, info, pipeline, todo, settings, retries, run_id, live, record, stop)
+        finally:
+            live.unlink(missing_ok=True)  # remote tasks still running stop at their next stage
 
     try:
         with _deferred_interrupt() as stop:
@@ -238,13 +261,17 @@ def run_batch(
                 interrupted = run(client, info)
             elif todo:
                 with open_client(workers=workers, scheduler=scheduler, memory_per_worker=memory_per_worker,
-                                 data_root=settings.data_root, connect_timeout_s=connect_timeout_s) as (c, info):
+                                 connect_timeout_s=connect_timeout_s) as (c, info):
                     interrupted = run(c, info)
+                if info.kind == "local":  # its workers are gone: nothing writes these any more
+                    clear_partials(out / "scenarios", run_id)
             else:
                 out.mkdir(parents=True, exist_ok=True)
+            clear_partials(out / "scenarios", None)
     except KeyboardInterrupt:
         interrupted = True
     finally:
+        live.unlink(missing_ok=True)
         if bar is not None:
             bar.close()
     # the file is the record: a row written just before Ctrl-C counts even if not yet tallied
@@ -256,7 +283,8 @@ def run_batch(
         if write_report:
             from .report import write_report as _write_report
 
-            _write_report(out / REPORT_NAME, rows, out_dir=out, cluster=info)
+            _write_report(out / REPORT_NAME, rows, out_dir=out, cluster=info, n_total=len(jobs),
+                          interrupted=interrupted)
     return BatchOutcome(rows=rows, n_run=len(ran), n_skipped=len(jobs) - len(todo),
                         interrupted=interrupted, cluster=info, seconds=time.perf_counter() - t0,
                         out_dir=str(out), n_total=len(jobs))
@@ -285,26 +313,20 @@ def _deferred_interrupt():
 
 
 def _run_on(client, info: ClusterInfo, pipeline: Pipeline, todo: list[Job], settings: BatchSettings,
-            retries: int, run_id: str, record: Callable[[dict], None], stop: threading.Event) -> bool:
-    """Submit ``todo`` in a window and record each row as it finishes; True if interrupted."""
+            retries: int, run_id: str, live: Path, record: Callable[[dict], None], stop: threading.Event) -> bool:
+    """Submit ``todo`` in a window, one task per scenario, and record each row as it
+    finishes; True if interrupted."""
     from distributed import as_completed
 
-    client.register_plugin(WorkerSetup())  # also on workers that join or restart later
-    stage_of_key: dict[str, str] = {}
     job_of: dict = {}
     window = max(2, 2 * info.threads)
     pending = list(reversed(todo))
 
     def submit(job: Job, index: int):
-        futs: dict = {}
-        for st in pipeline.stages:
-            key = f"hhtsim-{st.name}-{run_id}-{index}"
-            stage_of_key[key] = st.name
-            futs[st.name] = client.submit(run_stage, st, job, settings, *(futs[n] for n in st.needs),
-                                          key=key, retries=retries, pure=False)
-        last = futs[pipeline.stages[-1].name]
-        job_of[last] = job
-        return last
+        fut = client.submit(run_scenario, pipeline, job, settings, run_id, key=f"hhtsim-scenario-{run_id}-{index}",
+                            retries=retries, pure=False)
+        job_of[fut] = job
+        return fut
 
     index = 0
     first = []
@@ -324,13 +346,18 @@ def _run_on(client, info: ClusterInfo, pipeline: Pipeline, todo: list[Job], sett
                 if fut.status == "finished":
                     row = make_row(job, fut.result())
                 else:
-                    row = _crash_row(job, fut.exception(), stage_of_key, info.memory_per_worker)
+                    row = _crash_row(job, fut.exception(), run_id, info.memory_per_worker)
                 fut.release()
                 record(row)
                 if pending:
                     ac.add(submit(pending.pop(), index))
                     index += 1
     except KeyboardInterrupt:
-        client.cancel(list(job_of))
+        live.unlink(missing_ok=True)  # tasks check it before each stage and before their rename
+        client.cancel([f for f in job_of if f.status != "finished"])
+        for fut, job in job_of.items():  # finished (outputs in place) before the marker went: kept
+            if fut.status == "finished":
+                with suppress(KeyboardInterrupt):  # from on_row, or a second Ctrl-C: the row is written
+                    record(make_row(job, fut.result()))
         return True
     return False

@@ -1,19 +1,20 @@
 """A scenario's work as a small graph of named stages, and the wrapper every stage runs in.
 
 A :class:`Pipeline` lists :class:`Stage` s in dependency order (``decompose -> blend -> check
--> repair -> render`` for the real one, :mod:`hhtsim.batch.pipeline`); the runner turns it into
-one dask task per stage and scenario. Each task runs :func:`run_stage`, which
+-> repair -> render`` for the real one, :mod:`hhtsim.batch.pipeline`); the runner sends each
+scenario as one dask task (:func:`hhtsim.batch.task.run_scenario`) that runs the stages in
+order on one worker, so a scenario's intermediate values (motions, decompositions: 0.1-0.5 MB
+each, which dask would size as a few bytes) never leave the process that made them. Each stage
+runs in :func:`run_stage`, which
 
 - passes a :class:`StageFailure` of an upstream stage through untouched (the scenario has
   already failed; later stages do not run),
 - turns an :class:`~hhtsim.errors.HHTSimError` (bad file, bad key, diverging decomposition:
   a property of the scenario, the same on every try) into a :class:`StageFailure` carrying a
   one-line message, so it is not retried and becomes the scenario's error row,
-- re-raises anything else as a :class:`StageCrash`, which dask retries (``retries=``): a full
-  disk or a flaky network share may work the second time,
-- times the stage; the timings of all upstream stages travel with the result, so the last
-  stage's output carries every stage's time without shipping the big intermediate values
-  (motions, decompositions) anywhere.
+- re-raises anything else as a :class:`StageCrash`, which dask retries (``retries=``, the
+  whole scenario): a full disk or a flaky network share may work the second time,
+- times the stage; the timings of all upstream stages travel with the result.
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ __all__ = [
     "BatchSettings",
     "Job",
     "Pipeline",
+    "ScenarioOutcome",
     "Stage",
     "StageCrash",
     "StageDone",
@@ -179,14 +181,41 @@ class StageDone:
 
 @dataclass(frozen=True)
 class StageFailure:
-    """A scenario that failed for a reason of its own (not retried)."""
+    """A scenario that failed for a reason of its own (not retried); ``timings_s``: the
+    stages that ran before it."""
 
     stage: str
     kind: str
     message: str
+    timings_s: Mapping[str, float] = field(default_factory=dict)
 
     def __str__(self) -> str:
         return f"{self.stage}: {self.message}"
+
+
+@dataclass(frozen=True)
+class ScenarioOutcome:
+    """What the one task of a scenario returns (:func:`hhtsim.batch.task.run_scenario`).
+
+    Attributes
+    ----------
+    result : StageDone or StageFailure
+        The last stage's value, or the first failure.
+    worker : str or None
+        Address of the worker that ran every stage.
+    started_at : str
+        UTC ISO 8601.
+    wall_s : float
+        Seconds from start to the outputs being in place.
+    incidents : tuple of dict
+        ``{"kind", "message"}``: earlier attempts whose worker died, and the like.
+    """
+
+    result: Any
+    worker: str | None
+    started_at: str
+    wall_s: float
+    incidents: tuple = ()
 
 
 class StageCrash(RuntimeError):
@@ -216,18 +245,17 @@ def run_stage(stage: Stage, job: Job, settings: BatchSettings, *inputs):
     -------
     StageDone or StageFailure
     """
+    timings: dict[str, float] = {}
     for x in inputs:
         if isinstance(x, StageFailure):
             return x
-    timings: dict[str, float] = {}
-    for x in inputs:
         timings.update(x.timings_s)
     t0 = time.perf_counter()
     try:
         os.makedirs(job.out_dir, exist_ok=True)  # on the worker: that is where outputs go
         value = stage.fn(job, settings, *(x.value for x in inputs))
     except HHTSimError as exc:
-        return StageFailure(stage.name, type(exc).__name__, one_line(exc))
+        return StageFailure(stage.name, type(exc).__name__, one_line(exc), timings)
     except Exception as exc:
         raise StageCrash(stage.name, type(exc).__name__, one_line(exc)) from exc
     timings[stage.name] = time.perf_counter() - t0

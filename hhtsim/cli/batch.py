@@ -31,7 +31,8 @@ def register(sub) -> None:
     b.add_argument("--workers", type=number(int, lo=1, hi=MAX_WORKERS), metavar="N",
                    help=f"local worker processes, 1 to {MAX_WORKERS} (default: one per CPU core)")
     b.add_argument("--scheduler", metavar="tcp://HOST:8786",
-                   help="run on this running dask scheduler instead of a local cluster")
+                   help="run on this running dask scheduler instead of a local cluster (needs --cache; "
+                        "the workers must see --data, the scenarios, --cache and OUTDIR at the same paths)")
     b.add_argument("--memory-per-worker", metavar="SIZE", default=None,
                    help="memory bound of each local worker, e.g. 4GB (default: 80%% of RAM shared, "
                         "at most 6GB); a worker over it is restarted and its task retried")
@@ -98,6 +99,10 @@ def _cmd_batch(args) -> int:
         if args.workers is not None:
             raise HHTSimError("--workers applies to the local cluster; with --scheduler the cluster's "
                               "own workers run the batch")
+        if not (args.cache or os.environ.get("HHTSIM_CACHE")):
+            raise HHTSimError("--scheduler needs --cache DIR (or $HHTSIM_CACHE), a folder every worker sees at "
+                              "the same path: without it each machine would use its own ~/.cache and "
+                              "decompose every dance again")
     memory = parse_memory(args.memory_per_worker) if args.memory_per_worker else None
     out = check_output_dir(args.output, "-o", create=False)
     check_results_folder(out, resume=args.resume)
