@@ -89,12 +89,19 @@ def test_exit_status_fail_without_errors(client, tmp_path):
 
 def test_worker_killed_mid_task_is_retried_and_the_batch_completes(client, tmp_path):
     names = ["kill1", "aa", "bb", "cc"]
-    outcome = _run(client, tmp_path, names, retries=0)  # a dead worker is no retry: it is rescheduled
+    said = []
+    outcome = _run(client, tmp_path, names, retries=0, log=said.append)  # a dead worker is no retry
     assert [r["status"] for r in outcome.rows] == ["fail", "pass", "pass", "pass"]  # by name length
     killed_pid = int((tmp_path / "inputs" / "kill1.killed").read_text())
     row = outcome.rows[0]
     assert row["pid"] != killed_pid  # finished by another (or the restarted) worker process
     assert sb.executions(tmp_path).count("kill1") == 2
+    # the death is an incident of the row, said on the client, with the stage it happened in
+    (death,) = row["incidents"]
+    assert death["kind"] == "worker-died" and death["stage"] == "work" and f"(pid {killed_pid})" in death["message"]
+    assert said == [f"kill1: worker-died: {death['message']}"]
+    assert all(not r["incidents"] for r in outcome.rows[1:])
+    assert not (tmp_path / "scenarios" / ".partial").exists()
 
 
 def test_a_task_that_keeps_killing_workers_becomes_an_error_row(tmp_path):
@@ -104,6 +111,7 @@ def test_a_task_that_keeps_killing_workers_becomes_an_error_row(tmp_path):
     kill, ok = outcome.rows
     assert kill["status"] == "error" and kill["error"]["kind"] == "KilledWorker"
     assert kill["error"]["stage"] == "work" and "memory per worker: 1.0 GB" in kill["error"]["message"]
+    assert "died 1 times in a row" in kill["error"]["message"] and kill["incidents"][0]["kind"] == "worker-died"
     assert ok["status"] == "pass" and outcome.exit_status == 2
 
 
@@ -126,7 +134,7 @@ def test_interrupt_keeps_finished_rows_and_resume_runs_only_the_rest(client, tmp
         _run(client, tmp_path, names)
     done_before = set(sb.executions(tmp_path))
     second = _run(client, tmp_path, names, resume=True)
-    assert not second.interrupted and second.n_skipped == 2
+    assert not second.interrupted and second.n_skipped == len(seen)
     assert [r["scenario"] for r in second.rows] == names
     ran_again = sb.executions(tmp_path)
     assert all(ran_again.count(n) == 1 for n in seen)  # finished ones were not run again
@@ -216,6 +224,40 @@ def test_batch_on_a_running_cluster(running_cluster, tmp_path):
     assert outcome.cluster.kind == "remote" and outcome.cluster.address == running_cluster
     assert outcome.cluster.memory_per_worker == 10**9
     assert [r["status"] for r in outcome.rows] == ["pass", "error", "fail"], [r["error"] for r in outcome.rows]
+    from distributed import Client
+
+    with Client(running_cluster) as c:  # external workers got the local cluster's one-thread numba
+        threads = c.run(lambda: (__import__("os").environ.get("NUMBA_NUM_THREADS"),
+                                 __import__("numba").config.NUMBA_NUM_THREADS))
+    assert list(threads.values()) == [("1", 1), ("1", 1)]
+
+
+def test_workers_confirm_what_the_batch_needs_before_any_scenario(client, tmp_path):
+    jobs = sb.jobs(tmp_path, ["aa", "bb"])
+    Path(jobs[1].path).unlink()
+    with pytest.raises(HHTSimError, match=r"worker tcp://\S+ cannot read 1 of the 2 scenario files \(e\.g\. "
+                                          r".*bb\.toml\); put them in a folder every worker sees"):
+        run_batch(jobs, SETTINGS, tmp_path, pipeline=sb.PIPELINE, client=client, progress=False)
+    assert not sb.executions(tmp_path)  # nothing ran
+    with pytest.raises(HHTSimError, match=r"does not see --data /no/such/root; mount the data root"):
+        run_batch(sb.jobs(tmp_path / "b", ["aa"]), BatchSettings(data_root="/no/such/root", render="none"),
+                  tmp_path / "b", pipeline=sb.PIPELINE, client=client, progress=False)
+
+
+def test_a_worker_with_another_cache_or_outdir_is_named(tmp_path):
+    """What a worker on another machine would see (its own folders of the same names)."""
+    from hhtsim.batch.cluster import _worker_check, cache_token
+
+    (tmp_path / "cache").mkdir()
+    token = cache_token(tmp_path / "cache")
+    assert cache_token(tmp_path / "cache") == token  # the marker is made once
+    marker = tmp_path / ".hhtsim-run-x"
+    marker.write_text("run x")
+    ok = _worker_check(None, [], str(tmp_path / "cache"), token, str(tmp_path), str(marker), "run x")
+    assert ok["problems"] == []
+    other = _worker_check(None, [], str(tmp_path / "cache"), "another", str(tmp_path), str(marker), "run y")
+    assert other["problems"][0].startswith(f"sees another --cache {tmp_path / 'cache'} than this client")
+    assert other["problems"][1].startswith(f"does not see OUTDIR {tmp_path} of this client")
 
 
 def test_results_folder_of_another_batch_needs_resume(tmp_path):

@@ -284,7 +284,11 @@ def open_client(*, workers: int | None = None, scheduler: str | None = None,
     with dask.config.set({"distributed.worker.multiprocessing-method": _start_method()}), \
             _held_sigint(), _sigint_blocked_in_new_threads():
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
-                               memory_limit=mem, dashboard_address=None, silence_logs=logging.ERROR,
+                               memory_limit=mem, dashboard_address=None,
+                               # what goes wrong becomes a row or an incident; the workers' own
+                               # "Compute Failed" and, after Ctrl-C, the heartbeat errors of a
+                               # worker still in a long stage while the scheduler closes, are noise
+                               silence_logs=logging.CRITICAL,
                                # no dashboard; its HTTP routes on a free loopback port (not 8787)
                                scheduler_kwargs={"dashboard_address": "127.0.0.1:0"},
                                env=_one_thread_env())
@@ -356,11 +360,14 @@ def _sigint_blocked_in_new_threads():
         signal.pthread_sigmask(signal.SIG_SETMASK, old)
 
 
+_NOISY_LOGGERS = ("distributed", "tornado", "asyncio")
+
+
 @contextmanager
 def _quiet_logs():
     """No shutdown chatter: workers the nanny has to kill, or that lose the scheduler first,
     log warnings and comm errors that mean nothing once the batch is over."""
-    loggers = [logging.getLogger(n) for n in ("distributed", "tornado", "asyncio")]
+    loggers = [logging.getLogger(n) for n in _NOISY_LOGGERS]
     levels = [lg.level for lg in loggers]
     for lg in loggers:
         lg.setLevel(logging.CRITICAL)

@@ -57,12 +57,13 @@ from .results import (
     write_summary_csv,
 )
 from .stages import BatchSettings, Job, Pipeline, StageCrash
-from .task import clear_partials, dead_attempts, live_marker, run_scenario
+from .task import clear_partials, dead_attempts, live_marker, run_scenario, stopped
 
 __all__ = ["REPORT_NAME", "BatchOutcome", "check_results_folder", "run_batch"]
 
 REPORT_NAME = "report.html"
 _POLL_S = 0.05  # how often the client looks for finished scenarios (and for Ctrl-C)
+_GRACE_S = 0.5  # after Ctrl-C, for the results of tasks that were renaming their folder
 
 
 @dataclass(frozen=True)
@@ -316,7 +317,7 @@ def _run_on(client, info: ClusterInfo, pipeline: Pipeline, todo: list[Job], sett
             retries: int, run_id: str, live: Path, record: Callable[[dict], None], stop: threading.Event) -> bool:
     """Submit ``todo`` in a window, one task per scenario, and record each row as it
     finishes; True if interrupted."""
-    from distributed import as_completed
+    from distributed import as_completed, wait
 
     job_of: dict = {}
     window = max(2, 2 * info.threads)
@@ -354,10 +355,14 @@ def _run_on(client, info: ClusterInfo, pipeline: Pipeline, todo: list[Job], sett
                     index += 1
     except KeyboardInterrupt:
         live.unlink(missing_ok=True)  # tasks check it before each stage and before their rename
+        # a task past its last check has its folder in place and its result on the way: keep it
+        with suppress(TimeoutError):
+            wait(list(job_of), timeout=_GRACE_S)
         client.cancel([f for f in job_of if f.status != "finished"])
-        for fut, job in job_of.items():  # finished (outputs in place) before the marker went: kept
-            if fut.status == "finished":
+        for fut, job in job_of.items():
+            outcome = fut.result() if fut.status == "finished" else None
+            if outcome is not None and not stopped(outcome):
                 with suppress(KeyboardInterrupt):  # from on_row, or a second Ctrl-C: the row is written
-                    record(make_row(job, fut.result()))
+                    record(make_row(job, outcome))
         return True
     return False

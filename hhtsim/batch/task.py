@@ -30,7 +30,7 @@ from ..io.jsonio import read_json, write_json
 from .stages import (BatchSettings, Job, Pipeline, ScenarioOutcome, StageDone, StageFailure, _worker_address,
                      run_stage)
 
-__all__ = ["PARTIAL_DIR", "clear_partials", "dead_attempts", "live_marker", "run_scenario"]
+__all__ = ["PARTIAL_DIR", "clear_partials", "dead_attempts", "live_marker", "run_scenario", "stopped"]
 
 PARTIAL_DIR = ".partial"
 _ATTEMPT = ".attempt.json"
@@ -81,6 +81,14 @@ def clear_partials(scenarios_dir: str | os.PathLike, run_id: str | None) -> None
 
 class _Stopped(Exception):
     pass
+
+
+_STOPPED = "Stopped"
+
+
+def stopped(outcome: ScenarioOutcome) -> bool:
+    """The task gave up because the client had gone (it kept no output)."""
+    return isinstance(outcome.result, StageFailure) and outcome.result.kind == _STOPPED
 
 
 def _moved_outputs(value, tmp: Path, final: Path):
@@ -146,7 +154,7 @@ def run_scenario(pipeline: Pipeline, job: Job, settings: BatchSettings, run_id: 
         _install(tmp, final)
     except _Stopped:
         shutil.rmtree(tmp, ignore_errors=True)
-        result = StageFailure(getattr(result, "stage", None) or "start", "Stopped", "the batch's client went away")
+        result = StageFailure(getattr(result, "stage", None) or "start", _STOPPED, "the batch's client went away")
         return ScenarioOutcome(result, worker, started, time.perf_counter() - t0)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
