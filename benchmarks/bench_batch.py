@@ -10,7 +10,8 @@ Figures (the cluster is started, and warmed up on 2 scenarios, before the clock 
 
 (a) cold cache, 2 workers: the whole sweep, each dance decomposed once (scenarios per minute);
 (b) warm cache, 1 worker, and (c) warm cache, 2 workers: scenarios per minute, and their ratio
-    (near-linear is 2.0 on this 2-core machine);
+    (near-linear is 2.0 on this 2-core machine), with the per-scenario overhead of a cache hit
+    (the decompose stage when every entry is read from the cache);
 (d) no cache, 2 workers, on 6 of the scenarios: every scenario decomposes its dance itself;
     the cache's speed-up is (c) / (d) in scenarios per minute;
 and the peak memory (max RSS) of the workers.
@@ -52,10 +53,18 @@ def _run(client, jobs, settings, out: Path):
     c = outcome.counts
     assert c["error"] == 0, [r["error"] for r in outcome.rows if r["error"]]
     misses = sum((r.get("cache") or {}).get("misses") or 0 for r in outcome.rows)
-    stages = {k: sum(r["timings_s"].get(k, 0.0) for r in outcome.rows) / len(outcome.rows)
-              for k in outcome.rows[0]["timings_s"]}
-    per_stage = "    mean seconds per scenario by stage: " + ", ".join(f"{k} {v:.2f}" for k, v in stages.items())
-    return seconds, 60.0 * len(jobs) / seconds, c, misses, per_stage
+    n = len(outcome.rows)
+    stages = {k: sum(r["timings_s"].get(k, 0.0) for r in outcome.rows) / n for k in outcome.rows[0]["timings_s"]}
+    between = sum(r["wall_s"] - sum(r["timings_s"].values()) for r in outcome.rows) / n
+    per_stage = ("    mean seconds per scenario by stage: " + ", ".join(f"{k} {v:.2f}" for k, v in stages.items())
+                 + f"; in the task outside the stages {between:.3f}")
+    hits = sum((r.get("cache") or {}).get("hits") or 0 for r in outcome.rows)
+    if misses == 0 and hits:  # every decomposition read from the cache
+        per_stage += (f"\n    cache hit overhead per scenario: {stages.get('decompose', 0.0):.2f} s "
+                      "(decompose stage: align the dances, read the entry)")
+    workers = {r["worker"] for r in outcome.rows}
+    per_stage += f"\n    {len(workers)} worker(s) ran the scenarios (each scenario on one worker)"
+    return seconds, 60.0 * n / seconds, c, misses, per_stage
 
 
 def main(argv) -> int:

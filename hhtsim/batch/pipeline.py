@@ -1,7 +1,9 @@
 """The real per-scenario pipeline: load -> decompose -> blend -> check -> repair -> render.
 
-Each stage is a plain function ``(job, settings, *upstream values)`` run on a dask worker by
-:func:`hhtsim.batch.stages.run_stage`; files go into ``job.out_dir``:
+Each stage is a plain function ``(job, settings, *upstream values)``, all of a scenario's run in
+one dask task on one worker (:func:`hhtsim.batch.task.run_scenario`, each stage through
+:func:`hhtsim.batch.stages.run_stage`); files go into ``job.out_dir`` (the scenario's partial
+folder, renamed to ``OUTDIR/scenarios/<name>`` when it finishes):
 
 ``load``
     Parse the scenario, find its input files under the data root and read its ``[check]``

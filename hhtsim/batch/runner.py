@@ -264,11 +264,11 @@ def run_batch(
                 with open_client(workers=workers, scheduler=scheduler, memory_per_worker=memory_per_worker,
                                  connect_timeout_s=connect_timeout_s) as (c, info):
                     interrupted = run(c, info)
-                if info.kind == "local":  # its workers are gone: nothing writes these any more
-                    clear_partials(out / "scenarios", run_id)
             else:
                 out.mkdir(parents=True, exist_ok=True)
-            clear_partials(out / "scenarios", None)
+            for folder in {Path(j.out_dir).parent for j in todo}:
+                # a local cluster's workers are gone: nothing writes this run's partial folders
+                clear_partials(folder, run_id if info is not None and info.kind == "local" else None)
     except KeyboardInterrupt:
         interrupted = True
     finally:
@@ -324,8 +324,8 @@ def _run_on(client, info: ClusterInfo, pipeline: Pipeline, todo: list[Job], sett
     pending = list(reversed(todo))
 
     def submit(job: Job, index: int):
-        fut = client.submit(run_scenario, pipeline, job, settings, run_id, key=f"hhtsim-scenario-{run_id}-{index}",
-                            retries=retries, pure=False)
+        fut = client.submit(run_scenario, pipeline, job, settings, run_id, str(live),
+                            key=f"hhtsim-scenario-{run_id}-{index}", retries=retries, pure=False)
         job_of[fut] = job
         return fut
 

@@ -114,8 +114,10 @@ def _install(tmp: Path, final: Path) -> None:
         shutil.rmtree(old, ignore_errors=True)
 
 
-def run_scenario(pipeline: Pipeline, job: Job, settings: BatchSettings, run_id: str) -> ScenarioOutcome:
-    """Run every stage of ``job`` here, in order (see the module docstring).
+def run_scenario(pipeline: Pipeline, job: Job, settings: BatchSettings, run_id: str,
+                 live: str | os.PathLike) -> ScenarioOutcome:
+    """Run every stage of ``job`` here, in order (see the module docstring); ``live`` is the
+    client's marker file (:func:`live_marker`).
 
     Returns
     -------
@@ -131,7 +133,7 @@ def run_scenario(pipeline: Pipeline, job: Job, settings: BatchSettings, run_id: 
     t0 = time.perf_counter()
     started = _now()
     worker = _worker_address()
-    live = live_marker(Path(job.out_dir).parents[1], run_id)
+    live = Path(live)
     final = Path(job.out_dir)
     tmp = _partial_root(job) / f"{job.name}.{run_id}.{uuid.uuid4().hex[:8]}"
     tmp.mkdir(parents=True)
