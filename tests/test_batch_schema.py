@@ -81,5 +81,6 @@ def test_summary_csv_says_why_with_units_and_both_times(tmp_path):
 def test_metric_units_from_their_names():
     assert [metric_unit(m) for m in ("skating_mm_per_contact_frame", "slide_speed_median_m_s", "skate_ratio",
                                      "ground_penetration_max_mm", "self_penetration_severity_limbs", "pfc",
-                                     "root_residual_bw_p95", "root_residual_torque_bw_m_p95", "duration_s")] == [
-        "mm/frame", "m/s", "fraction", "mm", "ratio*s", "1e-4 m^2/frame^2", "body weight", "body weight*m", "s"]
+                                     "root_residual_bw_p95", "root_residual_torque_bw_m_p95", "duration_s", "n_plants")] == [
+        "mm/frame", "m/s", "fraction", "mm", "ratio*s", "1e-4 m^2/frame^2", "body weight", "body weight*m", "s",
+        "count"]

@@ -104,16 +104,20 @@ def row_problems(row: Mapping) -> list[str]:
 
 #: Name endings -> unit, longest first (the quality summary names its units this way).
 _SUFFIX_UNITS = (("_mm_per_contact_frame", "mm/frame"), ("_bw_m_p95", "body weight*m"), ("_bw_p95", "body weight"),
-                 ("_mm", "mm"), ("_m_s", "m/s"), ("_m", "m"), ("_s", "s"), ("_deg", "deg"),
-                 ("_ratio", "fraction"), ("_severity", "ratio*s"), ("_count", "count"))
+                 ("_mm", "mm"), ("_m_s", "m/s"), ("_m", "m"), ("_s", "s"), ("_deg", "deg"), ("_ratio", "fraction"),
+                 ("_frames", "count"), ("_events", "count"), ("_count", "count"))
 
 
 def metric_unit(name: str) -> str:
     """The unit of a quality-summary metric, from its name (``pfc``: EDGE's score)."""
-    if name == "pfc" or name.startswith("pfc_"):
+    if "pfc" in name:
         return "1e-4 m^2/frame^2"  # EDGE: 1e4 x mean(vL vR a/max a), v in m per frame at 30 fps
+    if name.startswith("n_"):
+        return "count"
     if "_severity" in name:
         return "ratio*s"  # the depth ratio integrated over time (hhtsim.physics.selfpen)
+    if "_ratio_" in name:
+        return "ratio"  # a depth over a limb's radius
     for suffix, unit in _SUFFIX_UNITS:
         if name.endswith(suffix):
             return unit
