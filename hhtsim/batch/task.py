@@ -19,6 +19,7 @@ or the stage of a ``KilledWorker`` error).
 from __future__ import annotations
 
 import dataclasses
+import glob
 import os
 import shutil
 import time
@@ -53,7 +54,7 @@ def dead_attempts(job: Job, run_id: str, keep: Path | None = None) -> list[dict]
     """Incidents for the partial folders earlier attempts of ``job`` left (their worker died),
     oldest first; the folders are removed. ``keep``: the caller's own folder."""
     found = []
-    for d in sorted(_partial_root(job).glob(f"{job.name}.{run_id}.*")):
+    for d in sorted(_partial_root(job).glob(f"{glob.escape(job.name)}.{run_id}.*")):
         if d == keep or not d.is_dir():
             continue
         try:
