@@ -190,3 +190,20 @@ def test_corrupt_cache_entry_is_detected_and_recomputed_and_videos_are_linked(cl
     assert np.array_equal(read_bvh(out / row["outputs"]["blend_bvh"]).values, before)  # same blend
     assert len(read_rows(out / RESULTS_NAME)) == 1
 
+
+
+def test_a_scenario_reads_its_cache_entry_once(sweep, first_batch, tmp_path, monkeypatch):
+    """decompose hands its decompositions to blend (same process): one read of the entry."""
+    from hhtsim.batch.pipeline import default_pipeline
+    from hhtsim.batch.stages import StageDone, run_locally
+    from hhtsim.hht.cache import DecompositionCache
+
+    root, paths = sweep
+    reads = []
+    real_read = DecompositionCache._read
+    monkeypatch.setattr(DecompositionCache, "_read", staticmethod(lambda *a: reads.append(a[0]) or real_read(*a)))
+    (job,) = make_jobs([paths[0]], tmp_path)
+    done = run_locally(default_pipeline(), job, BatchSettings(cache_dir=str(root / "cache"), render="none",
+                                                                repair="never"))
+    assert isinstance(done, StageDone) and done.value["cache"]["hits"] == 1
+    assert len(reads) == 1, reads

@@ -46,6 +46,8 @@ def test_rows_of_every_kind_have_the_full_key_set_and_validate():
     assert failed["error"] == {"stage": "blend", "kind": "ScenarioError", "message": "bad key 'gian'"}
     assert failed["timings_s"] == {"load": 0.1} and failed["metrics"] is None and failed["failures"] is None
     assert failed["incidents"][0]["kind"] == "worker-died"
+    bare = make_row(JOB, StageDone(FIELDS, {"blend": 1.0}, "tcp://w:1"))  # no task facts: incidents once
+    assert bare["incidents"] == FIELDS["incidents"] and row_problems(bare) == []
 
 
 @pytest.mark.parametrize("change, problem", [

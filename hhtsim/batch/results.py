@@ -127,7 +127,8 @@ def make_row(job: Job, outcome) -> dict:
                outputs=dict(fields.get("outputs") or {}), timings_s=dict(result.timings_s),
                worker=result.worker, finished_at=_now())
     row.update(facts)
-    row["incidents"] = [dict(i) for i in fields.get("incidents") or ()] + row["incidents"]
+    # the stages' own (a corrupt cache entry), then the task's (an earlier attempt's death)
+    row["incidents"] = [dict(i) for i in fields.get("incidents") or ()] + list(facts.get("incidents", ()))
     return to_jsonable(row)
 
 
