@@ -224,6 +224,7 @@ def test_report_in_headless_chromium_says_why_filters_sorts_and_fits(batch_dir, 
     highlighted = [e.text for e in browser.find_elements(By.CSS_SELECTOR, "tr.details div.metrics .over")]
     assert highlighted == ["skate_ratio: 0.3 fraction > 0.05", "ground_penetration_max_mm: 40 mm > 25"]
     assert len(browser.find_elements(By.CSS_SELECTOR, "tr.details div.metrics div")) == len(METRICS)
+    assert browser.execute_script("return document.documentElement.scrollWidth;") <= 1280  # expanded too
     shot = tmp_path / "shot.png"
     assert browser.save_screenshot(str(shot))
     img = iio.imread(shot)[..., :3].astype(int)
