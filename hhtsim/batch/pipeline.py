@@ -193,7 +193,7 @@ def summarise(job: Job, settings: BatchSettings, decomposed: Decomposed, blended
 
 
 def default_pipeline() -> Pipeline:
-    """The stages above, wired as each scenario's task graph."""
+    """The stages above, in the order one scenario's task runs them."""
     return Pipeline((
         Stage("load", load),
         Stage("decompose", decompose, ("load",)),
