@@ -1,7 +1,9 @@
 """The real per-scenario pipeline: load -> decompose -> blend -> check -> repair -> render.
 
-Each stage is a plain function ``(job, settings, *upstream values)`` run on a dask worker by
-:func:`hhtsim.batch.stages.run_stage`; files go into ``job.out_dir``:
+Each stage is a plain function ``(job, settings, *upstream values)``, all of a scenario's run in
+one dask task on one worker (:func:`hhtsim.batch.task.run_scenario`, each stage through
+:func:`hhtsim.batch.stages.run_stage`); files go into ``job.out_dir`` (the scenario's partial
+folder, renamed to ``OUTDIR/scenarios/<name>`` when it finishes):
 
 ``load``
     Parse the scenario, find its input files under the data root and read its ``[check]``
@@ -13,7 +15,8 @@ Each stage is a plain function ``(job, settings, *upstream values)`` run on a da
     and when two workers need the same one at the same moment, one computes while the other
     waits on the entry's lock and then reads it.
 ``blend``
-    :func:`hhtsim.edit.blend.run_blend` (its decomposition now a cache hit): ``blend.bvh``,
+    :func:`hhtsim.edit.blend.run_blend` on the decompositions handed over by ``decompose``
+    (in the same process: the entry is read once per scenario): ``blend.bvh``,
     ``blend.json`` and ``spectrum.png``, the Hilbert spectrum of the edited decomposition in its
     most energetic channel.
 ``check``
@@ -26,8 +29,9 @@ Each stage is a plain function ``(job, settings, *upstream values)`` run on a da
     ``thumbnail.png`` (and ``preview.mp4`` with ``render = "video"``) of the delivered motion
     with its quality overlays.
 ``summarise``
-    The row: the delivered motion's verdict, penalty and metrics, the blend's own verdict and
-    penalty before repair, the cache's hits and misses, and every output file.
+    The row: the delivered motion's verdict, penalty, metrics and failures, the blend's own
+    verdict and penalty before repair, the cache's hits, misses and incidents (corrupt entries),
+    and every output file.
 """
 
 from __future__ import annotations
@@ -38,7 +42,7 @@ from typing import Any
 
 from .stages import BatchSettings, Job, Pipeline, Stage
 
-__all__ = ["Blended", "Delivered", "default_pipeline"]
+__all__ = ["Blended", "Decomposed", "Delivered", "default_pipeline"]
 
 #: Summary entries that describe the clip and body rather than judge the motion.
 _NOT_METRICS = ("penalty", "n_frames", "duration_s", "height_m", "mass_kg")
@@ -83,27 +87,38 @@ def load(job: Job, settings: BatchSettings):
     return scenario
 
 
-def decompose(job: Job, settings: BatchSettings, scenario) -> dict:
-    if settings.cache_dir is None:  # nothing to share: run_blend decomposes in the blend stage
-        return {"calls": 0, "keys": [], "cache": None}
+@dataclass(frozen=True)
+class Decomposed:
+    """What the decompose stage hands to the blend stage (same worker: never shipped)."""
+
+    prepared: Any  # hhtsim.edit.blend.PreparedBlend
+    decompositions: dict
+    info: dict  # calls, keys, cache (hits, misses, recomputed_corrupt, incidents) or None
+
+
+def decompose(job: Job, settings: BatchSettings, scenario) -> Decomposed:
     from ..edit.blend import decompose_prepared, prepare_blend
 
-    prep = prepare_blend(scenario, data_root=settings.data_root, progress_on=False)
-    _, info = decompose_prepared(prep, cache_dir=settings.cache_dir, progress_on=False)
-    return info
+    prep = prepare_blend(scenario, data_root=settings.data_root, cache_dir=settings.cache_dir, progress_on=False)
+    decs, info = decompose_prepared(prep, cache_dir=settings.cache_dir, progress_on=False)
+    return Decomposed(prep, decs, info)
 
 
-def blend(job: Job, settings: BatchSettings, scenario, decomposed: dict) -> Blended:
+def blend(job: Job, settings: BatchSettings, scenario, decomposed: Decomposed) -> Blended:
     from ..edit.blend import run_blend, write_blend
     from ..physics.check import humanoid_for_blend
     from ..render.plots import plot_decomposition_spectrum
 
-    result = run_blend(scenario, data_root=settings.data_root, cache_dir=settings.cache_dir, progress=False)
+    from ..physics.contacts_pass import blend_arm_pass
+
+    result = run_blend(scenario, data_root=settings.data_root, cache_dir=settings.cache_dir, progress=False,
+                       prepared=decomposed.prepared, decomposed=(decomposed.decompositions, decomposed.info),
+                       arm_pass=blend_arm_pass)
     files = write_blend(result, job.out_dir)
     spectrum = plot_decomposition_spectrum(result.result, Path(job.out_dir) / "spectrum.png")
     return Blended(result.motion, {"blend_bvh": str(files["bvh"]), "blend_json": str(files["json"]),
                                    "spectrum": str(spectrum)},
-                   dict(result.fidelity), dict(decomposed), humanoid_for_blend(result),
+                   dict(result.fidelity), dict(decomposed.info), humanoid_for_blend(result),
                    tuple(result.sources.values()))
 
 
@@ -128,8 +143,9 @@ def repair(job: Job, settings: BatchSettings, scenario, blended: Blended, checke
     from ..io.jsonio import write_json
     from ..physics.repair import repair as repair_motion
 
+    # as `hhtsim blend --repair`: against the aligned dances, so only what the blend adds is treated
     fixed, info = repair_motion(blended.motion, body, report.thresholds, lock_sliding=settings.lock_sliding,
-                                progress=False)
+                                progress=False, sources=list(blended.sources) or None)
     fixed_report = info["report"]  # the repaired motion's check, same humanoid and thresholds
     info = {k: v for k, v in info.items() if k != "report"}
     write_bvh(fixed, out / "repaired.bvh")
@@ -158,11 +174,11 @@ def render(job: Job, settings: BatchSettings, delivered: Delivered) -> dict:
     return files
 
 
-def summarise(job: Job, settings: BatchSettings, decomposed: dict, blended: Blended, checked,
+def summarise(job: Job, settings: BatchSettings, decomposed: Decomposed, blended: Blended, checked,
               delivered: Delivered, rendered: dict) -> dict:
     blend_report, _ = checked
     rep = delivered.report
-    cache = decomposed.get("cache") or {}
+    cache = decomposed.info.get("cache") or {}
     return {
         "verdict": rep.verdict,
         "penalty": rep.penalty,
@@ -173,14 +189,15 @@ def summarise(job: Job, settings: BatchSettings, decomposed: dict, blended: Blen
         "blend_verdict": blend_report.verdict,
         "blend_penalty": blend_report.penalty,
         "cache": {"hits": cache.get("hits"), "misses": cache.get("misses"),
-                  "recomputed_corrupt": cache.get("recomputed_corrupt"), "keys": decomposed.get("keys")},
+                  "recomputed_corrupt": cache.get("recomputed_corrupt"), "keys": decomposed.info.get("keys")},
+        "incidents": [{"kind": "cache", "message": m} for m in cache.get("incidents") or ()],
         "fidelity": blended.fidelity,
         "outputs": {**blended.outputs, **delivered.outputs, **rendered},
     }
 
 
 def default_pipeline() -> Pipeline:
-    """The stages above, wired as each scenario's task graph."""
+    """The stages above, in the order one scenario's task runs them."""
     return Pipeline((
         Stage("load", load),
         Stage("decompose", decompose, ("load",)),

@@ -117,7 +117,8 @@ class BlendResult:
 
 
 def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_dir=None,
-              progress: bool = True, arm_pass=None) -> BlendResult:
+              progress: bool = True, arm_pass=None, prepared: PreparedBlend | None = None,
+              decomposed: tuple[Mapping[str, Decomposition], dict] | None = None) -> BlendResult:
     """Run a blend scenario (module notes).
 
     Parameters
@@ -130,6 +131,10 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
         decomposes without caching.
     progress : bool
         Progress lines per stage (and per IMF while sifting).
+    prepared, decomposed : optional
+        :func:`prepare_blend`'s and :func:`decompose_prepared`'s results for this scenario,
+        when the caller already has them (the batch hands them from stage to stage): not
+        computed, or read from the cache, again.
     arm_pass : callable, optional
         ``arm_pass(motion, sources, reference, progress) -> (motion, info)``, run on the blend
         after the plants are locked when the scenario's ``[output] separate_arms`` is true:
@@ -147,10 +152,11 @@ def run_blend(scenario: Scenario | str | os.PathLike, *, data_root=None, cache_d
     from .fidelity import bvh_round_trip_m, measure_fidelity
 
     t_all = time.perf_counter()
-    prep = prepare_blend(scenario, data_root=data_root, cache_dir=cache_dir, progress_on=progress)
+    prep = prepared or prepare_blend(scenario, data_root=data_root, cache_dir=cache_dir, progress_on=progress)
     sc = prep.scenario
     t0 = time.perf_counter()
-    decs, dec_info = decompose_prepared(prep, cache_dir=cache_dir, progress_on=progress)
+    decs, dec_info = decomposed or decompose_prepared(prep, cache_dir=cache_dir, progress_on=progress)
+    decs = dict(decs)
     t_dec = time.perf_counter() - t0
     t0 = time.perf_counter()
     result, records = _apply(prep, decs)

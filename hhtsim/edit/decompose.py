@@ -103,9 +103,9 @@ def decompose_prepared(prep: PreparedBlend, *, cache_dir=None, progress_on: bool
         part = {n: inputs[n] for n in group}
         key = decomposition_cache_key(d.method, opts, part)
         keys.append(cache_key_digest(key))
-        hit = cache is not None and key in cache
-        label = f"blend: decompose {', '.join(group)} ({d.method}, {sum(c.values.shape[1] for c in part.values())} channels)"
-        if progress_on:
+        if progress_on:  # "cached" reads the entry: not for a silent caller (the batch), which reads it below
+            hit = cache is not None and key in cache
+            label = f"blend: decompose {', '.join(group)} ({d.method}, {sum(c.values.shape[1] for c in part.values())} channels)"
             note(label + (": cached" if hit else ""))
 
         def compute(part=part):
@@ -117,5 +117,6 @@ def decompose_prepared(prep: PreparedBlend, *, cache_dir=None, progress_on: bool
             raise _err(prep.scenario, "decomposition", str(exc)) from None
         out.update({n: _with_still_channels(prep, n, dec) for n, dec in zip(group, decs)})
     info = {"calls": len(groups), "keys": keys,
-            "cache": None if cache is None else {"dir": str(cache.root), **cache.stats.as_dict()}}
+            "cache": None if cache is None else {"dir": str(cache.root), **cache.stats.as_dict(),
+                                                 "incidents": list(cache.incidents)}}
     return out, info
