@@ -20,7 +20,7 @@ from .motion import Motion
 from .rotations import matrix_to_euler
 
 __all__ = ["SOFT_IK_FRACTION", "euler_near", "leg_ik", "set_world_rotations", "smoothstep_blend", "soft_reach",
-           "two_bone_ik"]
+           "spring_blend", "spring_tail", "two_bone_ik"]
 
 
 def euler_near(R: np.ndarray, order: str, reference_deg: np.ndarray) -> np.ndarray:
@@ -84,6 +84,85 @@ def smoothstep_blend(values: np.ndarray, active: np.ndarray, width: int) -> np.n
     shape = (T,) + (1,) * (values.ndim - 1)
     for w, src in zip(weights, sources):
         out[gap] += ((w * norm).reshape(shape) * values[src])[gap]
+    return out
+
+
+def spring_tail(x0: np.ndarray, v0: np.ndarray, n: int, halflife_frames: float) -> np.ndarray:
+    """A critically damped spring's decay of an offset towards 0 (inertialization).
+
+    ``x(k) = exp(-y k) (x0 + (v0 + y x0) k)`` with ``y = 2 ln 2 / halflife_frames``: the offset
+    and its rate of change continue from ``x0`` and ``v0`` (per frame) and die out; the
+    exponential halves every ``halflife_frames`` frames (Holden's damper/spring convention).
+
+    Parameters
+    ----------
+    x0, v0 : np.ndarray [shape=(...)]
+        Offset at the last frame before the tail and its change over that frame.
+    n : int
+        Frames of tail.
+    halflife_frames : float
+        > 0.
+
+    Returns
+    -------
+    np.ndarray [shape=(n, ...)]
+        The offset at 1 .. n frames after the start.
+    """
+    if not (halflife_frames > 0 and np.isfinite(halflife_frames)):
+        raise ParameterError(f"halflife_frames={halflife_frames!r} must be a positive number of frames")
+    y = 2.0 * np.log(2.0) / halflife_frames
+    k = np.arange(1, n + 1, dtype=float).reshape((n,) + (1,) * np.ndim(x0))
+    x0, v0 = np.asarray(x0, dtype=float), np.asarray(v0, dtype=float)
+    return np.exp(-y * k) * (x0 + (v0 + y * x0) * k)
+
+
+def spring_blend(values: np.ndarray, active: np.ndarray, halflife_frames: float) -> np.ndarray:
+    """Extend per-frame offsets past their runs by inertialization (:func:`spring_tail`).
+
+    After each run of ``active`` frames the offset decays from its last value and rate of
+    change, before each run it grows into its first value and rate (the same tail, backwards in
+    time), so the corrected curve keeps its position and velocity at both edges (an offset that
+    holds a moving foot still releases it with the foot's own velocity, not a jump of it).
+    Between two runs the tail leaving the first and the one entering the second are
+    cross-faded with 3t^2 - 2t^3 over the gap, so each run's own offset is met exactly.
+
+    Parameters
+    ----------
+    values : np.ndarray [shape=(T, ...)]
+        Offsets; only rows where ``active`` holds are used.
+    active : np.ndarray [shape=(T,), dtype=bool]
+    halflife_frames : float
+        Half-life of the tails' exponential, frames (> 0).
+
+    Returns
+    -------
+    np.ndarray [shape=(T, ...)]
+        ``values`` where active, the tails elsewhere (0 with no active frame).
+    """
+    active = np.asarray(active, dtype=bool)
+    T = len(active)
+    out = np.where(active.reshape((T,) + (1,) * (values.ndim - 1)), values, 0.0)
+    edges = np.flatnonzero(np.diff(np.r_[0, active.astype(int), 0]))
+    runs = list(zip(edges[::2], edges[1::2]))
+    for i, (a, b) in enumerate(runs):
+        # leaving the run: frames b .. next run's start - 1
+        end = runs[i + 1][0] if i + 1 < len(runs) else T
+        if end > b:
+            v = values[b - 1] - values[b - 2] if b - a >= 2 else np.zeros_like(values[b - 1])
+            tail = spring_tail(values[b - 1], v, end - b, halflife_frames)
+            if i + 1 < len(runs):
+                x = np.arange(1, end - b + 1) / (end - b + 1)
+                tail = tail * (1.0 - (3 * x**2 - 2 * x**3)).reshape((-1,) + (1,) * (values.ndim - 1))
+            out[b:end] += tail
+        # entering the run: frames previous run's end .. a - 1, backwards from a
+        start = runs[i - 1][1] if i > 0 else 0
+        if a > start:
+            v = values[a] - values[a + 1] if b - a >= 2 else np.zeros_like(values[a])
+            tail = spring_tail(values[a], v, a - start, halflife_frames)
+            if i > 0:
+                x = np.arange(1, a - start + 1) / (a - start + 1)
+                tail = tail * (1.0 - (3 * x**2 - 2 * x**3)).reshape((-1,) + (1,) * (values.ndim - 1))
+            out[start:a] += tail[::-1]
     return out
 
 
@@ -225,9 +304,9 @@ def _world_axes(sk) -> np.ndarray:
     return Y_UP_TO_Z_UP if sk.up_axis == "Y" else np.eye(3)
 
 
-def leg_ik(motion: Motion, legs, shifts_m) -> Motion:
+def leg_ik(motion: Motion, legs, shifts_m, turns_rad=None) -> Motion:
     """Move ankles by per-frame world displacements with a two-bone IK per leg; the feet keep
-    their world orientation.
+    their world orientation (or turn by ``turns_rad``).
 
     Parameters
     ----------
@@ -237,6 +316,9 @@ def leg_ik(motion: Motion, legs, shifts_m) -> Motion:
         straight leg bends, the knee forwards).
     shifts_m : mapping side -> np.ndarray [shape=(T, 3)]
         Where each ankle should move, world metres, Z up; a zero row leaves the frame alone.
+    turns_rad : mapping side -> np.ndarray [shape=(T, 3)], optional
+        World rotation vectors (radians, Z up) premultiplied on the foot's world orientation
+        (the ankle and every joint below it turn rigidly about the ankle); default none.
 
     Returns
     -------
@@ -258,7 +340,10 @@ def leg_ik(motion: Motion, legs, shifts_m) -> Motion:
             raise ParameterError(f"leg_ik: shifts of the {side} leg have shape {d.shape}; expected ({T}, 3)")
         if not (knee in sk.descendants(hip) and ankle in sk.descendants(knee)):
             raise ParameterError(f"leg_ik: {side} leg joints {hip}, {knee}, {ankle} are not a chain")
-        ts = np.flatnonzero(np.linalg.norm(d, axis=1) > 1e-12)
+        turn = np.zeros((T, 3)) if turns_rad is None or side not in turns_rad else np.asarray(turns_rad[side], float)
+        if turn.shape != (T, 3):
+            raise ParameterError(f"leg_ik: turns of the {side} leg have shape {turn.shape}; expected ({T}, 3)")
+        ts = np.flatnonzero((np.linalg.norm(d, axis=1) > 1e-12) | (np.linalg.norm(turn, axis=1) > 1e-12))
         if not ts.size:
             continue
         target = p_file[ts, ankle] + (d[ts] @ A) / sk.length_unit_m  # world m -> file axes, units
@@ -271,7 +356,9 @@ def leg_ik(motion: Motion, legs, shifts_m) -> Motion:
                 R_new[ts, j] = np.einsum("nab,nbc,ncd->nad", dR_hip, dR_knee, R_file[ts, j])
             else:
                 R_new[ts, j] = np.einsum("nab,nbc->nac", dR_hip, R_file[ts, j])
-        # the foot keeps its world orientation: it moves rigidly with the ankle
+        # the foot keeps its world orientation (turned by its turn, in file axes): it moves
+        # rigidly with the ankle
+        turn_file = np.einsum("ba,nbc,cd->nad", A, Rotation.from_rotvec(turn[ts]).as_matrix(), A)
         for j in sk.descendants(ankle):
-            R_new[ts, j] = R_file[ts, j]
+            R_new[ts, j] = np.einsum("nab,nbc->nac", turn_file, R_file[ts, j])
     return motion.with_values(set_world_rotations(sk, R_new, R_loc, motion.values))

@@ -34,11 +34,12 @@ from .._progress import progress as _progress
 from ..errors import ParameterError
 # the kinematic helpers live in hhtsim.motion.ik (retargeting and blending use them too);
 # imported here under their old names
-from ..motion.ik import SOFT_IK_FRACTION, euler_near, set_world_rotations, smoothstep_blend, two_bone_ik
+from ..motion.ik import SOFT_IK_FRACTION, euler_near, leg_ik, set_world_rotations, smoothstep_blend, two_bone_ik
 from ..motion.kinematics import global_transforms, local_rotations
 from ..motion.motion import Motion
 from .anatomy import anatomy
 from .change import motion_change
+from .footlock import runs as _runs
 from .mjcf import Humanoid, world_rotation
 from .thresholds import Thresholds
 
@@ -49,13 +50,6 @@ SELF_WEIGHT_DEG = 5.0  # 1 cm of penetration costs as much as this change of a c
 SELF_MAX_DEG = 60.0    # a channel moves at most this far
 SELF_PASSES = 3        # optimisation passes over the frames still penetrating
 PLANT_MIN_S = 0.1      # with lock_sliding, a foot low this long is planted even while it slides
-
-
-def _path_sets(sk, leg):
-    """Joints whose world rotation the hip's and the knee's IK rotation reach."""
-    below_knee = set(sk.descendants(leg.knee))
-    below_hip = set(sk.descendants(leg.hip))
-    return below_hip, below_knee
 
 
 #: Feet in contact slower than this (m/s, for a 1.70 m figure) are held still by the repair;
@@ -82,144 +76,178 @@ def _plants(contact: np.ndarray, sole_m: np.ndarray, height_m: float, hysteresis
     return contact | keep
 
 
-def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep, fps: float,
-               lock_sliding: bool = False):
-    """Corrected values and counts (see the module docstring)."""
-    sk = motion.skeleton
-    an = anatomy(sk)
-    A = world_rotation(sk)
-    unit = sk.length_unit_m
-    T = motion.n_frames
-    width = max(1, round(BLEND_S * fps))
-    corrections = {}
-    locked: dict[str, np.ndarray] = {}
-    plants = 0
-    for side, leg in an.legs.items():
+def _plant_masks(report, feet_rep, th: Thresholds, body: Humanoid, fps: float, lock_sliding: bool) -> dict:
+    """side -> (T,) frames in which the repair holds that foot still (see the module docstring)."""
+    out = {}
+    for side in anatomy(body.skeleton).legs:
         fs = feet_rep[side]
         heights = fs.centres[..., 2] - fs.radii
-        lowest = heights.argmin(axis=1)
-        slip = fs.horizontal_slips(lowest)  # of the point stood on at t - 1, to t
         contact = np.asarray(report.series[f"contact_{side}"])
         if not lock_sliding:
             # the gate's contacts are low feet however fast they move: a run of them that lasts
             # a plant is held still however it slides (a skating foot); in a shorter one only
             # the frames slower than a step (a heel strike or toe-off brushing the floor)
+            slip = fs.horizontal_slips(heights.argmin(axis=1))
             speed = np.linalg.norm(slip, axis=1) * fps
-            slow = speed <= PLANT_MAX_SPEED_M_S * th.scale(body.height_m)
-            edges = np.flatnonzero(np.diff(np.r_[0, contact.astype(int), 0]))
-            held = contact & slow
-            for a, b in zip(edges[::2], edges[1::2]):
+            held = contact & (speed <= PLANT_MAX_SPEED_M_S * th.scale(body.height_m))
+            for a, b in _runs(contact):
                 if (b - a) / fps >= PLANT_MIN_S:
                     held[a:b] = True
             contact = held
-        contact = _plants(contact, heights.min(axis=1),
-                          th.contact_height_m * th.scale(body.height_m), th.hysteresis, fps,
-                          lock_sliding)
-        locked[side] = contact
-        corr = np.zeros((T, 3))
-        edges = np.flatnonzero(np.diff(np.r_[0, contact.astype(int), 0]))
-        for a, b in zip(edges[::2], edges[1::2]):
-            if b - a < 2:
-                continue
-            plants += 1
-            # undo the slip of whichever point the foot stands on (heel, then ball, then toe
-            # as it rolls), centred on the plant so the foot stays where it mostly was
-            lock = -np.cumsum(np.vstack([np.zeros((1, 2)), slip[a + 1:b]]), axis=0)
-            corr[a:b, :2] = lock - lock.mean(axis=0)
-            corr[a:b, 2] = -heights[a:b].min(axis=1)  # the lowest point on the floor
-        # a swinging foot below the floor is lifted out of it
-        sole = heights.min(axis=1)
-        under = ~contact & (sole < 0)
-        corr[under, 2] = -sole[under]
-        blended = smoothstep_blend(corr, contact | under, width)
-        # fading a plant's correction into its neighbours must not lower the swinging foot
-        # (brought to the floor early, the foot would touch down while still moving)
-        swing = ~(contact | under)
-        blended[swing, 2] = np.maximum(blended[swing, 2], 0.0)
-        corrections[side] = blended
-    if not corrections:
-        return motion.values.copy(), 0, np.zeros(T), {}
+        out[side] = _plants(contact, heights.min(axis=1), th.contact_height_m * th.scale(body.height_m),
+                            th.hysteresis, fps, lock_sliding)
+    return out
 
-    # root height: lower it where a leg cannot reach its target
-    R_file, p_file = global_transforms(motion)
-    p = np.einsum("ab,tjb->tja", A, p_file) * unit
-    p_before = p
-    drop = np.zeros(T)
-    for side, leg in an.legs.items():
+
+#: The repair's smoothness guard: peak joint acceleration and knee angular speed of the
+#: cleanup's output at most this many times the input's (:func:`hhtsim.physics.change.motion_change`)...
+SMOOTH_LIMIT = 1.2
+#: ...else the release half-life is lengthened by these factors in turn (the smoothest is kept).
+HALFLIFE_FACTORS = (1.0, 2.0, 4.0)
+
+
+def _stood_slips(feet_rep: dict) -> dict:
+    """side -> (T, 2) horizontal slip of the point each foot stands on (its lowest sphere)."""
+    return {side: fs.horizontal_slips((fs.centres[..., 2] - fs.radii).argmin(axis=1))
+            for side, fs in feet_rep.items()}
+
+
+def _source_slips(sources, body: Humanoid) -> dict:
+    """side -> (T, 2) mean over ``sources`` of :func:`_stood_slips` (their feet's own sliding)."""
+    from .contacts import foot_spheres
+    from .replay import replay
+
+    per = []
+    for m in sources:
+        rep = replay(m, body, collisions=False, progress=False)
+        per.append(_stood_slips(foot_spheres(body, rep.geom_xpos, rep.geom_xmat)))
+    return {side: np.mean([s[side] for s in per], axis=0) for side in per[0]}
+
+
+def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep, fps: float,
+               lock_sliding: bool = False, sources=None):
+    """Corrected values, plants locked, the root drop (T,), the plant masks, the locked (flat)
+    frames and the guard's figures (see the module docstring and :mod:`hhtsim.physics.footlock`).
+    With ``sources`` the drift fitted is the slip beyond theirs (their feet's own sliding is the
+    dance's)."""
+    from .change import joint_world_positions
+    from .footlock import RELEASE_HALFLIFE_S, drift_correction, plant_offsets
+
+    sk = motion.skeleton
+    an = anatomy(sk)
+    T = motion.n_frames
+    width = max(1, round(BLEND_S * fps))
+    locked = _plant_masks(report, feet_rep, th, body, fps, lock_sliding)
+    if not locked:
+        return motion.values.copy(), 0, np.zeros(T), {}, {}, {}
+    n_plants = sum(1 for m in locked.values() for a, b in _runs(m) if b - a >= 2)
+    # 1. drift first: the root walked back along the plants' slips
+    slips = {side: v for side, v in _stood_slips(feet_rep).items() if side in locked}
+    own = _source_slips(sources, body) if sources else {}
+    slips = {side: v - own[side] if side in own else v for side, v in slips.items()}
+    drift = np.zeros((T, 3))
+    # with sources the slip beyond theirs is drift wherever the foot is down, fast or not
+    down = ({side: locked[side] | np.asarray(report.series[f"contact_{side}"], dtype=bool) for side in locked}
+            if sources else locked)
+    drift[:, :2] = drift_correction(slips, down, fps, touching=bool(sources))
+    walked = motion.with_values(_shift_root(motion, drift))
+    R, p = joint_world_positions(walked)
+    floor_z = th.floor_height_m + float(body.build.get("sole_offset_m", 0.0))
+    legs = {side: (leg.hip, leg.knee, leg.ankle, leg.toe) for side, leg in an.legs.items()}
+    local = {side: np.einsum("tba,tkb->tka", R[:, an.legs[side].ankle],
+                             feet_rep[side].centres + drift[:, None] - p[:, None, an.legs[side].ankle])
+             for side in locked}
+    best = None
+    for factor in HALFLIFE_FACTORS:
+        # 2. each plant locked in position and orientation, 3. released by inertialization
+        halflife = factor * RELEASE_HALFLIFE_S * fps
+        shifts, turns, still = {}, {}, {}
+        for side in locked:
+            leg = an.legs[side]
+            shifts[side], turns[side], still[side] = plant_offsets(
+                R[:, leg.ankle], p[:, leg.ankle], local[side], feet_rep[side].radii, locked[side], floor_z,
+                fps, halflife, own_slip=own.get(side), ground=not sources, sphere_R=feet_rep[side].rotations)
+        drop = _reach_drop(p, an, shifts, width, REACH_SLACK_M * th.scale(body.height_m))
+        lowered = walked.with_values(_shift_root(walked, -drop[:, None] * [0.0, 0.0, 1.0]))
+        ik_shift = {side: shifts[side] + drop[:, None] * [0.0, 0.0, 1.0] for side in shifts}
+        out = leg_ik(lowered, legs, ik_shift, turns)
+        sm = motion_change(motion, out)["smoothness"]
+        ratio = max(sm["acceleration_m_s2"]["ratio"], sm.get("knee_speed_deg_s", {}).get("ratio", 1.0))
+        ratio = ratio if np.isfinite(ratio) else np.inf
+        guard = {"release_halflife_s": halflife / fps, "rough_ratio": float(ratio)}
+        if best is None or ratio < best[0]:
+            best = (ratio, out.values, drop, guard, still)
+        if ratio <= SMOOTH_LIMIT:
+            break
+    _ratio, values, drop, guard, still = best
+    guard["drift_m"] = float(np.linalg.norm(drift[-1]))
+    return values, n_plants, drop, locked, still, guard
+
+
+#: A leg short of its target by up to this (m, for a 1.70 m figure) is left to the soft IK (the
+#: foot stops a few mm short); the root is lowered only by the rest: lowering it lowers the
+#: swinging feet too, which then touch down early and slide.
+REACH_SLACK_M = 0.03
+
+
+def _reach_drop(p: np.ndarray, an, shifts: dict, width: int, slack_m: float) -> np.ndarray:
+    """(T,) metres to lower the root by where a leg cannot reach its ankle's target ``p`` (T, J,
+    3, world m) + ``shifts[side]`` (T, 3) by more than ``slack_m``, smoothed over ``width``
+    frames each side."""
+    from scipy.ndimage import maximum_filter1d, uniform_filter1d
+
+    drop = np.zeros(len(p))
+    for side, shift in shifts.items():
+        leg = an.legs[side]
         H, K, Aq = p[:, leg.hip], p[:, leg.knee], p[:, leg.ankle]
         # what the soft IK reaches exactly: the start of its soft zone, never below the leg's
         # own extension (a straight leg is lowered with, not bent, where it must reach further)
         L = np.linalg.norm(K - H, axis=1) + np.linalg.norm(Aq - K, axis=1)
         reach = np.maximum((1.0 - SOFT_IK_FRACTION) * L, np.minimum(np.linalg.norm(Aq - H, axis=1), L))
-        tgt = Aq + corrections[side]
+        tgt = Aq + shift
         horiz = np.linalg.norm((tgt - H)[:, :2], axis=1)
         vert_ok = np.sqrt(np.maximum(reach**2 - horiz**2, 0.0))
         need = (H[:, 2] - tgt[:, 2]) - vert_ok
-        drop = np.maximum(drop, np.where(np.linalg.norm(tgt - H, axis=1) > reach, need, 0.0))
+        drop = np.maximum(drop, np.where(np.linalg.norm(tgt - H, axis=1) > reach, need - slack_m, 0.0))
     if drop.any():
-        from scipy.ndimage import maximum_filter1d, uniform_filter1d
-
         drop = uniform_filter1d(maximum_filter1d(drop, size=2 * width + 1), size=2 * width + 1)
-    values = _raise_root(motion, -drop) if drop.any() else motion.values.copy()
-    lowered = motion.with_values(values)
-
-    # IK per leg, in the file frame
-    R_file, p_file = global_transforms(lowered)
-    R_loc = local_rotations(lowered)
-    R_new = R_file.copy()
-    ankle0 = {side: p_before[:, leg.ankle] for side, leg in an.legs.items()}
-    for side, leg in an.legs.items():
-        # target: the unlowered ankle plus its correction (a swing foot keeps its place too)
-        target = ((ankle0[side] + corrections[side]) @ A) / unit  # world m -> file axes, units
-        active = (np.linalg.norm(corrections[side], axis=1) > 1e-9) | (drop > 1e-9)
-        if not active.any():
-            continue
-        ts = np.flatnonzero(active)
-        H, K, Aq = p_file[ts, leg.hip], p_file[ts, leg.knee], p_file[ts, leg.ankle]
-        toe = p_file[ts, leg.toe] if leg.toe is not None else Aq + (Aq - K)
-        dR_knee, dR_hip = two_bone_ik(H, K, Aq, target[ts], toe - Aq)
-        below_hip, below_knee = _path_sets(sk, leg)
-        for j in below_hip:
-            if j in below_knee:
-                R_new[ts, j] = np.einsum("nab,nbc,ncd->nad", dR_hip, dR_knee, R_file[ts, j])
-            else:
-                R_new[ts, j] = np.einsum("nab,nbc->nac", dR_hip, R_file[ts, j])
-        # the foot keeps its world orientation (it moves rigidly with the ankle)
-        for j in sk.descendants(leg.ankle):
-            R_new[ts, j] = R_file[ts, j]
-    values = set_world_rotations(sk, R_new, R_loc, values)  # only where they changed
-    return values, plants, drop, locked
+    return drop
 
 
-def _raise_root(motion: Motion, dz_m: np.ndarray) -> np.ndarray:
-    """Values with the body's moving root raised by ``dz_m`` (T,) metres (world Z)."""
+def _shift_root(motion: Motion, d_world_m: np.ndarray) -> np.ndarray:
+    """Values with the body's moving root moved by ``d_world_m`` (T, 3) metres (world, Z up)."""
     sk = motion.skeleton
     values = motion.values.copy()
     root = sk.moving_roots[-1]
-    if not sk.has_position[root]:
+    if not sk.has_position[root] or not np.any(d_world_m):
         return values
     T = motion.n_frames
     par = int(sk.parents[root])
     R_par = global_transforms(motion)[0][:, par] if par >= 0 else np.broadcast_to(np.eye(3), (T, 3, 3))
-    d_world = np.zeros((T, 3))
-    d_world[:, 2] = dz_m
-    d_file = (d_world @ world_rotation(sk)) / sk.length_unit_m
+    d_file = (np.asarray(d_world_m, dtype=float) @ world_rotation(sk)) / sk.length_unit_m
     values[:, sk.position_columns[root]] += np.einsum("tba,tb->ta", R_par, d_file)  # parent frame
     return values
 
 
-def _grounding(motion: Motion, body: Humanoid, report) -> np.ndarray:
-    """Values with the root raised or lowered so the body's lowest point is on the floor where
-    the body must be supported (floating and penetration), and raised out of the floor
-    elsewhere (in flight only penetration counts); the offset is smoothed over BLEND_S."""
+def _grounding(motion: Motion, body: Humanoid, report, per_frame: bool = True) -> np.ndarray:
+    """Values with the root raised or lowered by the clip's floor level as the gate reads it
+    (``floor_offset_mm``: where its planted feet stand), a constant that restores a sunk or
+    lifted clip exactly; with ``per_frame`` also so that the body's lowest point is on the floor
+    where the body must be supported (floating and penetration) and out of the floor elsewhere
+    (in flight only penetration counts), smoothed over BLEND_S (a blend of dances standing at
+    different heights)."""
     from scipy.ndimage import uniform_filter1d
 
-    lowest = np.asarray(report.series["lowest_point_mm"]) / 1000.0
-    supported = np.asarray(report.series["supported"], dtype=bool)
-    want = np.where(supported, -lowest, np.maximum(-lowest, 0.0))
-    width = max(1, round(BLEND_S * motion.fps))
-    dz = uniform_filter1d(want, size=2 * width + 1, mode="nearest")
-    return _raise_root(motion, dz)
+    offset_m = float(report.summary.get("floor_offset_mm", 0.0)) / 1000.0
+    offset_m = offset_m if np.isfinite(offset_m) else 0.0
+    dz = np.full(motion.n_frames, -offset_m)
+    if per_frame:
+        lowest = np.asarray(report.series["lowest_point_mm"]) / 1000.0 - offset_m
+        supported = np.asarray(report.series["supported"], dtype=bool)
+        want = np.where(supported, -lowest, np.maximum(-lowest, 0.0))
+        width = max(1, round(BLEND_S * motion.fps))
+        dz += uniform_filter1d(want, size=2 * width + 1, mode="nearest")
+    return _shift_root(motion, dz[:, None] * [0.0, 0.0, 1.0])
 
 
 def _limb_joints(body: Humanoid, an, part_a: str, part_b: str) -> list[int]:
@@ -587,7 +615,7 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
             footskate, footskate_status = False, "left alone: the feet are no worse than the sources'"
         else:
             footskate_status = "treated: " + ", ".join(failing)
-    plants, drop = 0, np.zeros(motion.n_frames)
+    plants, drop, locked, still, guard = 0, np.zeros(motion.n_frames), {}, {}, {}
     if footskate:
         if progress:
             note("grounding and footskate cleanup: root height, plants, leg IK")
@@ -596,12 +624,12 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
             before_fix = before_fix if not dynamics else _with_support(before_fix, before)
         else:
             before_fix = before
-        fixed = motion.with_values(_grounding(fixed, body, before_fix), repaired=True)
+        fixed = motion.with_values(_grounding(fixed, body, before_fix, per_frame=not srcs), repaired=True)
         labels = check_motion(fixed, body, th, progress=False, dynamics=False)
         rep = replay(fixed, body, collisions=False, progress=False)
         feet = foot_spheres(body, rep.geom_xpos, rep.geom_xmat)
-        values, plants, drop, locked = _footskate(fixed, body, th, labels, feet, motion.fps,
-                                                  lock_sliding)
+        values, plants, drop, locked, still, guard = _footskate(fixed, body, th, labels, feet, motion.fps,
+                                                                lock_sliding, srcs)
         fixed = motion.with_values(values, repaired=True)
         if self_penetration:  # legs the IK crossed: swing the knees apart, feet stay
             skip = _source_leg_crossings(srcs, body, th) if srcs else None
@@ -613,7 +641,9 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
         "before": dict(before.summary), "after": dict(after.summary),
         "plants": plants, "root_drop_max_m": float(drop.max()) if drop.size else 0.0,
         "self_frames_fixed": n_self, "upper_body_rms_deg": upper_body_change_deg(motion, fixed),
-        "report": after,
+        "report": after, "before_report": before,
+        "held": {side: _runs(mask) for side, mask in locked.items()},
+        "locked": {side: _runs(mask) for side, mask in still.items()}, "footlock": guard,
     }
     info.update(motion_change(motion, fixed))  # displacement, smoothness
     if srcs:

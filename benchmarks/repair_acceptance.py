@@ -1,0 +1,150 @@
+"""Issue 18's acceptance figures of ``hhtsim repair`` on clean shared clips with injected artefacts.
+
+For each clip (rest frame dropped; humanoid built with the clip as reference) and each artefact
+(root drift of 2, 4 and 8 mm per frame at 30 fps while a foot is down, :func:`drift_root`; the
+body lowered by 2 and 5 cm, :func:`shift_floor`), the damaged motion is repaired with the clean
+clip as its source (``repair(..., sources=[clean])``: only what the damaged motion gets wrong
+over the dance is treated) and the output motion (forward kinematics of its BVH values) is
+measured:
+
+* ``gate``: the repaired motion passes the gate's foot metrics (no failure among
+  :data:`~hhtsim.physics.repair.FOOT_METRIC_PREFIXES` of the after-check, relative to the
+  source); ``before`` says whether the damaged one failed them;
+* ``acc x`` and ``knee x``: peak (99.9th percentile) joint acceleration and knee angular speed,
+  repaired over damaged (:func:`~hhtsim.physics.change.motion_change`); target <= 1.2;
+* ``bone mm``: the largest change of any bone's length over the frames;
+* ``turn deg/f``: the largest change of a foot's world orientation between two consecutive
+  frames of one of the repair's plants (``info["locked"]``); target <= 0.2;
+* ``root cm``: the distance of the repaired root's last-frame position from the clean clip's;
+  target <= 5.
+
+Last, the clean clip repaired with itself as source: its largest joint displacement (mm; target
+<= 1). Run: ``PYTHONPATH=. .venv/bin/python benchmarks/repair_acceptance.py [--quick]
+[--markdown]``; ``--quick`` runs one walk, drift 4 mm and lowering 5 cm.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+import hhtsim
+from hhtsim.physics import build_model
+from hhtsim.physics.artefacts import drift_root, shift_floor
+from hhtsim.physics.change import joint_world_positions
+from hhtsim.physics.repair import FOOT_METRIC_PREFIXES, repair
+
+SHARED = Path(__file__).resolve().parents[1].parent / "shared"
+CLIPS = ("data/bandai/dataset-1_walk_normal_001.bvh", "corpus/bandai1/walk_sad.bvh",
+         "corpus/cmu_salsa/60_02_scaled.bvh", "corpus/cmu_modern/005_01.bvh")
+MAX_S = 20.0  # long clips are cut to this many seconds (the figures are per frame)
+DRIFTS_MM = (2.0, 4.0, 8.0)
+LOWER_CM = (2.0, 5.0)
+
+
+def foot_failures(report) -> list[str]:
+    return [f["metric"] for f in report.failures if f["metric"].startswith(FOOT_METRIC_PREFIXES)]
+
+
+def bone_error_mm(a, b) -> float:
+    """Largest change of a bone length (joint to parent, world metres; not the moving roots,
+    whose translation is the body's) between motions a and b, mm."""
+    sk = a.skeleton
+    pa, pb = joint_world_positions(a)[1], joint_world_positions(b)[1]
+    kids = [j for j in range(sk.n_joints) if sk.parents[j] >= 0 and j not in sk.moving_roots]
+    par = [int(sk.parents[j]) for j in kids]
+    la = np.linalg.norm(pa[:, kids] - pa[:, par], axis=2)
+    lb = np.linalg.norm(pb[:, kids] - pb[:, par], axis=2)
+    return float(np.abs(la - lb).max() * 1000.0)
+
+
+def plant_turn_deg(motion, locked: dict) -> float:
+    """Largest change (deg) of a foot's world orientation between consecutive frames of a plant."""
+    from hhtsim.physics.anatomy import anatomy
+
+    R = joint_world_positions(motion)[0]
+    worst = 0.0
+    for side, leg in anatomy(motion.skeleton).legs.items():
+        for a, b in locked.get(side, ()):
+            if b - a < 2:
+                continue
+            Ra, Rb = R[a:b - 1, leg.ankle], R[a + 1:b, leg.ankle]
+            cos = (np.einsum("tab,tab->t", Ra, Rb) - 1.0) / 2.0
+            worst = max(worst, float(np.degrees(np.arccos(np.clip(cos, -1, 1))).max()))
+    return worst
+
+
+def root_error_cm(fixed, clean) -> float:
+    root = clean.skeleton.moving_roots[-1]
+    pf, pc = joint_world_positions(fixed)[1], joint_world_positions(clean)[1]
+    return float(np.linalg.norm(pf[-1, root] - pc[-1, root]) * 100.0)
+
+
+def run(clean, body, damaged, label: str) -> dict:
+    t0 = time.perf_counter()
+    fixed, info = repair(damaged, body, sources=[clean], progress=False, dynamics=False)
+    s = info["smoothness"]
+    return {
+        "artefact": label, "before": f"fail {len(foot_failures(info['before_report']))}" if foot_failures(info["before_report"]) else "pass",
+        "gate": "fail: " + ",".join(foot_failures(info["report"])) if foot_failures(info["report"]) else "pass",
+        "acc": s["acceleration_m_s2"]["ratio"], "knee": s["knee_speed_deg_s"]["ratio"],
+        "bone": bone_error_mm(damaged, fixed), "turn": plant_turn_deg(fixed, info.get("locked", {})),
+        "root": root_error_cm(fixed, clean), "s": time.perf_counter() - t0,
+    }
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="one walk, drift 4 mm, lowering 5 cm")
+    ap.add_argument("--markdown", action="store_true", help="print a Markdown table (for the README)")
+    args = ap.parse_args(argv)
+    clips = CLIPS[:1] if args.quick else CLIPS
+    drifts, lowers = ((4.0,), (5.0,)) if args.quick else (DRIFTS_MM, LOWER_CM)
+    rows, clean_rows = [], []
+    for rel in clips:
+        path = SHARED / rel
+        if not path.is_file():
+            print(f"{path} not found: the benchmark needs the shared data; skipped")
+            continue
+        clean = hhtsim.drop_rest_frame(hhtsim.read_bvh(path))
+        n = min(clean.n_frames, int(MAX_S * clean.fps))
+        clean = clean.with_values(clean.values[:n])
+        body = build_model(clean.skeleton, reference=clean)
+        clean = clean.replace(skeleton=body.skeleton)
+        name = Path(rel).stem
+        for mm in drifts:
+            rows.append({"clip": name, **run(clean, body, drift_root(clean, mm, humanoid=body),
+                                             f"drift {mm:g} mm/f")})
+        for cm in lowers:
+            rows.append({"clip": name, **run(clean, body, shift_floor(clean, -cm / 100.0),
+                                             f"lowered {cm:g} cm")})
+        fixed, _info = repair(clean, body, sources=[clean], progress=False, dynamics=False)
+        moved = np.linalg.norm(joint_world_positions(fixed)[1] - joint_world_positions(clean)[1], axis=2)
+        clean_rows.append((name, n, float(moved.max() * 1000.0)))
+    if not rows:
+        return 0
+    head = ("clip", "artefact", "before", "gate", "acc x", "knee x", "bone mm", "turn deg/f", "root cm", "s")
+    table = [(r["clip"], r["artefact"], r["before"], r["gate"], f"{r['acc']:.2f}", f"{r['knee']:.2f}",
+              f"{r['bone']:.1e}", f"{r['turn']:.3f}", f"{r['root']:.1f}", f"{r['s']:.0f}") for r in rows]
+    if args.markdown:
+        print("| " + " | ".join(head) + " |")
+        print("|" + "---|" * len(head))
+        for t in table:
+            print("| " + " | ".join(t) + " |")
+    else:
+        widths = [max(len(h), *(len(t[i]) for t in table)) for i, h in enumerate(head)]
+        print("  ".join(h.ljust(w) for h, w in zip(head, widths)))
+        for t in table:
+            print("  ".join(c.ljust(w) for c, w in zip(t, widths)))
+    print()
+    for name, n, mm in clean_rows:
+        print(f"clean {name} ({n} frames) repaired with itself as source: joints moved {mm:.3g} mm at most")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
