@@ -14,7 +14,10 @@ measured:
   repaired over damaged (:func:`~hhtsim.physics.change.motion_change`); target <= 1.2;
 * ``bone mm``: the largest change of any bone's length over the frames;
 * ``turn deg/f``: the largest change of a foot's world orientation between two consecutive
-  frames of one of the repair's plants (``info["locked"]``); target <= 0.2;
+  frames the repair locked (``info["locked"]``); target <= 0.2; ``locked %``: the share of the
+  plants' frame steps that are locked (the rest roll or pivot, as the dance does, see
+  :data:`~hhtsim.physics.footlock.PIVOT_SPAN_DEG`), ``plant p95 deg/f``: the 95th percentile of
+  the change per frame over all plant steps;
 * ``root cm``: the distance of the repaired root's last-frame position from the clean clip's;
   target <= 5.
 
@@ -62,20 +65,27 @@ def bone_error_mm(a, b) -> float:
     return float(np.abs(la - lb).max() * 1000.0)
 
 
-def plant_turn_deg(motion, locked: dict) -> float:
-    """Largest change (deg) of a foot's world orientation between consecutive frames of a plant."""
+def plant_turns(motion, held: dict, locked: dict) -> tuple[float, float, float]:
+    """Of a repaired motion's feet: the largest change (deg) of a foot's world orientation over
+    one of the steps the repair locked (``info["locked"]``: frames t held from t - 1), the
+    share of the plants' steps (``info["held"]``) that are locked, and the 95th percentile of the
+    change per step over all the plants' steps (a rolling or pivoting foot included)."""
     from hhtsim.physics.anatomy import anatomy
 
     R = joint_world_positions(motion)[0]
-    worst = 0.0
+    worst, n_locked, plant_steps = 0.0, 0, []
     for side, leg in anatomy(motion.skeleton).legs.items():
+        step = np.zeros(len(R))
+        cos = (np.einsum("tab,tab->t", R[:-1, leg.ankle], R[1:, leg.ankle]) - 1.0) / 2.0
+        step[1:] = np.degrees(np.arccos(np.clip(cos, -1, 1)))
         for a, b in locked.get(side, ()):
-            if b - a < 2:
-                continue
-            Ra, Rb = R[a:b - 1, leg.ankle], R[a + 1:b, leg.ankle]
-            cos = (np.einsum("tab,tab->t", Ra, Rb) - 1.0) / 2.0
-            worst = max(worst, float(np.degrees(np.arccos(np.clip(cos, -1, 1))).max()))
-    return worst
+            worst = max(worst, float(step[a:b].max()))
+            n_locked += b - a
+        for a, b in held.get(side, ()):
+            plant_steps.append(step[a + 1:b])
+    steps = np.concatenate(plant_steps) if plant_steps else np.zeros(0)
+    share = n_locked / max(len(steps), 1)
+    return worst, 100.0 * share, float(np.percentile(steps, 95)) if steps.size else 0.0
 
 
 def root_error_cm(fixed, clean) -> float:
@@ -92,7 +102,8 @@ def run(clean, body, damaged, label: str) -> dict:
         "artefact": label, "before": f"fail {len(foot_failures(info['before_report']))}" if foot_failures(info["before_report"]) else "pass",
         "gate": "fail: " + ",".join(foot_failures(info["report"])) if foot_failures(info["report"]) else "pass",
         "acc": s["acceleration_m_s2"]["ratio"], "knee": s["knee_speed_deg_s"]["ratio"],
-        "bone": bone_error_mm(damaged, fixed), "turn": plant_turn_deg(fixed, info.get("locked", {})),
+        "bone": bone_error_mm(damaged, fixed),
+        **dict(zip(("turn", "locked", "turn95"), plant_turns(fixed, info.get("held", {}), info.get("locked", {})))),
         "root": root_error_cm(fixed, clean), "s": time.perf_counter() - t0,
     }
 
@@ -127,9 +138,11 @@ def main(argv=None) -> int:
         clean_rows.append((name, n, float(moved.max() * 1000.0)))
     if not rows:
         return 0
-    head = ("clip", "artefact", "before", "gate", "acc x", "knee x", "bone mm", "turn deg/f", "root cm", "s")
+    head = ("clip", "artefact", "before", "gate", "acc x", "knee x", "bone mm", "turn deg/f", "locked %",
+            "plant p95 deg/f", "root cm", "s")
     table = [(r["clip"], r["artefact"], r["before"], r["gate"], f"{r['acc']:.2f}", f"{r['knee']:.2f}",
-              f"{r['bone']:.1e}", f"{r['turn']:.3f}", f"{r['root']:.1f}", f"{r['s']:.0f}") for r in rows]
+              f"{r['bone']:.1e}", f"{r['turn']:.3f}", f"{r['locked']:.0f}", f"{r['turn95']:.2f}",
+              f"{r['root']:.1f}", f"{r['s']:.0f}") for r in rows]
     if args.markdown:
         print("| " + " | ".join(head) + " |")
         print("|" + "---|" * len(head))

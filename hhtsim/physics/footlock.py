@@ -4,16 +4,16 @@ position and orientation, released by inertialization.
 1. **Drift** (:func:`drift_correction`): during a plant the point a foot stands on should not
    slide. A smooth horizontal offset of the root, ``c`` (T, 2), is fitted by least squares so
    that over every pair of consecutive plant frames it undoes the slip of the planted feet
-   (``c[t] - c[t-1] = -slip[t]``), with a penalty on its second difference (a time constant
-   :data:`DRIFT_SMOOTH_S`) and ``c[0] = 0`` (the clip starts where it starts). A body that
+   (``c[t] - c[t-1] = -slip[t]``), does not move while no foot is held, with a penalty on its
+   second difference (a time constant :data:`DRIFT_SMOOTH_S`) and ``c[0] = 0`` (the clip
+   starts where it starts). A body that
    drifts while its feet stand is walked back along its whole path, so it does not end metres
    from where the dance put it, and the legs' IK is left only the small local slips.
 2. **Lock** (:func:`plant_offsets`): during each plant the point the foot stands on does not
-   slide and its lowest sphere is on the floor (or, when the clip's floor level is right, only
-   out of it); where the foot is flat (the input turns it
-   slower than :data:`PIVOT_TURN_DEG_S`) the foot (the ankle and every joint below it,
-   rigidly) also holds one world orientation, the run's mean; a roll onto heel or toes faster
-   than that is the dance's and is followed.
+   slide and its lowest sphere is on the floor (with sources: at the motion's own sole height,
+   lifted only out of a floor deeper than theirs); the foot (the ankle and every joint below it, rigidly) holds its orientation
+   while the input's stays within :data:`PIVOT_SPAN_DEG` of it; a roll onto heel or toes or a
+   pivot further than that is the dance's and is followed, that far behind.
 3. **Release** (:func:`hhtsim.motion.ik.spring_blend`): outside the plants the offsets (ankle
    position, foot rotation vector) decay with a critically damped spring of half-life
    :data:`RELEASE_HALFLIFE_S`, from the offset and rate of change at the plant's edge (as in
@@ -32,7 +32,7 @@ from scipy.spatial.transform import Rotation
 from ..errors import ParameterError
 from ..motion.ik import spring_blend
 
-__all__ = ["DRIFT_SMOOTH_S", "PIVOT_TURN_DEG_S", "RELEASE_HALFLIFE_S", "drift_correction", "plant_offsets", "runs"]
+__all__ = ["DRIFT_SMOOTH_S", "PIVOT_SPAN_DEG", "RELEASE_HALFLIFE_S", "drift_correction", "plant_offsets", "runs"]
 
 #: Time constant (s) of the drift correction's smoothness penalty: its second difference weighs
 #: (DRIFT_SMOOTH_S x fps)^2 against the plants' slips, so the correction's velocity changes over
@@ -44,10 +44,10 @@ DRIFT_SMOOTH_S = 0.1
 #: repair's smoothness guard lengthens it (x2, x4) where the shorter one makes the motion rougher.
 RELEASE_HALFLIFE_S = 0.05
 
-#: A planted foot that the input turns slower than this (deg/s) is flat on the floor and locked
-#: in orientation; a faster turn (rolling onto heel or toes, a pivot) is the dance's own and is
-#: followed. 30 deg/s is 1 degree per frame at 30 fps.
-PIVOT_TURN_DEG_S = 30.0
+#: The play (degrees) of a planted foot's held orientation: while the input's stays within it
+#: of the held one the foot is locked; a turn further (rolling onto heel or toes, a pivot) is the
+#: dance's own and drags the held orientation along, this far behind.
+PIVOT_SPAN_DEG = 2.0
 
 
 def runs(mask: np.ndarray) -> list[tuple[int, int]]:
@@ -89,14 +89,22 @@ def drift_correction(slips: dict, plants: dict, fps: float, smooth_s: float = DR
     T = len(next(iter(plants.values()))) if plants else 0
     rows, rhs = [], []
     D1 = diags([-np.ones(T - 1), np.ones(T - 1)], [0, 1], shape=(T - 1, T), format="csr")  # row t-1: c[t]-c[t-1]
+    held = np.zeros(max(T - 1, 0), dtype=bool)
     for side, mask in plants.items():
         m = np.asarray(mask, dtype=bool)
         both = np.flatnonzero((m[1:] | m[:-1]) if touching else (m[1:] & m[:-1]))  # pairs (t-1, t)
         if both.size:
+            held[both] = True
             rows.append(D1[both])
             rhs.append(-np.asarray(slips[side], dtype=float)[both + 1])
     if T < 3 or not rows:
         return np.zeros((max(T, 0), 2))
+    # with no foot held the correction does not move (a drift slides feet on the floor; the
+    # smoothness alone would carry its speed on through a jump)
+    free = np.flatnonzero(~held)
+    if free.size:
+        rows.append(D1[free])
+        rhs.append(np.zeros((free.size, 2)))
     lam = (smooth_s * fps) ** 2
     D2 = diags([np.ones(T - 2), -2 * np.ones(T - 2), np.ones(T - 2)], [0, 1, 2], shape=(T - 2, T), format="csr")
     A = vstack(rows).tocsr()
@@ -110,17 +118,18 @@ def drift_correction(slips: dict, plants: dict, fps: float, smooth_s: float = DR
 
 def plant_offsets(R_foot: np.ndarray, p_ankle: np.ndarray, local: np.ndarray, radii: np.ndarray,
                   plants: np.ndarray, floor_z: float, fps: float, halflife_frames: float,
-                  pivot_deg_s: float = PIVOT_TURN_DEG_S, own_slip: np.ndarray | None = None,
-                  ground: bool = True, sphere_R: np.ndarray | None = None):
+                  pivot_deg: float = PIVOT_SPAN_DEG, own_slip: np.ndarray | None = None,
+                  sphere_R: np.ndarray | None = None, every_frame: bool = False):
     """Ankle shifts and foot turns that hold one foot in its plants (steps 2 and 3).
 
-    Orientation: in each run of plant frames over which the input turns the foot slower than
-    ``pivot_deg_s`` from frame to frame (flat on the floor) the foot holds the run's mean world
-    orientation; the turn offset is released by :func:`hhtsim.motion.ik.spring_blend` into the
-    frames around, where the foot rolls onto its heel or toes as in the input. Position: over
+    Orientation: from a plant's first frame the foot holds its world orientation as long as
+    the input's stays within ``pivot_deg`` of it (a foot flat on the floor, its capture
+    jitter and small wobbles: locked); a turn further than that (a roll onto heel or toes, a
+    pivot) drags the held orientation along, so it lags the input's by ``pivot_deg`` at most;
+    the offset is released after the plant by :func:`hhtsim.motion.ik.spring_blend`. Position: over
     each whole plant the point the foot stands on (its lowest sphere's centre) stays where it was
     in the frame before, the hold centred on the plant's mean so the foot stays where it mostly
-    was, and the lowest sphere is on the floor; released by the same spring.
+    was, and the lowest sphere's bottom is at ``floor_z``; released by the same spring.
 
     Parameters
     ----------
@@ -133,22 +142,24 @@ def plant_offsets(R_foot: np.ndarray, p_ankle: np.ndarray, local: np.ndarray, ra
     radii : np.ndarray [shape=(K,)]
         The spheres' radii, m.
     plants : np.ndarray [shape=(T,), dtype=bool]
-    floor_z : float
-        World height of the floor, m.
+    floor_z : float or np.ndarray [shape=(T,)]
+        World height (m) the lowest sphere's bottom is put at: the floor, or per frame (the
+        height the dance's own foot stands at).
     fps : float
     halflife_frames : float
         Of the release (:func:`hhtsim.motion.ik.spring_blend`), frames.
-    pivot_deg_s : float
-        A planted foot turning slower than this (deg/s, >= 0) is flat and locked.
+    pivot_deg : float
+        The play of the held orientation, degrees (>= 0).
     own_slip : np.ndarray [shape=(T, 2)], optional
         Horizontal slip (m, from t - 1 to t) the point stood on keeps: the dance's own sliding
         (a repair with sources keeps theirs); default 0, a full hold.
-    ground : bool
-        Put the lowest sphere on the floor (default); else only lift it out of the floor (the
-        height a plant stands at is the dance's own, when its floor level is right).
     sphere_R : np.ndarray [shape=(T, K, 3, 3)], optional
         World orientation of the geom each sphere belongs to (a toe's turns with the toe;
         :attr:`hhtsim.physics.contacts.FootSpheres.rotations`); default the ankle's.
+    every_frame : bool
+        Put the lowest sphere at ``floor_z`` in every frame, the releases too (``floor_z`` the
+        motion's own sole heights: a released turn then never lifts or lowers a sole, which
+        would move where the gate sees the foot touch down); default only in the plants.
 
     Returns
     -------
@@ -157,27 +168,34 @@ def plant_offsets(R_foot: np.ndarray, p_ankle: np.ndarray, local: np.ndarray, ra
     turn : np.ndarray [shape=(T, 3)]
         World rotation vector (radians) premultiplied on the foot's orientation.
     locked : np.ndarray [shape=(T,), dtype=bool]
-        Frames of the foot locked in orientation and position (its flat runs, >= 2 frames).
+        Frames t of a plant whose foot orientation is the one of frame t - 1 (the foot held in
+        position and orientation from t - 1 to t).
     """
-    if not (pivot_deg_s >= 0 and np.isfinite(pivot_deg_s)):
-        raise ParameterError(f"pivot_deg_s={pivot_deg_s!r} must be >= 0 (deg/s)")
+    if not (pivot_deg >= 0 and np.isfinite(pivot_deg)):
+        raise ParameterError(f"pivot_deg={pivot_deg!r} must be >= 0 (degrees)")
     T = len(plants)
     plants = np.asarray(plants, dtype=bool)
     R_in = Rotation.from_matrix(R_foot)
-    step = np.zeros(T)
-    step[1:] = (R_in[1:] * R_in[:-1].inv()).magnitude()  # turn from t - 1 to t, rad
-    flat = plants & np.r_[False, plants[:-1]] & (step <= np.deg2rad(pivot_deg_s) / fps)
-    locked = flat | np.r_[flat[1:], False]  # a flat step holds both its frames
-    locked &= plants
+    span = np.deg2rad(pivot_deg)
+    floor = np.broadcast_to(np.asarray(floor_z, dtype=float), (T,))
     turn = np.zeros((T, 3))
-    for a, b in runs(locked):
-        if b - a >= 2:
-            turn[a:b] = (R_in[a:b].mean() * R_in[a:b].inv()).as_rotvec()
-        else:
-            locked[a:b] = False
-    if locked.any():
-        turn = spring_blend(turn, locked, halflife_frames)
-    # the sphere centres around the ankle with the turned foot, world axes
+    locked = np.zeros(T, dtype=bool)
+    for a, b in runs(plants):
+        if b - a < 2:
+            continue
+        # the held orientation: still while the input stays within the span of it, dragged
+        # along (at the input's own rate) by a turn that goes further (backlash)
+        held = R_in[a]
+        for t in range(a + 1, b):
+            dev = (R_in[t] * held.inv()).as_rotvec()
+            angle = float(np.linalg.norm(dev))
+            if angle > span:
+                held = Rotation.from_rotvec(dev * (1.0 - span / angle)) * held
+            else:
+                locked[t] = True
+            turn[t] = (held * R_in[t].inv()).as_rotvec()
+    if plants.any():
+        turn = spring_blend(turn, plants, halflife_frames)
     dR = Rotation.from_rotvec(turn).as_matrix()
     world = np.einsum("tab,tkb->tka", dR @ R_foot, local)
     # the turned geoms: the bottom point of sphere k at t - 1 is at world[t-1, k] - r_k z and
@@ -201,9 +219,10 @@ def plant_offsets(R_foot: np.ndarray, p_ankle: np.ndarray, local: np.ndarray, ra
             if own_slip is not None:
                 target[i, :2] += own_slip[a + i]
         target[:, :2] += (p_ankle[a:b, :2] - target[:, :2]).mean(axis=0)
-        on_floor = floor_z - (world[a:b, :, 2] - radii).min(axis=1)
-        target[:, 2] = on_floor if ground else np.maximum(p_ankle[a:b, 2], on_floor)
+        target[:, 2] = floor[a:b] - (world[a:b, :, 2] - radii).min(axis=1)
         shift[a:b] = target - p_ankle[a:b]
     if held.any():
         shift = spring_blend(shift, held, halflife_frames)
+    if every_frame:
+        shift[:, 2] = floor - (world[..., 2] - radii).min(axis=1) - p_ankle[:, 2]
     return shift, turn, locked

@@ -112,16 +112,20 @@ def _stood_slips(feet_rep: dict) -> dict:
             for side, fs in feet_rep.items()}
 
 
-def _source_slips(sources, body: Humanoid) -> dict:
-    """side -> (T, 2) mean over ``sources`` of :func:`_stood_slips` (their feet's own sliding)."""
+def _source_feet(sources, body: Humanoid) -> tuple[dict, dict]:
+    """Of ``sources``, per side: the mean (T, 2) of :func:`_stood_slips` (their feet's own
+    sliding) and the lowest (T,) sole height, world m (how deep their feet stand)."""
     from .contacts import foot_spheres
     from .replay import replay
 
-    per = []
+    slips, soles = [], []
     for m in sources:
         rep = replay(m, body, collisions=False, progress=False)
-        per.append(_stood_slips(foot_spheres(body, rep.geom_xpos, rep.geom_xmat)))
-    return {side: np.mean([s[side] for s in per], axis=0) for side in per[0]}
+        feet = foot_spheres(body, rep.geom_xpos, rep.geom_xmat)
+        slips.append(_stood_slips(feet))
+        soles.append({side: (fs.centres[..., 2] - fs.radii).min(axis=1) for side, fs in feet.items()})
+    return ({side: np.mean([s[side] for s in slips], axis=0) for side in slips[0]},
+            {side: np.min([s[side] for s in soles], axis=0) for side in soles[0]})
 
 
 def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep, fps: float,
@@ -143,7 +147,7 @@ def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep,
     n_plants = sum(1 for m in locked.values() for a, b in _runs(m) if b - a >= 2)
     # 1. drift first: the root walked back along the plants' slips
     slips = {side: v for side, v in _stood_slips(feet_rep).items() if side in locked}
-    own = _source_slips(sources, body) if sources else {}
+    own, own_soles = _source_feet(sources, body) if sources else ({}, {})
     slips = {side: v - own[side] if side in own else v for side, v in slips.items()}
     drift = np.zeros((T, 3))
     # with sources the slip beyond theirs is drift wherever the foot is down, fast or not
@@ -157,6 +161,10 @@ def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep,
     local = {side: np.einsum("tba,tkb->tka", R[:, an.legs[side].ankle],
                              feet_rep[side].centres + drift[:, None] - p[:, None, an.legs[side].ankle])
              for side in locked}
+    # where the soles go: on the floor; with sources the motion's own heights, lifted only out
+    # of a floor deeper than the sources' own feet stand
+    soles = {side: np.maximum((feet_rep[side].centres[..., 2] - feet_rep[side].radii).min(axis=1),
+                              np.minimum(floor_z, own_soles[side])) for side in own_soles if side in locked}
     best = None
     for factor in HALFLIFE_FACTORS:
         # 2. each plant locked in position and orientation, 3. released by inertialization
@@ -165,8 +173,9 @@ def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep,
         for side in locked:
             leg = an.legs[side]
             shifts[side], turns[side], still[side] = plant_offsets(
-                R[:, leg.ankle], p[:, leg.ankle], local[side], feet_rep[side].radii, locked[side], floor_z,
-                fps, halflife, own_slip=own.get(side), ground=not sources, sphere_R=feet_rep[side].rotations)
+                R[:, leg.ankle], p[:, leg.ankle], local[side], feet_rep[side].radii, locked[side],
+                soles.get(side, floor_z), fps, halflife, own_slip=own.get(side),
+                sphere_R=feet_rep[side].rotations, every_frame=side in soles)
         drop = _reach_drop(p, an, shifts, width, REACH_SLACK_M * th.scale(body.height_m))
         lowered = walked.with_values(_shift_root(walked, -drop[:, None] * [0.0, 0.0, 1.0]))
         ik_shift = {side: shifts[side] + drop[:, None] * [0.0, 0.0, 1.0] for side in shifts}
