@@ -112,30 +112,62 @@ def _stood_slips(feet_rep: dict) -> dict:
             for side, fs in feet_rep.items()}
 
 
-def _source_feet(sources, body: Humanoid) -> tuple[dict, dict]:
-    """Of ``sources``, per side: the mean (T, 2) of :func:`_stood_slips` (their feet's own
-    sliding) and the lowest (T,) sole height, world m (how deep their feet stand)."""
+def _feet(motion: Motion, body: Humanoid) -> dict:
+    """side -> FootSpheres of ``motion`` on ``body`` (a replay without collisions)."""
     from .contacts import foot_spheres
     from .replay import replay
 
-    slips, soles = [], []
+    rep = replay(motion, body, collisions=False, progress=False)
+    return foot_spheres(body, rep.geom_xpos, rep.geom_xmat)
+
+
+def _source_feet(sources, body: Humanoid, th: Thresholds) -> dict:
+    """What the ``sources``' own feet do: ``slips`` (side -> (T, 2) mean of :func:`_stood_slips`,
+    their sliding), ``soles`` (side -> (T,) lowest sole height, world m: how deep they stand) and
+    ``offset_m`` (the mean of their floor levels as the gate reads them)."""
+    from .metrics import foot_labels
+
+    slips, soles, offsets = [], [], []
     for m in sources:
-        rep = replay(m, body, collisions=False, progress=False)
-        feet = foot_spheres(body, rep.geom_xpos, rep.geom_xmat)
+        feet = _feet(m, body)
         slips.append(_stood_slips(feet))
         soles.append({side: (fs.centres[..., 2] - fs.radii).min(axis=1) for side, fs in feet.items()})
-    return ({side: np.mean([s[side] for s in slips], axis=0) for side in slips[0]},
-            {side: np.min([s[side] for s in soles], axis=0) for side in soles[0]})
+        offsets.append(foot_labels(body, feet, th, m.fps).offset_m)
+    offset = float(np.mean(offsets))
+    return {"slips": {side: np.mean([s[side] for s in slips], axis=0) for side in slips[0]},
+            "soles": {side: np.min([s[side] for s in soles], axis=0) for side in soles[0]},
+            "offset_m": offset if np.isfinite(offset) else 0.0}
+
+
+def _walk_back(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep, lock_sliding: bool,
+               own: dict | None) -> tuple[Motion, np.ndarray]:
+    """``motion`` with its root walked back along its plants' slips (step 1 of
+    :mod:`hhtsim.physics.footlock`; with the sources' feet ``own``, along the slip beyond theirs
+    wherever a foot is down), and that offset (T, 3), world m."""
+    from .footlock import drift_correction
+
+    T = motion.n_frames
+    plants = _plant_masks(report, feet_rep, th, body, motion.fps, lock_sliding)
+    drift = np.zeros((T, 3))
+    if not plants:
+        return motion, drift
+    slips = {side: v for side, v in _stood_slips(feet_rep).items() if side in plants}
+    if own:
+        slips = {side: v - own["slips"][side] for side, v in slips.items()}
+        # the slip beyond the sources' is drift wherever the foot is down, fast or not
+        plants = {side: m | np.asarray(report.series[f"contact_{side}"], dtype=bool) for side, m in plants.items()}
+    drift[:, :2] = drift_correction(slips, plants, motion.fps, touching=bool(own))
+    return motion.with_values(_shift_root(motion, drift)), drift
 
 
 def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep, fps: float,
-               lock_sliding: bool = False, sources=None):
-    """Corrected values, plants locked, the root drop (T,), the plant masks, the locked (flat)
-    frames and the guard's figures (see the module docstring and :mod:`hhtsim.physics.footlock`).
-    With ``sources`` the drift fitted is the slip beyond theirs (their feet's own sliding is the
-    dance's)."""
+               lock_sliding: bool = False, own: dict | None = None):
+    """Corrected values, plants locked, the root drop (T,), the plant masks, the locked frames
+    and the guard's figures (steps 2 and 3 of :mod:`hhtsim.physics.footlock`, on a motion whose
+    drift :func:`_walk_back` has taken out). With the sources' feet ``own`` their own sliding and
+    sole heights are kept."""
     from .change import joint_world_positions
-    from .footlock import RELEASE_HALFLIFE_S, drift_correction, plant_offsets
+    from .footlock import RELEASE_HALFLIFE_S, plant_offsets
 
     sk = motion.skeleton
     an = anatomy(sk)
@@ -145,21 +177,13 @@ def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep,
     if not locked:
         return motion.values.copy(), 0, np.zeros(T), {}, {}, {}
     n_plants = sum(1 for m in locked.values() for a, b in _runs(m) if b - a >= 2)
-    # 1. drift first: the root walked back along the plants' slips
-    slips = {side: v for side, v in _stood_slips(feet_rep).items() if side in locked}
-    own, own_soles = _source_feet(sources, body) if sources else ({}, {})
-    slips = {side: v - own[side] if side in own else v for side, v in slips.items()}
-    drift = np.zeros((T, 3))
-    # with sources the slip beyond theirs is drift wherever the foot is down, fast or not
-    down = ({side: locked[side] | np.asarray(report.series[f"contact_{side}"], dtype=bool) for side in locked}
-            if sources else locked)
-    drift[:, :2] = drift_correction(slips, down, fps, touching=bool(sources))
-    walked = motion.with_values(_shift_root(motion, drift))
+    own_slips, own_soles = (own["slips"], own["soles"]) if own else ({}, {})
+    walked = motion
     R, p = joint_world_positions(walked)
     floor_z = th.floor_height_m + float(body.build.get("sole_offset_m", 0.0))
     legs = {side: (leg.hip, leg.knee, leg.ankle, leg.toe) for side, leg in an.legs.items()}
     local = {side: np.einsum("tba,tkb->tka", R[:, an.legs[side].ankle],
-                             feet_rep[side].centres + drift[:, None] - p[:, None, an.legs[side].ankle])
+                             feet_rep[side].centres - p[:, None, an.legs[side].ankle])
              for side in locked}
     # where the soles go: on the floor; with sources the motion's own heights, lifted only out
     # of a floor deeper than the sources' own feet stand
@@ -174,7 +198,7 @@ def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep,
             leg = an.legs[side]
             shifts[side], turns[side], still[side] = plant_offsets(
                 R[:, leg.ankle], p[:, leg.ankle], local[side], feet_rep[side].radii, locked[side],
-                soles.get(side, floor_z), fps, halflife, own_slip=own.get(side),
+                soles.get(side, floor_z), fps, halflife, own_slip=own_slips.get(side),
                 sphere_R=feet_rep[side].rotations, every_frame=side in soles)
         drop = _reach_drop(p, an, shifts, width, REACH_SLACK_M * th.scale(body.height_m))
         lowered = walked.with_values(_shift_root(walked, -drop[:, None] * [0.0, 0.0, 1.0]))
@@ -189,7 +213,6 @@ def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep,
         if ratio <= SMOOTH_LIMIT:
             break
     _ratio, values, drop, guard, still = best
-    guard["drift_m"] = float(np.linalg.norm(drift[-1]))
     return values, n_plants, drop, locked, still, guard
 
 
@@ -238,10 +261,10 @@ def _shift_root(motion: Motion, d_world_m: np.ndarray) -> np.ndarray:
     return values
 
 
-def _grounding(motion: Motion, body: Humanoid, report, per_frame: bool = True) -> np.ndarray:
+def _grounding(motion: Motion, body: Humanoid, report, per_frame: bool = True, level_m: float = 0.0) -> np.ndarray:
     """Values with the root raised or lowered by the clip's floor level as the gate reads it
-    (``floor_offset_mm``: where its planted feet stand), a constant that restores a sunk or
-    lifted clip exactly; with ``per_frame`` also so that the body's lowest point is on the floor
+    (``floor_offset_mm``: where its planted feet stand) less ``level_m`` (the sources' own
+    level), a constant that restores a sunk or lifted clip exactly; with ``per_frame`` also so that the body's lowest point is on the floor
     where the body must be supported (floating and penetration) and out of the floor elsewhere
     (in flight only penetration counts), smoothed over BLEND_S (a blend of dances standing at
     different heights)."""
@@ -249,7 +272,7 @@ def _grounding(motion: Motion, body: Humanoid, report, per_frame: bool = True) -
 
     offset_m = float(report.summary.get("floor_offset_mm", 0.0)) / 1000.0
     offset_m = offset_m if np.isfinite(offset_m) else 0.0
-    dz = np.full(motion.n_frames, -offset_m)
+    dz = np.full(motion.n_frames, level_m - offset_m)
     if per_frame:
         lowest = np.asarray(report.series["lowest_point_mm"]) / 1000.0 - offset_m
         supported = np.asarray(report.series["supported"], dtype=bool)
@@ -633,12 +656,18 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
             before_fix = before_fix if not dynamics else _with_support(before_fix, before)
         else:
             before_fix = before
-        fixed = motion.with_values(_grounding(fixed, body, before_fix, per_frame=not srcs), repaired=True)
+        own = _source_feet(srcs, body, th) if srcs else None
+        # 1. drift first, then the floor level read on the walked-back motion (a drift moves
+        # which frames read as planted), then the plants locked
+        fixed, drift = _walk_back(fixed, body, th, before_fix, _feet(fixed, body), lock_sliding, own)
+        walked = check_motion(fixed, body, th, progress=False, dynamics=False)
+        walked = walked if not dynamics else _with_support(walked, before)
+        fixed = motion.with_values(_grounding(fixed, body, walked, per_frame=not srcs,
+                                              level_m=own["offset_m"] if own else 0.0), repaired=True)
         labels = check_motion(fixed, body, th, progress=False, dynamics=False)
-        rep = replay(fixed, body, collisions=False, progress=False)
-        feet = foot_spheres(body, rep.geom_xpos, rep.geom_xmat)
-        values, plants, drop, locked, still, guard = _footskate(fixed, body, th, labels, feet, motion.fps,
-                                                                lock_sliding, srcs)
+        values, plants, drop, locked, still, guard = _footskate(fixed, body, th, labels, _feet(fixed, body),
+                                                                motion.fps, lock_sliding, own)
+        guard["drift_m"] = float(np.linalg.norm(drift[-1]))
         fixed = motion.with_values(values, repaired=True)
         if self_penetration:  # legs the IK crossed: swing the knees apart, feet stay
             skip = _source_leg_crossings(srcs, body, th) if srcs else None
