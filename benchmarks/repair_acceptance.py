@@ -23,7 +23,10 @@ measured:
 
 Last, the clean clip repaired with itself as source: its largest joint displacement (mm; target
 <= 1). Run: ``PYTHONPATH=. .venv/bin/python benchmarks/repair_acceptance.py [--quick]
-[--markdown]``; ``--quick`` runs one walk, drift 4 mm and lowering 5 cm.
+[--markdown] [--without-sources]``; ``--quick`` runs one walk, drift 4 mm and lowering 5 cm;
+``--markdown`` prints each clip's worst figures over its artefacts; ``--without-sources``
+repairs as ``hhtsim repair`` does without ``--source`` (the absolute gate; the clip's own foot
+sliding is then cleaned up too, which moves the body off the clean clip's path).
 """
 
 from __future__ import annotations
@@ -94,12 +97,14 @@ def root_error_cm(fixed, clean) -> float:
     return float(np.linalg.norm(pf[-1, root] - pc[-1, root]) * 100.0)
 
 
-def run(clean, body, damaged, label: str) -> dict:
+def run(clean, body, damaged, label: str, with_source: bool = True) -> dict:
     t0 = time.perf_counter()
-    fixed, info = repair(damaged, body, sources=[clean], progress=False, dynamics=False)
+    fixed, info = repair(damaged, body, sources=[clean] if with_source else None, progress=False,
+                         dynamics=False)
     s = info["smoothness"]
+    failed = foot_failures(info["before_report"])
     return {
-        "artefact": label, "before": f"fail {len(foot_failures(info['before_report']))}" if foot_failures(info["before_report"]) else "pass",
+        "artefact": label, "before": f"fail {len(failed)}" if failed else "pass",
         "gate": "fail: " + ",".join(foot_failures(info["report"])) if foot_failures(info["report"]) else "pass",
         "acc": s["acceleration_m_s2"]["ratio"], "knee": s["knee_speed_deg_s"]["ratio"],
         "bone": bone_error_mm(damaged, fixed),
@@ -111,7 +116,10 @@ def run(clean, body, damaged, label: str) -> dict:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="one walk, drift 4 mm, lowering 5 cm")
-    ap.add_argument("--markdown", action="store_true", help="print a Markdown table (for the README)")
+    ap.add_argument("--markdown", action="store_true",
+                    help="print a Markdown table of each clip's worst figures (for the README)")
+    ap.add_argument("--without-sources", action="store_true",
+                    help="repair without the clean clip as source (the gate then is the absolute one)")
     args = ap.parse_args(argv)
     clips = CLIPS[:1] if args.quick else CLIPS
     drifts, lowers = ((4.0,), (5.0,)) if args.quick else (DRIFTS_MM, LOWER_CM)
@@ -127,13 +135,14 @@ def main(argv=None) -> int:
         body = build_model(clean.skeleton, reference=clean)
         clean = clean.replace(skeleton=body.skeleton)
         name = Path(rel).stem
+        src = not args.without_sources
         for mm in drifts:
             rows.append({"clip": name, **run(clean, body, drift_root(clean, mm, humanoid=body),
-                                             f"drift {mm:g} mm/f")})
+                                             f"drift {mm:g} mm/f", src)})
         for cm in lowers:
             rows.append({"clip": name, **run(clean, body, shift_floor(clean, -cm / 100.0),
-                                             f"lowered {cm:g} cm")})
-        fixed, _info = repair(clean, body, sources=[clean], progress=False, dynamics=False)
+                                             f"lowered {cm:g} cm", src)})
+        fixed, _info = repair(clean, body, sources=[clean] if src else None, progress=False, dynamics=False)
         moved = np.linalg.norm(joint_world_positions(fixed)[1] - joint_world_positions(clean)[1], axis=2)
         clean_rows.append((name, n, float(moved.max() * 1000.0)))
     if not rows:
@@ -143,11 +152,16 @@ def main(argv=None) -> int:
     table = [(r["clip"], r["artefact"], r["before"], r["gate"], f"{r['acc']:.2f}", f"{r['knee']:.2f}",
               f"{r['bone']:.1e}", f"{r['turn']:.3f}", f"{r['locked']:.0f}", f"{r['turn95']:.2f}",
               f"{r['root']:.1f}", f"{r['s']:.0f}") for r in rows]
-    if args.markdown:
-        print("| " + " | ".join(head) + " |")
-        print("|" + "---|" * len(head))
-        for t in table:
-            print("| " + " | ".join(t) + " |")
+    if args.markdown:  # per clip the worst over its artefacts
+        print("| clip | gate passes | acc x | knee x | bone mm | turn deg/f | locked % | root cm | clean mm |")
+        print("|---|---|---|---|---|---|---|---|---|")
+        for name, n, mm in clean_rows:
+            rs = [r for r in rows if r["clip"] == name]
+            fails = sorted({m for r in rs if r["gate"] != "pass" for m in r["gate"][6:].split(",")})
+            gate = f"{sum(r['gate'] == 'pass' for r in rs)}/{len(rs)}" + (f" ({', '.join(fails)})" if fails else "")
+            print(f"| {name} | {gate} | {max(r['acc'] for r in rs):.2f} | {max(r['knee'] for r in rs):.2f} | "
+                  f"{max(r['bone'] for r in rs):.0e} | {max(r['turn'] for r in rs):.3f} | "
+                  f"{min(r['locked'] for r in rs):.0f} | {max(r['root'] for r in rs):.1f} | {mm:.2g} |")
     else:
         widths = [max(len(h), *(len(t[i]) for t in table)) for i, h in enumerate(head)]
         print("  ".join(h.ljust(w) for h, w in zip(head, widths)))
@@ -155,7 +169,8 @@ def main(argv=None) -> int:
             print("  ".join(c.ljust(w) for c, w in zip(t, widths)))
     print()
     for name, n, mm in clean_rows:
-        print(f"clean {name} ({n} frames) repaired with itself as source: joints moved {mm:.3g} mm at most")
+        how = "without sources" if args.without_sources else "with itself as source"
+        print(f"clean {name} ({n} frames) repaired {how}: joints moved {mm:.3g} mm at most")
     return 0
 
 

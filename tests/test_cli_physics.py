@@ -75,9 +75,11 @@ def test_repair_writes_the_same_channels(walk, tmp_path, capsys):
     out, rep = tmp_path / "fixed.bvh", tmp_path / "fixed.json"
     assert main(["repair", str(walk), "-o", str(out), "--report", str(rep), "-q", "--no-dynamics"]) == 0
     text = capsys.readouterr().out
-    assert "plants locked" in text and "skating total m" in text
+    assert "plants locked" in text and "skating total m" in text and "drift walked back" in text
     assert read_bvh(out).skeleton.channels == read_bvh(walk).skeleton.channels
-    assert loads_strict(rep.read_text())["format"] == "hhtsim.quality"
+    report = loads_strict(rep.read_text())
+    assert report["format"] == "hhtsim.quality"
+    assert report["repair"]["footlock"]["release_halflife_s"] > 0
     one_line_error(capsys, main(["repair", str(walk), "-o", str(walk)]), "-o", "input file")
 
 

@@ -15,7 +15,7 @@ from hhtsim.motion.ik import leg_ik, spring_blend, spring_tail
 from hhtsim.physics.anatomy import anatomy
 from hhtsim.physics.artefacts import drift_root, shift_floor
 from hhtsim.physics.change import joint_world_positions
-from hhtsim.physics.footlock import PIVOT_SPAN_DEG, drift_correction, plant_offsets, runs
+from hhtsim.physics.footlock import PIVOT_SPAN_DEG, RELEASE_HALFLIFE_S, drift_correction, plant_offsets, runs
 from hhtsim.physics.repair import FOOT_METRIC_PREFIXES, repair
 
 WALK = "bandai/dataset-1_walk_normal_001.bvh"
@@ -205,3 +205,15 @@ def test_leg_ik_turns_the_foot_rigidly(walk):
     np.testing.assert_allclose(p1[:, ankle], p0[:, ankle], atol=1e-9)  # the ankle stays
     right = an.legs["right"].ankle
     np.testing.assert_allclose(R1[:, right], R0[:, right], atol=1e-12)
+
+
+def test_the_smoothness_guard_keeps_the_smoothest_release(walk, repaired, monkeypatch):
+    import hhtsim.physics.repair as R
+
+    clean, body = walk
+    damaged, _fixed, info = repaired["drift"]
+    monkeypatch.setattr(R, "SMOOTH_LIMIT", 0.0)  # never smooth enough: every half-life is tried
+    _fixed2, info2 = repair(damaged, body, sources=[clean], progress=False, dynamics=False)
+    g1, g2 = info["footlock"], info2["footlock"]
+    assert g2["rough_ratio"] <= g1["rough_ratio"] + 1e-12
+    assert min(abs(g2["release_halflife_s"] - f * RELEASE_HALFLIFE_S) for f in R.HALFLIFE_FACTORS) < 1e-12

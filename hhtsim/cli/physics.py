@@ -183,11 +183,11 @@ def _cmd_repair(args) -> int:
 
 
 def _write_repaired_report(path, info: dict):
-    """The repaired motion's quality report with the repair's ``displacement`` and
-    ``smoothness`` under ``"repair"`` (strict JSON: non-finite numbers as null)."""
+    """The repaired motion's quality report with the repair's ``displacement``, ``smoothness``
+    and ``footlock`` under ``"repair"`` (strict JSON: non-finite numbers as null)."""
     from ..io.jsonio import write_json
 
-    extra = {k: info[k] for k in ("displacement", "smoothness") if k in info}
+    extra = {k: info[k] for k in ("displacement", "smoothness", "footlock") if k in info}
     return write_json(path, {**info["report"].to_json(), "repair": extra})
 
 
@@ -229,6 +229,11 @@ def _format_repair(info: dict) -> str:
                      + ("" if sep["within_own_range"] else " (faster than the clip's own arm somewhere)"))
     if "footskate" in info:
         lines.append(f"  footskate cleanup: {info['footskate']}")
+    fl = info.get("footlock") or {}
+    if "drift_m" in fl:
+        lines.append(f"  feet: drift walked back {fl['drift_m']:.3f} m by the last frame; "
+                     f"{100.0 * fl.get('locked_share', 0.0):.0f} % of plant steps locked in orientation "
+                     f"(the rest roll or pivot); released with a {fl['release_halflife_s']:.2f} s half-life")
     for k, label in keys:
         lines.append(f"  {label:26s} {b[k]:10.4g} -> {a[k]:10.4g}")
     if "self_penetration_added_severity" in b:

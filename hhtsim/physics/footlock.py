@@ -1,4 +1,4 @@
-"""Footskate cleanup in three steps: the root's drift first, then each plant's foot locked in
+"""Footskate cleanup in three steps: the root's drift first, then each plant's foot held in
 position and orientation, released by inertialization.
 
 1. **Drift** (:func:`drift_correction`): during a plant the point a foot stands on should not
@@ -6,19 +6,20 @@ position and orientation, released by inertialization.
    that over every pair of consecutive plant frames it undoes the slip of the planted feet
    (``c[t] - c[t-1] = -slip[t]``), does not move while no foot is held, with a penalty on its
    second difference (a time constant :data:`DRIFT_SMOOTH_S`) and ``c[0] = 0`` (the clip
-   starts where it starts). A body that
-   drifts while its feet stand is walked back along its whole path, so it does not end metres
-   from where the dance put it, and the legs' IK is left only the small local slips.
-2. **Lock** (:func:`plant_offsets`): during each plant the point the foot stands on does not
+   starts where it starts). A body that drifts while its feet stand is walked back along its
+   whole path, so it does not end metres from where the dance put it, and the legs' IK is left
+   only the small local slips.
+2. **Hold** (:func:`plant_offsets`): during each plant the point the foot stands on does not
    slide and its lowest sphere is on the floor (with sources: at the motion's own sole height,
-   lifted only out of a floor deeper than theirs); the foot (the ankle and every joint below it, rigidly) holds its orientation
-   while the input's stays within :data:`PIVOT_SPAN_DEG` of it; a roll onto heel or toes or a
-   pivot further than that is the dance's and is followed, that far behind.
+   lifted only out of a floor deeper than theirs); the foot (the ankle and every joint below
+   it, rigidly) holds its orientation while the input's stays within :data:`PIVOT_SPAN_DEG`
+   of it (locked); a roll onto heel or toes or a pivot further than that is the dance's and is
+   followed, that far behind.
 3. **Release** (:func:`hhtsim.motion.ik.spring_blend`): outside the plants the offsets (ankle
    position, foot rotation vector) decay with a critically damped spring of half-life
    :data:`RELEASE_HALFLIFE_S`, from the offset and rate of change at the plant's edge (as in
    motion-matching foot locking, Holden's inertialization), so the foot leaves a plant with the
-   velocity it had in it (0) instead of jumping to the input's.
+   velocity it had in it instead of jumping to the input's.
 
 The ankle goes to its target by the soft two-bone IK of :func:`hhtsim.motion.ik.leg_ik`: only
 rotations and the root's translation change, so every bone keeps its length.

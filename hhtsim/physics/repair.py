@@ -1,25 +1,34 @@
 """Repair: footskate cleanup, grounding, self-penetration removal.
 
-Footskate cleanup after Kovar, Schreiner & Gleicher (2002): the plants are the foot-contact runs
-of the quality check (with ``lock_sliding`` also every run of at least PLANT_MIN_S with the sole
-low: a sliding foot is too fast to count as a contact); in each, the point the foot stands on (the lowest of its heel, ball and
-toe spheres, so the foot may roll from heel to toe) is held where it was (the correction
-undoes its slip frame by frame, centred on the plant's mean position) and the foot's lowest
-point is put on the floor (grounding), and a swinging foot below the floor is lifted out; the
-per-frame corrections are blended into the neighbouring frames with 2t^3 - 3t^2 + 1 so the
-foot eases into and out of the lock; the root is lowered (smoothly) where a leg could not
-reach; then an analytic two-bone IK per leg (hip and knee rotate, the knee in its own plane)
-moves the ankle by the correction while the foot keeps its world orientation, so the whole
-foot moves rigidly onto its target.
+Footskate cleanup after Kovar, Schreiner & Gleicher (2002), in the order issue 18 asks for
+(:mod:`hhtsim.physics.footlock` has the pieces): the plants are the foot-contact runs of the
+quality check (with ``lock_sliding`` also every run of at least PLANT_MIN_S with the sole low: a
+sliding foot is too fast to count as a contact). First the drift: a smooth horizontal root
+offset, fitted by least squares, walks the body back along its plants' slips (with sources,
+along the slip beyond theirs), so a drifting body ends where the dance put it. Then the floor
+level, read as the gate reads it on the walked-back motion, is restored by a constant root
+shift (to the sources' own level; without sources the lowest point is also put on the floor
+frame by frame, smoothed). Then each plant is held: the point the foot stands on does not slide
+(with sources: slides only as theirs do), its lowest sphere is on the floor (with sources: at
+the motion's own sole height, lifted only out of a floor deeper than theirs), and the foot keeps
+one world orientation while the input's stays within :data:`~hhtsim.physics.footlock.PIVOT_SPAN_DEG`
+of it (rolls and pivots beyond are the dance's). The offsets are released around each plant by a
+critically damped spring of half-life :data:`~hhtsim.physics.footlock.RELEASE_HALFLIFE_S`
+(inertialization: the foot leaves a plant with the velocity it had in it), and the soft
+two-bone IK of :func:`hhtsim.motion.ik.leg_ik` puts ankle and foot there (the root is lowered,
+smoothly, only where a leg falls short by more than REACH_SLACK_M). A smoothness guard measures
+the result (:func:`hhtsim.physics.change.motion_change`): while its peak joint acceleration or
+knee angular speed is more than SMOOTH_LIMIT times the input's, the release is spread over
+longer half-lives (HALFLIFE_FACTORS), and the smoothest is kept.
 
 Self-penetration removal runs first (a leg moved off the other leg moves its foot, which the
 footskate cleanup then puts back; legs the cleanup's IK crosses again are then turned apart
-about their hip-ankle axes, which moves knees and keeps feet): for each frame where an arm or a leg penetrates another body part
-deeper than the tolerance, a small optimisation (scipy L-BFGS-B) over the Euler channels of
+about their hip-ankle axes, which moves knees and keeps feet): for each frame where an arm or
+a leg penetrates another body part deeper than the tolerance, a small optimisation (scipy L-BFGS-B) over the Euler channels of
 the offending limb's joints (an arm: shoulder and elbow; leg against leg: both hips) minimises
 the squared penetration depth of the frame plus a cost on the change (1 cm of depth weighs as
 much as 5 degrees), warm-started from the previous frame; the changes are blended into the
-neighbouring frames like the foot corrections.
+neighbouring frames with 2t^3 - 3t^2 + 1 (:func:`hhtsim.motion.ik.smoothstep_blend`).
 
 The result has the input's skeleton and channel layout; only rotation channels of the legs
 and the treated limbs and the moving root's position change.
@@ -264,10 +273,10 @@ def _shift_root(motion: Motion, d_world_m: np.ndarray) -> np.ndarray:
 def _grounding(motion: Motion, body: Humanoid, report, per_frame: bool = True, level_m: float = 0.0) -> np.ndarray:
     """Values with the root raised or lowered by the clip's floor level as the gate reads it
     (``floor_offset_mm``: where its planted feet stand) less ``level_m`` (the sources' own
-    level), a constant that restores a sunk or lifted clip exactly; with ``per_frame`` also so that the body's lowest point is on the floor
-    where the body must be supported (floating and penetration) and out of the floor elsewhere
-    (in flight only penetration counts), smoothed over BLEND_S (a blend of dances standing at
-    different heights)."""
+    level), a constant that restores a sunk or lifted clip exactly; with ``per_frame`` also so
+    that the body's lowest point is on the floor where the body must be supported (floating and
+    penetration) and out of the floor elsewhere (in flight only penetration counts), smoothed
+    over BLEND_S (a blend of dances standing at different heights)."""
     from scipy.ndimage import uniform_filter1d
 
     offset_m = float(report.summary.get("floor_offset_mm", 0.0)) / 1000.0
@@ -610,16 +619,19 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
     info : dict
         ``before`` and ``after`` summaries, ``plants``, ``root_drop_max_m``,
         ``self_frames_fixed``, ``upper_body_rms_deg``, ``report`` (the QualityReport of the
-        repaired motion), ``displacement`` and ``smoothness`` (what the repair changed and
-        whether it made the motion rougher: per-joint maximum displacement, the upper body's
-        change relative to the pelvis, peak acceleration, jerk and knee angular speed before
-        and after and their ratios; see :func:`hhtsim.physics.change.motion_change`); with ``sources`` also ``separate`` (the info of
-        :func:`~hhtsim.physics.contacts_pass.separate_limbs`) and ``footskate`` ("treated",
-        or why it was left alone).
+        repaired motion), ``before_report`` (of the input), ``held`` and ``locked`` (side ->
+        [start, end) frame runs: the plants held in position; the frames t held in orientation
+        too, from t - 1), ``footlock`` (``drift_m``: how far the drift fit walked the body back by
+        the last frame; ``release_halflife_s`` the guard kept, ``rough_ratio`` its larger peak
+        ratio, ``locked_share`` of the plants' frame steps), ``displacement`` and
+        ``smoothness`` (what the repair changed and whether it made the motion rougher:
+        per-joint maximum displacement, the upper body's change relative to the pelvis, peak
+        acceleration, jerk and knee angular speed before and after and their ratios; see
+        :func:`hhtsim.physics.change.motion_change`); with ``sources`` also ``separate`` (the
+        info of :func:`~hhtsim.physics.contacts_pass.separate_limbs`) and ``footskate``
+        ("treated", or why it was left alone).
     """
     from .check import check_motion, humanoid_for
-    from .contacts import foot_spheres
-    from .replay import replay
 
     if not isinstance(motion, Motion):
         raise ParameterError(f"repair needs a Motion, got {type(motion).__name__}")
@@ -675,6 +687,9 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
             fixed = motion.with_values(values, repaired=True)
             n_self += n_legs
     after = check_motion(fixed, body, th, progress=progress, dynamics=dynamics, sources=srcs)
+    if locked:  # the share of the plants' frame steps held in orientation too
+        steps = sum(max(b - a - 1, 0) for m in locked.values() for a, b in _runs(m))
+        guard["locked_share"] = sum(int(m.sum()) for m in still.values()) / max(steps, 1)
     info = {
         "before": dict(before.summary), "after": dict(after.summary),
         "plants": plants, "root_drop_max_m": float(drop.max()) if drop.size else 0.0,
