@@ -72,8 +72,13 @@ def test_bad_inputs_give_one_line_and_exit_2(walk, tmp_path, capsys):
 def test_repair_writes_the_same_channels(walk, tmp_path, capsys):
     from hhtsim.io.bvh import read_bvh
 
+    from hhtsim.io.bvh import write_bvh
+    from hhtsim.physics.artefacts import drift_root
+
+    drifted = tmp_path / "drifted.bvh"  # feet that fail the gate: the footskate cleanup runs
+    write_bvh(drift_root(read_bvh(walk), 8.0), drifted)
     out, rep = tmp_path / "fixed.bvh", tmp_path / "fixed.json"
-    assert main(["repair", str(walk), "-o", str(out), "--report", str(rep), "-q", "--no-dynamics"]) == 0
+    assert main(["repair", str(drifted), "-o", str(out), "--report", str(rep), "-q", "--no-dynamics"]) == 0
     text = capsys.readouterr().out
     assert "plants locked" in text and "skating total m" in text and "drift walked back" in text
     assert read_bvh(out).skeleton.channels == read_bvh(walk).skeleton.channels

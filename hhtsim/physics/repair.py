@@ -592,7 +592,9 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
     thresholds : Thresholds, optional
         Contact detection and the self-penetration tolerance.
     footskate : bool
-        Lock the plants and ground them (Kovar et al. 2002).
+        Lock the plants and ground them (Kovar et al. 2002); with ``sources`` only where the
+        relative gate fails a foot metric (:data:`FOOT_METRIC_PREFIXES`). Without sources every
+        plant is cleaned up, the clip's own sliding too (which walks the body off its path).
     self_penetration : bool
         Move arms (and legs against legs) out of other body parts.
     lock_sliding : bool
@@ -607,8 +609,7 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
         dances; the original clip of an edited one). Only what the motion gets wrong over them
         is treated: self-penetration by :func:`hhtsim.physics.contacts_pass.separate_limbs`
         (only the contacts the sources do not have; theirs are kept), the footskate cleanup
-        and grounding only when the relative gate fails a foot metric
-        (:data:`FOOT_METRIC_PREFIXES`), the legs' swivel only where no source crosses its legs.
+        and grounding only when the relative gate fails a foot metric, the legs' swivel only where no source crosses its legs.
         A clean clip repaired with itself as source is returned unchanged. The before and
         after checks are relative to the sources.
 
@@ -627,9 +628,9 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
         ``smoothness`` (what the repair changed and whether it made the motion rougher:
         per-joint maximum displacement, the upper body's change relative to the pelvis, peak
         acceleration, jerk and knee angular speed before and after and their ratios; see
-        :func:`hhtsim.physics.change.motion_change`); with ``sources`` also ``separate`` (the
-        info of :func:`~hhtsim.physics.contacts_pass.separate_limbs`) and ``footskate``
-        ("treated", or why it was left alone).
+        :func:`hhtsim.physics.change.motion_change`), ``footskate`` ("treated", with sources
+        the failed foot metrics, or why it was left alone); with ``sources`` also ``separate``
+        (the info of :func:`~hhtsim.physics.contacts_pass.separate_limbs`).
     """
     from .check import check_motion, humanoid_for
 
@@ -653,7 +654,11 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
         values, n_self = _self_penetration(motion, body, th, progress)
         fixed = motion.with_values(values, repaired=True)
     footskate_status = "treated" if footskate else "not asked"
-    if footskate and srcs:
+    before_fix = before
+    if n_self:  # the feet as the self-penetration pass left them (it may move the legs)
+        before_fix = check_motion(fixed, body, th, progress=False, dynamics=False)
+        before_fix = before_fix if not dynamics else _with_support(before_fix, before)
+    if footskate and srcs:  # only feet worse than the sources' (their own sliding is the dance's)
         failing = _foot_failures(before)
         if not failing:
             footskate, footskate_status = False, "left alone: the feet are no worse than the sources'"
@@ -663,11 +668,6 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
     if footskate:
         if progress:
             note("grounding and footskate cleanup: root height, plants, leg IK")
-        if n_self:
-            before_fix = check_motion(fixed, body, th, progress=False, dynamics=False)
-            before_fix = before_fix if not dynamics else _with_support(before_fix, before)
-        else:
-            before_fix = before
         own = _source_feet(srcs, body, th) if srcs else None
         # 1. drift first, then the floor level read on the walked-back motion (a drift moves
         # which frames read as planted), then the plants locked
@@ -700,5 +700,6 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
     }
     info.update(motion_change(motion, fixed))  # displacement, smoothness
     if srcs:
-        info.update(separate=separate, footskate=footskate_status)
+        info.update(separate=separate)
+    info.update(footskate=footskate_status)
     return fixed, info
