@@ -43,6 +43,18 @@ def test_drift_correction_walks_a_drift_back_and_holds_still_in_flight():
         drift_correction({"left": slips}, {"left": plant}, fps, smooth_s=-1.0)
 
 
+def test_drift_correction_leaves_a_fast_slip_to_the_foot():
+    T, fps = 60, 30.0
+    plant = np.ones(T, bool)
+    slips = np.zeros((T, 2))
+    slips[1:, 0] = 0.003  # a 3 mm/frame drift...
+    slips[30, 0] = 0.08   # ...and one 8 cm stamp of the foot's own
+    c = drift_correction({"left": slips}, {"left": plant}, fps, max_slip_m=0.02)
+    assert c[-1, 0] == pytest.approx(-0.003 * (T - 1), abs=0.004)  # the stamp is not walked back
+    c_all = drift_correction({"left": slips}, {"left": plant}, fps)
+    assert c_all[-1, 0] < c[-1, 0] - 0.05
+
+
 def test_spring_blend_keeps_position_and_velocity_at_the_edges():
     T = 60
     active = np.zeros(T, bool)

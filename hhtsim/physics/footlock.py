@@ -58,7 +58,7 @@ def runs(mask: np.ndarray) -> list[tuple[int, int]]:
 
 
 def drift_correction(slips: dict, plants: dict, fps: float, smooth_s: float = DRIFT_SMOOTH_S,
-                     touching: bool = False) -> np.ndarray:
+                     touching: bool = False, max_slip_m: float | None = None) -> np.ndarray:
     """The smooth root offset that holds the plants still (step 1 of the module docstring).
 
     Parameters
@@ -75,6 +75,10 @@ def drift_correction(slips: dict, plants: dict, fps: float, smooth_s: float = DR
         Also hold the steps from t - 1 to t in which the foot is planted at only one of the two
         frames (touching down or lifting off): right where ``slips`` are the excess over the
         dance's own sliding (a repair with sources), which a drift adds at every step.
+    max_slip_m : float, optional
+        Steps whose slip is longer than this (m per frame) are the foot's own (a stamp, a
+        swivel), not the body's drift: they hold nothing, and the smoothness carries the
+        correction's speed through them.
 
     Returns
     -------
@@ -94,10 +98,13 @@ def drift_correction(slips: dict, plants: dict, fps: float, smooth_s: float = DR
     for side, mask in plants.items():
         m = np.asarray(mask, dtype=bool)
         both = np.flatnonzero((m[1:] | m[:-1]) if touching else (m[1:] & m[:-1]))  # pairs (t-1, t)
+        held[both] = True
+        slip = np.asarray(slips[side], dtype=float)
+        if max_slip_m is not None:
+            both = both[np.linalg.norm(slip[both + 1], axis=1) <= max_slip_m]
         if both.size:
-            held[both] = True
             rows.append(D1[both])
-            rhs.append(-np.asarray(slips[side], dtype=float)[both + 1])
+            rhs.append(-slip[both + 1])
     if T < 3 or not rows:
         return np.zeros((max(T, 0), 2))
     # with no foot held the correction does not move (a drift slides feet on the floor; the

@@ -165,7 +165,10 @@ def _walk_back(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep,
         slips = {side: v - own["slips"][side] for side, v in slips.items()}
         # the slip beyond the sources' is drift wherever the foot is down, fast or not
         plants = {side: m | np.asarray(report.series[f"contact_{side}"], dtype=bool) for side, m in plants.items()}
-    drift[:, :2] = drift_correction(slips, plants, motion.fps, touching=bool(own))
+    # without sources a slip faster than a step is the foot's own (a stamp, a swivel), no drift
+    # of the body: walking the root back by it would jolt the whole body
+    fast = None if own else PLANT_MAX_SPEED_M_S * th.scale(body.height_m) / motion.fps
+    drift[:, :2] = drift_correction(slips, plants, motion.fps, touching=bool(own), max_slip_m=fast)
     return motion.with_values(_shift_root(motion, drift)), drift
 
 
