@@ -220,7 +220,7 @@ def test_leg_ik_turns_the_foot_rigidly(walk):
 
 
 def test_the_smoothness_guard_keeps_the_smoothest_release(walk, repaired, monkeypatch):
-    import hhtsim.physics.repair as R
+    import hhtsim.physics.cleanup as R
 
     clean, body = walk
     damaged, _fixed, info = repaired["drift"]
