@@ -174,7 +174,7 @@ def hold_plants(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep
                 R[:, leg.ankle], p[:, leg.ankle], local[side], feet_rep[side].radii, locked[side],
                 soles.get(side, floor_z), fps, halflife, own_slip=own_slips.get(side),
                 sphere_R=feet_rep[side].rotations, every_frame=side in soles)
-        drop = _reach_drop(p, an, shifts, width, REACH_SLACK_M * th.scale(body.height_m))
+        drop = _reach_drop(p, an, shifts, width, (0.0 if own else REACH_SLACK_M) * th.scale(body.height_m))
         lowered = walked.with_values(shift_root(walked, -drop[:, None] * [0.0, 0.0, 1.0]))
         ik_shift = {side: shifts[side] + drop[:, None] * [0.0, 0.0, 1.0] for side in shifts}
         out = leg_ik(lowered, legs, ik_shift, turns)
@@ -190,9 +190,11 @@ def hold_plants(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep
     return values, n_plants, drop, locked, still, guard
 
 
-#: A leg short of its target by up to this (m, for a 1.70 m figure) is left to the soft IK (the
-#: foot stops a few mm short); the root is lowered only by the rest: lowering it lowers the
-#: swinging feet too, which then touch down early and slide.
+#: Without sources a leg short of its target by up to this (m, for a 1.70 m figure) is left to
+#: the soft IK (the foot stops a few mm short) and the root is lowered only by the rest: lowering
+#: it lowers the swinging feet too, which then touch down early and slide. With sources every
+#: sole is held at its own height frame by frame (swinging ones too), and the root is lowered by
+#: all a leg falls short.
 REACH_SLACK_M = 0.03
 
 

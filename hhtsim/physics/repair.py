@@ -16,10 +16,10 @@ of it (rolls and pivots beyond are the dance's). The offsets are released around
 critically damped spring of half-life :data:`~hhtsim.physics.footlock.RELEASE_HALFLIFE_S`
 (inertialization: the foot leaves a plant with the velocity it had in it), and the soft
 two-bone IK of :func:`hhtsim.motion.ik.leg_ik` puts ankle and foot there (the root is lowered,
-smoothly, only where a leg falls short by more than 3 cm). A smoothness guard measures the
-result (:func:`hhtsim.physics.change.motion_change`): while its peak joint acceleration or knee
-angular speed is more than 1.2 times the input's, the release is spread over longer half-lives
-(x2, x4), and the smoothest is kept. :mod:`hhtsim.physics.cleanup` runs these steps.
+smoothly, where a leg falls short; without sources only by what exceeds 3 cm). A smoothness
+guard measures the result (:func:`hhtsim.physics.change.motion_change`): while its peak joint
+acceleration or knee angular speed is more than 1.2 times the input's, the release is spread
+over longer half-lives (x2, x4), and the smoothest is kept. :mod:`hhtsim.physics.cleanup` runs these steps.
 
 Self-penetration removal runs first (a leg moved off the other leg moves its foot, which the
 footskate cleanup then puts back; legs the cleanup's IK crosses again are then turned apart
