@@ -1,25 +1,35 @@
 """Repair: footskate cleanup, grounding, self-penetration removal.
 
-Footskate cleanup after Kovar, Schreiner & Gleicher (2002): the plants are the foot-contact runs
-of the quality check (with ``lock_sliding`` also every run of at least PLANT_MIN_S with the sole
-low: a sliding foot is too fast to count as a contact); in each, the point the foot stands on (the lowest of its heel, ball and
-toe spheres, so the foot may roll from heel to toe) is held where it was (the correction
-undoes its slip frame by frame, centred on the plant's mean position) and the foot's lowest
-point is put on the floor (grounding), and a swinging foot below the floor is lifted out; the
-per-frame corrections are blended into the neighbouring frames with 2t^3 - 3t^2 + 1 so the
-foot eases into and out of the lock; the root is lowered (smoothly) where a leg could not
-reach; then an analytic two-bone IK per leg (hip and knee rotate, the knee in its own plane)
-moves the ankle by the correction while the foot keeps its world orientation, so the whole
-foot moves rigidly onto its target.
+Footskate cleanup after Kovar, Schreiner & Gleicher (2002), in the order issue 18 asks for
+(:mod:`hhtsim.physics.footlock` has the pieces): the plants are the foot-contact runs of the
+quality check (with ``lock_sliding`` also every run of at least 0.1 s with the sole low: a
+sliding foot is too fast to count as a contact). First the drift: a smooth horizontal root
+offset, fitted by least squares, walks the body back along its plants' slips (with sources,
+along the slip beyond theirs), so a drifting body ends where the dance put it. Then the floor
+level, read as the gate reads it on the walked-back motion, is restored by a constant root
+shift (to the sources' own level; without sources the lowest point is also put on the floor
+frame by frame, smoothed). Then each plant is held: the point the foot stands on does not slide
+(with sources: slides only as theirs do), its lowest sphere is on the floor (with sources: at
+the motion's own sole height, lifted only out of a floor deeper than theirs), and the foot keeps
+one world orientation while the input's stays within :data:`~hhtsim.physics.footlock.PIVOT_SPAN_DEG`
+of it (rolls and pivots beyond are the dance's). The offsets are released around each plant by a
+critically damped spring of half-life :data:`~hhtsim.physics.footlock.RELEASE_HALFLIFE_S`
+(inertialization: the foot leaves a plant with the velocity it had in it), and the soft
+two-bone IK of :func:`hhtsim.motion.ik.leg_ik` puts ankle and foot there (the root is lowered,
+smoothly, where a leg falls short; without sources only by what exceeds 3 cm). A smoothness
+guard measures the result (:func:`hhtsim.physics.change.motion_change`): while its peak joint
+acceleration or knee angular speed is more than 1.2 times the input's, the release is spread
+over longer half-lives (x2, x4), and the smoothest is kept. :mod:`hhtsim.physics.cleanup` runs these steps.
 
 Self-penetration removal runs first (a leg moved off the other leg moves its foot, which the
 footskate cleanup then puts back; legs the cleanup's IK crosses again are then turned apart
-about their hip-ankle axes, which moves knees and keeps feet): for each frame where an arm or a leg penetrates another body part
-deeper than the tolerance, a small optimisation (scipy L-BFGS-B) over the Euler channels of
-the offending limb's joints (an arm: shoulder and elbow; leg against leg: both hips) minimises
-the squared penetration depth of the frame plus a cost on the change (1 cm of depth weighs as
-much as 5 degrees), warm-started from the previous frame; the changes are blended into the
-neighbouring frames like the foot corrections.
+about their hip-ankle axes, which moves knees and keeps feet): for each frame where an arm or
+a leg penetrates another body part deeper than the tolerance, a small optimisation (scipy
+L-BFGS-B) over the Euler channels of the offending limb's joints (an arm: shoulder and elbow;
+leg against leg: both hips) minimises the squared penetration depth of the frame plus a cost on
+the change (1 cm of depth weighs as much as 5 degrees), warm-started from the previous frame;
+the changes are blended into the neighbouring frames with 2t^3 - 3t^2 + 1
+(:func:`hhtsim.motion.ik.smoothstep_blend`).
 
 The result has the input's skeleton and channel layout; only rotation channels of the legs
 and the treated limbs and the moving root's position change.
@@ -34,192 +44,43 @@ from .._progress import progress as _progress
 from ..errors import ParameterError
 # the kinematic helpers live in hhtsim.motion.ik (retargeting and blending use them too);
 # imported here under their old names
-from ..motion.ik import SOFT_IK_FRACTION, euler_near, set_world_rotations, smoothstep_blend, two_bone_ik
+from ..motion.ik import euler_near, set_world_rotations, smoothstep_blend, two_bone_ik
 from ..motion.kinematics import global_transforms, local_rotations
 from ..motion.motion import Motion
 from .anatomy import anatomy
 from .change import motion_change
-from .mjcf import Humanoid, world_rotation
+from .cleanup import BLEND_S, feet_of, hold_plants, shift_root, source_feet, walk_back
+from .footlock import runs as _runs
+from .mjcf import Humanoid
 from .thresholds import Thresholds
 
 __all__ = ["euler_near", "repair", "set_world_rotations", "smoothstep_blend", "two_bone_ik", "upper_body_change_deg"]
 
-BLEND_S = 0.2          # corrections fade in and out over this many seconds
 SELF_WEIGHT_DEG = 5.0  # 1 cm of penetration costs as much as this change of a channel
 SELF_MAX_DEG = 60.0    # a channel moves at most this far
 SELF_PASSES = 3        # optimisation passes over the frames still penetrating
-PLANT_MIN_S = 0.1      # with lock_sliding, a foot low this long is planted even while it slides
 
 
-def _path_sets(sk, leg):
-    """Joints whose world rotation the hip's and the knee's IK rotation reach."""
-    below_knee = set(sk.descendants(leg.knee))
-    below_hip = set(sk.descendants(leg.hip))
-    return below_hip, below_knee
 
-
-#: Feet in contact slower than this (m/s, for a 1.70 m figure) are held still by the repair;
-#: faster ones are stepping (a walk's swing foot leaves the floor at 1-3 m/s).
-PLANT_MAX_SPEED_M_S = 0.6
-
-
-def _plants(contact: np.ndarray, sole_m: np.ndarray, height_m: float, hysteresis: float,
-            fps: float, lock_sliding: bool) -> np.ndarray:
-    """Frames to lock: the foot contacts, and with ``lock_sliding`` every run of at least
-    PLANT_MIN_S in which the sole stays low (below ``height_m``, leaving above ``hysteresis``
-    x it) however fast the foot slides there (a skating foot is low but too fast to count as
-    a contact)."""
-    from .footwork import _hysteresis
-
-    if not lock_sliding:
-        return contact
-    low = _hysteresis(sole_m <= height_m, sole_m <= hysteresis * height_m)
-    edges = np.flatnonzero(np.diff(np.r_[0, low.astype(int), 0]))
-    keep = np.zeros_like(low)
-    for a, b in zip(edges[::2], edges[1::2]):
-        if (b - a) / fps >= PLANT_MIN_S:
-            keep[a:b] = True
-    return contact | keep
-
-
-def _footskate(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep, fps: float,
-               lock_sliding: bool = False):
-    """Corrected values and counts (see the module docstring)."""
-    sk = motion.skeleton
-    an = anatomy(sk)
-    A = world_rotation(sk)
-    unit = sk.length_unit_m
-    T = motion.n_frames
-    width = max(1, round(BLEND_S * fps))
-    corrections = {}
-    locked: dict[str, np.ndarray] = {}
-    plants = 0
-    for side, leg in an.legs.items():
-        fs = feet_rep[side]
-        heights = fs.centres[..., 2] - fs.radii
-        lowest = heights.argmin(axis=1)
-        slip = fs.horizontal_slips(lowest)  # of the point stood on at t - 1, to t
-        contact = np.asarray(report.series[f"contact_{side}"])
-        if not lock_sliding:
-            # the gate's contacts are low feet however fast they move: a run of them that lasts
-            # a plant is held still however it slides (a skating foot); in a shorter one only
-            # the frames slower than a step (a heel strike or toe-off brushing the floor)
-            speed = np.linalg.norm(slip, axis=1) * fps
-            slow = speed <= PLANT_MAX_SPEED_M_S * th.scale(body.height_m)
-            edges = np.flatnonzero(np.diff(np.r_[0, contact.astype(int), 0]))
-            held = contact & slow
-            for a, b in zip(edges[::2], edges[1::2]):
-                if (b - a) / fps >= PLANT_MIN_S:
-                    held[a:b] = True
-            contact = held
-        contact = _plants(contact, heights.min(axis=1),
-                          th.contact_height_m * th.scale(body.height_m), th.hysteresis, fps,
-                          lock_sliding)
-        locked[side] = contact
-        corr = np.zeros((T, 3))
-        edges = np.flatnonzero(np.diff(np.r_[0, contact.astype(int), 0]))
-        for a, b in zip(edges[::2], edges[1::2]):
-            if b - a < 2:
-                continue
-            plants += 1
-            # undo the slip of whichever point the foot stands on (heel, then ball, then toe
-            # as it rolls), centred on the plant so the foot stays where it mostly was
-            lock = -np.cumsum(np.vstack([np.zeros((1, 2)), slip[a + 1:b]]), axis=0)
-            corr[a:b, :2] = lock - lock.mean(axis=0)
-            corr[a:b, 2] = -heights[a:b].min(axis=1)  # the lowest point on the floor
-        # a swinging foot below the floor is lifted out of it
-        sole = heights.min(axis=1)
-        under = ~contact & (sole < 0)
-        corr[under, 2] = -sole[under]
-        blended = smoothstep_blend(corr, contact | under, width)
-        # fading a plant's correction into its neighbours must not lower the swinging foot
-        # (brought to the floor early, the foot would touch down while still moving)
-        swing = ~(contact | under)
-        blended[swing, 2] = np.maximum(blended[swing, 2], 0.0)
-        corrections[side] = blended
-    if not corrections:
-        return motion.values.copy(), 0, np.zeros(T), {}
-
-    # root height: lower it where a leg cannot reach its target
-    R_file, p_file = global_transforms(motion)
-    p = np.einsum("ab,tjb->tja", A, p_file) * unit
-    p_before = p
-    drop = np.zeros(T)
-    for side, leg in an.legs.items():
-        H, K, Aq = p[:, leg.hip], p[:, leg.knee], p[:, leg.ankle]
-        # what the soft IK reaches exactly: the start of its soft zone, never below the leg's
-        # own extension (a straight leg is lowered with, not bent, where it must reach further)
-        L = np.linalg.norm(K - H, axis=1) + np.linalg.norm(Aq - K, axis=1)
-        reach = np.maximum((1.0 - SOFT_IK_FRACTION) * L, np.minimum(np.linalg.norm(Aq - H, axis=1), L))
-        tgt = Aq + corrections[side]
-        horiz = np.linalg.norm((tgt - H)[:, :2], axis=1)
-        vert_ok = np.sqrt(np.maximum(reach**2 - horiz**2, 0.0))
-        need = (H[:, 2] - tgt[:, 2]) - vert_ok
-        drop = np.maximum(drop, np.where(np.linalg.norm(tgt - H, axis=1) > reach, need, 0.0))
-    if drop.any():
-        from scipy.ndimage import maximum_filter1d, uniform_filter1d
-
-        drop = uniform_filter1d(maximum_filter1d(drop, size=2 * width + 1), size=2 * width + 1)
-    values = _raise_root(motion, -drop) if drop.any() else motion.values.copy()
-    lowered = motion.with_values(values)
-
-    # IK per leg, in the file frame
-    R_file, p_file = global_transforms(lowered)
-    R_loc = local_rotations(lowered)
-    R_new = R_file.copy()
-    ankle0 = {side: p_before[:, leg.ankle] for side, leg in an.legs.items()}
-    for side, leg in an.legs.items():
-        # target: the unlowered ankle plus its correction (a swing foot keeps its place too)
-        target = ((ankle0[side] + corrections[side]) @ A) / unit  # world m -> file axes, units
-        active = (np.linalg.norm(corrections[side], axis=1) > 1e-9) | (drop > 1e-9)
-        if not active.any():
-            continue
-        ts = np.flatnonzero(active)
-        H, K, Aq = p_file[ts, leg.hip], p_file[ts, leg.knee], p_file[ts, leg.ankle]
-        toe = p_file[ts, leg.toe] if leg.toe is not None else Aq + (Aq - K)
-        dR_knee, dR_hip = two_bone_ik(H, K, Aq, target[ts], toe - Aq)
-        below_hip, below_knee = _path_sets(sk, leg)
-        for j in below_hip:
-            if j in below_knee:
-                R_new[ts, j] = np.einsum("nab,nbc,ncd->nad", dR_hip, dR_knee, R_file[ts, j])
-            else:
-                R_new[ts, j] = np.einsum("nab,nbc->nac", dR_hip, R_file[ts, j])
-        # the foot keeps its world orientation (it moves rigidly with the ankle)
-        for j in sk.descendants(leg.ankle):
-            R_new[ts, j] = R_file[ts, j]
-    values = set_world_rotations(sk, R_new, R_loc, values)  # only where they changed
-    return values, plants, drop, locked
-
-
-def _raise_root(motion: Motion, dz_m: np.ndarray) -> np.ndarray:
-    """Values with the body's moving root raised by ``dz_m`` (T,) metres (world Z)."""
-    sk = motion.skeleton
-    values = motion.values.copy()
-    root = sk.moving_roots[-1]
-    if not sk.has_position[root]:
-        return values
-    T = motion.n_frames
-    par = int(sk.parents[root])
-    R_par = global_transforms(motion)[0][:, par] if par >= 0 else np.broadcast_to(np.eye(3), (T, 3, 3))
-    d_world = np.zeros((T, 3))
-    d_world[:, 2] = dz_m
-    d_file = (d_world @ world_rotation(sk)) / sk.length_unit_m
-    values[:, sk.position_columns[root]] += np.einsum("tba,tb->ta", R_par, d_file)  # parent frame
-    return values
-
-
-def _grounding(motion: Motion, body: Humanoid, report) -> np.ndarray:
-    """Values with the root raised or lowered so the body's lowest point is on the floor where
-    the body must be supported (floating and penetration), and raised out of the floor
-    elsewhere (in flight only penetration counts); the offset is smoothed over BLEND_S."""
+def _grounding(motion: Motion, body: Humanoid, report, per_frame: bool = True, level_m: float = 0.0) -> np.ndarray:
+    """Values with the root raised or lowered by the clip's floor level as the gate reads it
+    (``floor_offset_mm``: where its planted feet stand) less ``level_m`` (the sources' own
+    level), a constant that restores a sunk or lifted clip exactly; with ``per_frame`` also so
+    that the body's lowest point is on the floor where the body must be supported (floating and
+    penetration) and out of the floor elsewhere (in flight only penetration counts), smoothed
+    over BLEND_S (a blend of dances standing at different heights)."""
     from scipy.ndimage import uniform_filter1d
 
-    lowest = np.asarray(report.series["lowest_point_mm"]) / 1000.0
-    supported = np.asarray(report.series["supported"], dtype=bool)
-    want = np.where(supported, -lowest, np.maximum(-lowest, 0.0))
-    width = max(1, round(BLEND_S * motion.fps))
-    dz = uniform_filter1d(want, size=2 * width + 1, mode="nearest")
-    return _raise_root(motion, dz)
+    offset_m = float(report.summary.get("floor_offset_mm", 0.0)) / 1000.0
+    offset_m = offset_m if np.isfinite(offset_m) else 0.0
+    dz = np.full(motion.n_frames, level_m - offset_m)
+    if per_frame:
+        lowest = np.asarray(report.series["lowest_point_mm"]) / 1000.0 - offset_m
+        supported = np.asarray(report.series["supported"], dtype=bool)
+        want = np.where(supported, -lowest, np.maximum(-lowest, 0.0))
+        width = max(1, round(BLEND_S * motion.fps))
+        dz += uniform_filter1d(want, size=2 * width + 1, mode="nearest")
+    return shift_root(motion, dz[:, None] * [0.0, 0.0, 1.0])
 
 
 def _limb_joints(body: Humanoid, an, part_a: str, part_b: str) -> list[int]:
@@ -523,13 +384,15 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
     thresholds : Thresholds, optional
         Contact detection and the self-penetration tolerance.
     footskate : bool
-        Lock the plants and ground them (Kovar et al. 2002).
+        Lock the plants and ground them (Kovar et al. 2002); with ``sources`` only where the
+        relative gate fails a foot metric (:data:`FOOT_METRIC_PREFIXES`). Without sources every
+        plant is cleaned up, the clip's own sliding too (which walks the body off its path).
     self_penetration : bool
         Move arms (and legs against legs) out of other body parts.
     lock_sliding : bool
-        Also lock feet that stay low for PLANT_MIN_S while sliding too fast to count as a
-        contact (a shuffling dance's feet); off by default: the large corrections that moves a
-        foot by can cross the legs.
+        Also lock feet that stay low for :data:`~hhtsim.physics.cleanup.PLANT_MIN_S` while
+        sliding too fast to count as a contact (a shuffling dance's feet); off by default: the
+        large corrections that moves a foot by can cross the legs.
     dynamics : bool
         Run the ``mj_inverse`` pass in the before/after checks.
     progress : bool
@@ -538,8 +401,8 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
         dances; the original clip of an edited one). Only what the motion gets wrong over them
         is treated: self-penetration by :func:`hhtsim.physics.contacts_pass.separate_limbs`
         (only the contacts the sources do not have; theirs are kept), the footskate cleanup
-        and grounding only when the relative gate fails a foot metric
-        (:data:`FOOT_METRIC_PREFIXES`), the legs' swivel only where no source crosses its legs.
+        and grounding only when the relative gate fails a foot metric, the legs' swivel only
+        where no source crosses its legs.
         A clean clip repaired with itself as source is returned unchanged. The before and
         after checks are relative to the sources.
 
@@ -550,16 +413,19 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
     info : dict
         ``before`` and ``after`` summaries, ``plants``, ``root_drop_max_m``,
         ``self_frames_fixed``, ``upper_body_rms_deg``, ``report`` (the QualityReport of the
-        repaired motion), ``displacement`` and ``smoothness`` (what the repair changed and
-        whether it made the motion rougher: per-joint maximum displacement, the upper body's
-        change relative to the pelvis, peak acceleration, jerk and knee angular speed before
-        and after and their ratios; see :func:`hhtsim.physics.change.motion_change`); with ``sources`` also ``separate`` (the info of
-        :func:`~hhtsim.physics.contacts_pass.separate_limbs`) and ``footskate`` ("treated",
-        or why it was left alone).
+        repaired motion), ``before_report`` (of the input), ``held`` and ``locked`` (side ->
+        [start, end) frame runs: the plants held in position; the frames t held in orientation
+        too, from t - 1), ``footlock`` (``drift_m``: how far the drift fit walked the body back by
+        the last frame; ``release_halflife_s`` the guard kept, ``rough_ratio`` its larger peak
+        ratio, ``locked_share`` of the plants' frame steps), ``displacement`` and
+        ``smoothness`` (what the repair changed and whether it made the motion rougher:
+        per-joint maximum displacement, the upper body's change relative to the pelvis, peak
+        acceleration, jerk and knee angular speed before and after and their ratios; see
+        :func:`hhtsim.physics.change.motion_change`), ``footskate`` ("treated", with sources
+        the failed foot metrics, or why it was left alone); with ``sources`` also ``separate``
+        (the info of :func:`~hhtsim.physics.contacts_pass.separate_limbs`).
     """
     from .check import check_motion, humanoid_for
-    from .contacts import foot_spheres
-    from .replay import replay
 
     if not isinstance(motion, Motion):
         raise ParameterError(f"repair needs a Motion, got {type(motion).__name__}")
@@ -581,27 +447,32 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
         values, n_self = _self_penetration(motion, body, th, progress)
         fixed = motion.with_values(values, repaired=True)
     footskate_status = "treated" if footskate else "not asked"
-    if footskate and srcs:
+    before_fix = before
+    if n_self:  # the feet as the self-penetration pass left them (it may move the legs)
+        before_fix = check_motion(fixed, body, th, progress=False, dynamics=False)
+        before_fix = before_fix if not dynamics else _with_support(before_fix, before)
+    if footskate and srcs:  # only feet worse than the sources' (their own sliding is the dance's)
         failing = _foot_failures(before)
         if not failing:
             footskate, footskate_status = False, "left alone: the feet are no worse than the sources'"
         else:
             footskate_status = "treated: " + ", ".join(failing)
-    plants, drop = 0, np.zeros(motion.n_frames)
+    plants, drop, locked, still, guard = 0, np.zeros(motion.n_frames), {}, {}, {}
     if footskate:
         if progress:
             note("grounding and footskate cleanup: root height, plants, leg IK")
-        if n_self:
-            before_fix = check_motion(fixed, body, th, progress=False, dynamics=False)
-            before_fix = before_fix if not dynamics else _with_support(before_fix, before)
-        else:
-            before_fix = before
-        fixed = motion.with_values(_grounding(fixed, body, before_fix), repaired=True)
+        own = source_feet(srcs, body, th) if srcs else None
+        # 1. drift first, then the floor level read on the walked-back motion (a drift moves
+        # which frames read as planted), then the plants locked
+        fixed, drift = walk_back(fixed, body, th, before_fix, feet_of(fixed, body), lock_sliding, own)
+        walked = check_motion(fixed, body, th, progress=False, dynamics=False)
+        walked = walked if not dynamics else _with_support(walked, before)
+        fixed = motion.with_values(_grounding(fixed, body, walked, per_frame=not srcs,
+                                              level_m=own["offset_m"] if own else 0.0), repaired=True)
         labels = check_motion(fixed, body, th, progress=False, dynamics=False)
-        rep = replay(fixed, body, collisions=False, progress=False)
-        feet = foot_spheres(body, rep.geom_xpos, rep.geom_xmat)
-        values, plants, drop, locked = _footskate(fixed, body, th, labels, feet, motion.fps,
-                                                  lock_sliding)
+        values, plants, drop, locked, still, guard = hold_plants(fixed, body, th, labels, feet_of(fixed, body),
+                                                                motion.fps, lock_sliding, own)
+        guard["drift_m"] = float(np.linalg.norm(drift[-1]))
         fixed = motion.with_values(values, repaired=True)
         if self_penetration:  # legs the IK crossed: swing the knees apart, feet stay
             skip = _source_leg_crossings(srcs, body, th) if srcs else None
@@ -609,13 +480,19 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
             fixed = motion.with_values(values, repaired=True)
             n_self += n_legs
     after = check_motion(fixed, body, th, progress=progress, dynamics=dynamics, sources=srcs)
+    if locked:  # the share of the plants' frame steps held in orientation too
+        steps = sum(max(b - a - 1, 0) for m in locked.values() for a, b in _runs(m))
+        guard["locked_share"] = sum(int(m.sum()) for m in still.values()) / max(steps, 1)
     info = {
         "before": dict(before.summary), "after": dict(after.summary),
         "plants": plants, "root_drop_max_m": float(drop.max()) if drop.size else 0.0,
         "self_frames_fixed": n_self, "upper_body_rms_deg": upper_body_change_deg(motion, fixed),
-        "report": after,
+        "report": after, "before_report": before,
+        "held": {side: _runs(mask) for side, mask in locked.items()},
+        "locked": {side: _runs(mask) for side, mask in still.items()}, "footlock": guard,
     }
     info.update(motion_change(motion, fixed))  # displacement, smoothness
     if srcs:
-        info.update(separate=separate, footskate=footskate_status)
+        info.update(separate=separate)
+    info.update(footskate=footskate_status)
     return fixed, info

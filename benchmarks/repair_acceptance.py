@@ -1,0 +1,178 @@
+"""Issue 18's acceptance figures of ``hhtsim repair`` on clean shared clips with injected artefacts.
+
+For each clip (rest frame dropped; humanoid built with the clip as reference) and each artefact
+(root drift of 2, 4 and 8 mm per frame at 30 fps while a foot is down, :func:`drift_root`; the
+body lowered by 2 and 5 cm, :func:`shift_floor`), the damaged motion is repaired with the clean
+clip as its source (``repair(..., sources=[clean])``: only what the damaged motion gets wrong
+over the dance is treated) and the output motion (forward kinematics of its BVH values) is
+measured:
+
+* ``gate``: the repaired motion passes the gate's foot metrics (no failure among
+  :data:`~hhtsim.physics.repair.FOOT_METRIC_PREFIXES` of the after-check, relative to the
+  source); ``before`` says whether the damaged one failed them;
+* ``acc x`` and ``knee x``: peak (99.9th percentile) joint acceleration and knee angular speed,
+  repaired over damaged (:func:`~hhtsim.physics.change.motion_change`); target <= 1.2;
+* ``bone mm``: the largest change of any bone's length over the frames;
+* ``turn deg/f``: the largest change of a foot's world orientation between two consecutive
+  frames the repair locked (``info["locked"]``); target <= 0.2; ``locked %``: the share of the
+  plants' frame steps that are locked (the rest roll or pivot, as the dance does, see
+  :data:`~hhtsim.physics.footlock.PIVOT_SPAN_DEG`), ``plant p95 deg/f``: the 95th percentile of
+  the change per frame over all plant steps;
+* ``root cm``: the distance of the repaired root's last-frame position from the clean clip's;
+  target <= 5.
+
+Last, the clean clip repaired with itself as source: its largest joint displacement (mm; target
+<= 1). Run: ``PYTHONPATH=. .venv/bin/python benchmarks/repair_acceptance.py [--quick]
+[--markdown] [--without-sources]``; ``--quick`` runs one walk, drift 4 mm and lowering 5 cm;
+``--markdown`` prints each clip's worst figures over its artefacts; ``--without-sources``
+repairs as ``hhtsim repair`` does without ``--source`` (the absolute gate; the clip's own foot
+sliding is then cleaned up too, which moves the body off the clean clip's path).
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+import hhtsim
+from hhtsim.physics import build_model
+from hhtsim.physics.artefacts import drift_root, shift_floor
+from hhtsim.physics.change import joint_world_positions
+from hhtsim.physics.repair import FOOT_METRIC_PREFIXES, repair
+
+SHARED = Path(__file__).resolve().parents[1].parent / "shared"
+CLIPS = ("data/bandai/dataset-1_walk_normal_001.bvh", "corpus/bandai1/walk_sad.bvh",
+         "corpus/cmu_salsa/60_02_scaled.bvh", "corpus/cmu_modern/005_01.bvh")
+MAX_S = 20.0  # long clips are cut to this many seconds (the figures are per frame)
+DRIFTS_MM = (2.0, 4.0, 8.0)
+LOWER_CM = (2.0, 5.0)
+
+
+def foot_failures(report) -> list[str]:
+    return [f["metric"] for f in report.failures if f["metric"].startswith(FOOT_METRIC_PREFIXES)]
+
+
+def bone_error_mm(a, b) -> float:
+    """Largest change of a bone length (joint to parent, world metres; not the moving roots,
+    whose translation is the body's) between motions a and b, mm."""
+    sk = a.skeleton
+    pa, pb = joint_world_positions(a)[1], joint_world_positions(b)[1]
+    kids = [j for j in range(sk.n_joints) if sk.parents[j] >= 0 and j not in sk.moving_roots]
+    par = [int(sk.parents[j]) for j in kids]
+    la = np.linalg.norm(pa[:, kids] - pa[:, par], axis=2)
+    lb = np.linalg.norm(pb[:, kids] - pb[:, par], axis=2)
+    return float(np.abs(la - lb).max() * 1000.0)
+
+
+def plant_turns(motion, held: dict, locked: dict) -> tuple[float, float, float]:
+    """Of a repaired motion's feet: the largest change (deg) of a foot's world orientation over
+    one of the steps the repair locked (``info["locked"]``: frames t held from t - 1), the
+    share of the plants' steps (``info["held"]``) that are locked, and the 95th percentile of the
+    change per step over all the plants' steps (a rolling or pivoting foot included)."""
+    from hhtsim.physics.anatomy import anatomy
+
+    R = joint_world_positions(motion)[0]
+    worst, n_locked, plant_steps = 0.0, 0, []
+    for side, leg in anatomy(motion.skeleton).legs.items():
+        step = np.zeros(len(R))
+        cos = (np.einsum("tab,tab->t", R[:-1, leg.ankle], R[1:, leg.ankle]) - 1.0) / 2.0
+        step[1:] = np.degrees(np.arccos(np.clip(cos, -1, 1)))
+        for a, b in locked.get(side, ()):
+            worst = max(worst, float(step[a:b].max()))
+            n_locked += b - a
+        for a, b in held.get(side, ()):
+            plant_steps.append(step[a + 1:b])
+    steps = np.concatenate(plant_steps) if plant_steps else np.zeros(0)
+    share = n_locked / max(len(steps), 1)
+    return worst, 100.0 * share, float(np.percentile(steps, 95)) if steps.size else 0.0
+
+
+def root_error_cm(fixed, clean) -> float:
+    root = clean.skeleton.moving_roots[-1]
+    pf, pc = joint_world_positions(fixed)[1], joint_world_positions(clean)[1]
+    return float(np.linalg.norm(pf[-1, root] - pc[-1, root]) * 100.0)
+
+
+def run(clean, body, damaged, label: str, with_source: bool = True) -> dict:
+    t0 = time.perf_counter()
+    fixed, info = repair(damaged, body, sources=[clean] if with_source else None, progress=False,
+                         dynamics=False)
+    s = info["smoothness"]
+    failed = foot_failures(info["before_report"])
+    return {
+        "artefact": label, "before": f"fail {len(failed)}" if failed else "pass",
+        "gate": "fail: " + ",".join(foot_failures(info["report"])) if foot_failures(info["report"]) else "pass",
+        "acc": s["acceleration_m_s2"]["ratio"], "knee": s["knee_speed_deg_s"]["ratio"],
+        "bone": bone_error_mm(damaged, fixed),
+        **dict(zip(("turn", "locked", "turn95"), plant_turns(fixed, info.get("held", {}), info.get("locked", {})))),
+        "root": root_error_cm(fixed, clean), "s": time.perf_counter() - t0,
+    }
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="one walk, drift 4 mm, lowering 5 cm")
+    ap.add_argument("--markdown", action="store_true",
+                    help="print a Markdown table of each clip's worst figures (for the README)")
+    ap.add_argument("--without-sources", action="store_true",
+                    help="repair without the clean clip as source (the gate then is the absolute one)")
+    args = ap.parse_args(argv)
+    clips = CLIPS[:1] if args.quick else CLIPS
+    drifts, lowers = ((4.0,), (5.0,)) if args.quick else (DRIFTS_MM, LOWER_CM)
+    rows, clean_rows = [], []
+    for rel in clips:
+        path = SHARED / rel
+        if not path.is_file():
+            print(f"{path} not found: the benchmark needs the shared data; skipped")
+            continue
+        clean = hhtsim.drop_rest_frame(hhtsim.read_bvh(path))
+        n = min(clean.n_frames, int(MAX_S * clean.fps))
+        clean = clean.with_values(clean.values[:n])
+        body = build_model(clean.skeleton, reference=clean)
+        clean = clean.replace(skeleton=body.skeleton)
+        name = Path(rel).stem
+        src = not args.without_sources
+        for mm in drifts:
+            rows.append({"clip": name, **run(clean, body, drift_root(clean, mm, humanoid=body),
+                                             f"drift {mm:g} mm/f", src)})
+        for cm in lowers:
+            rows.append({"clip": name, **run(clean, body, shift_floor(clean, -cm / 100.0),
+                                             f"lowered {cm:g} cm", src)})
+        fixed, _info = repair(clean, body, sources=[clean] if src else None, progress=False, dynamics=False)
+        moved = np.linalg.norm(joint_world_positions(fixed)[1] - joint_world_positions(clean)[1], axis=2)
+        clean_rows.append((name, n, float(moved.max() * 1000.0)))
+    if not rows:
+        return 0
+    head = ("clip", "artefact", "before", "gate", "acc x", "knee x", "bone mm", "turn deg/f", "locked %",
+            "plant p95 deg/f", "root cm", "s")
+    table = [(r["clip"], r["artefact"], r["before"], r["gate"], f"{r['acc']:.2f}", f"{r['knee']:.2f}",
+              f"{r['bone']:.1e}", f"{r['turn']:.3f}", f"{r['locked']:.0f}", f"{r['turn95']:.2f}",
+              f"{r['root']:.1f}", f"{r['s']:.0f}") for r in rows]
+    if args.markdown:  # per clip the worst over its artefacts
+        print("| clip | gate passes | acc x | knee x | bone mm | turn deg/f | locked % | root cm | clean mm |")
+        print("|---|---|---|---|---|---|---|---|---|")
+        for name, n, mm in clean_rows:
+            rs = [r for r in rows if r["clip"] == name]
+            fails = sorted({m for r in rs if r["gate"] != "pass" for m in r["gate"][6:].split(",")})
+            gate = f"{sum(r['gate'] == 'pass' for r in rs)}/{len(rs)}" + (f" ({', '.join(fails)})" if fails else "")
+            print(f"| {name} | {gate} | {max(r['acc'] for r in rs):.2f} | {max(r['knee'] for r in rs):.2f} | "
+                  f"{max(r['bone'] for r in rs):.0e} | {max(r['turn'] for r in rs):.3f} | "
+                  f"{min(r['locked'] for r in rs):.0f} | {max(r['root'] for r in rs):.1f} | {mm:.2g} |")
+    else:
+        widths = [max(len(h), *(len(t[i]) for t in table)) for i, h in enumerate(head)]
+        print("  ".join(h.ljust(w) for h, w in zip(head, widths)))
+        for t in table:
+            print("  ".join(c.ljust(w) for c, w in zip(t, widths)))
+    print()
+    for name, n, mm in clean_rows:
+        how = "without sources" if args.without_sources else "with itself as source"
+        print(f"clean {name} ({n} frames) repaired {how}: joints moved {mm:.3g} mm at most")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
