@@ -92,3 +92,35 @@ def _write_top_level_table() -> None:
 
 
 _write_top_level_table()
+
+
+def _check_coverage(app, exception) -> None:
+    """Warn (an error under ``-W``) for a public name no page documents, and for a gallery
+    example whose figure is not in the built pages (issue 21's acceptance, checked every build)."""
+    if exception is not None or app.builder.name != "html":
+        return
+    import importlib
+    import pkgutil
+
+    from sphinx.util import logging
+
+    log = logging.getLogger("hhtsim.docs")
+    documented = set(app.env.get_domain("py").objects)
+    for info in pkgutil.walk_packages(hhtsim.__path__, "hhtsim."):
+        if ".cli" in info.name or info.name.endswith("__main__"):
+            continue
+        module = importlib.import_module(info.name)
+        for name in getattr(module, "__all__", ()):
+            obj = getattr(module, name, None)
+            if getattr(obj, "__module__", None) != info.name or not callable(obj):
+                continue  # re-exported (documented where it is defined) or data
+            if f"{info.name}.{name}" not in documented:
+                log.warning(f"{info.name}.{name} is public but no page documents it")
+    images = Path(app.outdir) / "_images"
+    for script in sorted((Path(__file__).parent / "examples").glob("plot_*.py")):
+        if not list(images.glob(f"sphx_glr_{script.stem}_0*.png")):
+            log.warning(f"the gallery example {script.name} has no figure in the built pages")
+
+
+def setup(app):
+    app.connect("build-finished", _check_coverage)

@@ -28,8 +28,12 @@ _LAZY = {
     "hhtsim.io.scenario": ("Scenario", "load_scenario"),
     "hhtsim.physics": (
         "Humanoid", "QualityReport", "build_model", "check_motion", "optimise_blend",
-        "read_report", "repair", "replay",
+        "read_report",
     ),
+    # from their own modules: once hhtsim.physics.repair (the module) is imported, the package
+    # attribute of that name is the module, not the function
+    "hhtsim.physics.repair": ("repair",),
+    "hhtsim.physics.replay": ("replay",),
     "hhtsim.render": ("render_comparison", "render_contact_sheet", "render_thumbnail", "render_video"),
     "hhtsim.motion.demo": ("demo_motion", "demo_skeleton"),
     "hhtsim.motion.groups": ("joint_groups", "select_joints"),

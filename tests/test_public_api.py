@@ -140,3 +140,16 @@ def test_a_name_is_one_object_wherever_it_is_reached_from():
         for name in names:
             if name in getattr(package, "__all__", ()):
                 assert getattr(package, name) is getattr(module, name), f"{path}.{name}"
+
+
+def test_top_level_functions_stay_functions_after_their_modules_load():
+    """hhtsim.repair and hhtsim.replay share their names with modules of hhtsim.physics: once
+    those modules are imported, the package attribute is the module (Python binds a loaded
+    submodule on its package). The top level must still give the functions."""
+    import subprocess
+    import sys
+
+    code = ("import hhtsim.physics.repair, hhtsim.physics.replay, hhtsim, inspect; "
+            "assert inspect.isfunction(hhtsim.repair), hhtsim.repair; "
+            "assert inspect.isfunction(hhtsim.replay), hhtsim.replay")
+    subprocess.run([sys.executable, "-c", code], check=True)
