@@ -35,6 +35,10 @@ def _short_fig2(folder: Path, salsa_s: float, perfume_s: float) -> Path:
     text, n = re.subn(r"max_duration_s = 10\.0", f"max_duration_s = {salsa_s}", text)
     text, m = re.subn(r"max_duration_s = 14\.0", f"max_duration_s = {perfume_s}", text)
     assert n == m == 1, "the shipped Fig. 2 scenario changed: update this test"
+    # the arm pass is tested on the whole Fig. 2 (tests/test_physics_contacts_pass.py); here the
+    # pipeline's steps, in the suite's time
+    text, k = re.subn(r"separate_arms = true", "separate_arms = false", text)
+    assert k == 1, "the shipped Fig. 2 scenario changed: update this test"
     out = folder / FIG2.name
     out.write_text(text)
     return out

@@ -194,33 +194,33 @@ def test_fig2_blend_arms_leave_the_body_where_the_dances_had_no_contact(blend_ca
     ratio-s, 86 mm deep). The blend run_blend returns with the physics pass has, by the gate's
     own check of the output against the aligned dances, no added event past 0.05 ratio-s (3
     optimisation passes left a hand 42 mm in a thigh: 0.09)."""
-    import warnings
-
     from hhtsim.edit.blend import run_blend
     from hhtsim.physics.check import check_motion, humanoid_for_blend
     from hhtsim.physics.contacts_pass import blend_arm_pass
     from hhtsim.physics.thresholds import Thresholds
 
     path = REPO / "scenarios" / "perfume_upper_on_salsa_steps.toml"
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", UserWarning)
-        plain = run_blend(path, data_root=DATA_DIR, cache_dir=blend_cache_dir, progress=False)
-        r = run_blend(path, data_root=DATA_DIR, cache_dir=blend_cache_dir, progress=False,
-                      arm_pass=blend_arm_pass)
+    seen = {}
+
+    def recording_pass(motion, sources, reference, progress):
+        seen["before"] = motion  # the blend as the operations left it
+        return blend_arm_pass(motion, sources, reference, progress)
+
+    r = run_blend(path, data_root=DATA_DIR, cache_dir=blend_cache_dir, progress=False,
+                  arm_pass=recording_pass)
+    plain = seen["before"]
     info = r.report["output"]["arm_pass"]
-    assert plain.report["output"]["arm_pass"] is None
     assert info["events_treated"] > 10 and info["arm_change_rms_deg"] < 5.0
+    assert info["added_severity_before"] > 1.0
     body = humanoid_for_blend(r)
-    th = Thresholds(relative=True)
-    before = check_motion(plain.motion, body, th, sources=list(plain.sources.values()), progress=False)
-    after = check_motion(r.motion, body, th, sources=list(r.sources.values()), progress=False)
-    assert before.summary["self_penetration_added_severity"] > 1.0
+    after = check_motion(r.motion, body, Thresholds(relative=True), sources=list(r.sources.values()),
+                         progress=False)
     assert after.summary["self_penetration_added_severity"] < 0.05
     assert after.summary["self_penetration_added_max_mm"] < 25.0
     assert "self_penetration_added_severity" not in {f["metric"] for f in after.failures}
     # only arm channels moved, and the arms still carry Perfume's (fidelity on the output)
     sk = r.motion.skeleton
     changed = {sk.channel_names[c].split("/")[0]
-               for c in np.flatnonzero(np.abs(r.motion.values - plain.motion.values).max(axis=0) > 0)}
+               for c in np.flatnonzero(np.abs(r.motion.values - plain.values).max(axis=0) > 0)}
     assert changed and all(n[0] in "lr" and n[1:] in {"Collar", "Shldr", "ForeArm", "Hand"} for n in changed)
     assert r.fidelity["operations"][0]["end_effector_corr_source"] > 0.9
