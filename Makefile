@@ -46,8 +46,9 @@ venv: system $(STAMP)
 demo: venv
 	$(VENV)/bin/hhtsim demo -o $(OUT)
 
+# two processes, a test file each (1807 tests: 10.4 min in one, 7.6 in two on this 2-core machine)
 test: system-test $(STAMP)
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n 2 --dist loadfile
 
 # The documentation site: API from the docstrings, CLI from the parser, the example gallery run
 # on built-in data; warnings are errors. Output: docs/_build/html/index.html
