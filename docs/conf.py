@@ -45,7 +45,7 @@ root_doc = "index"
 # API: one page per module, from the docstrings
 autosummary_generate = True
 autosummary_imported_members = False
-autodoc_default_options = {"members": True, "member-order": "bysource"}
+autodoc_default_options = {"members": True, "undoc-members": True, "member-order": "bysource"}
 autodoc_typehints = "none"          # numpydoc's Parameters sections say the types
 autodoc_mock_imports: list[str] = []
 numpydoc_show_class_members = False
@@ -94,6 +94,38 @@ def _write_top_level_table() -> None:
 _write_top_level_table()
 
 
+def _write_api_pages() -> None:
+    """docs/api/: one page per package (its docstring and its modules) and per module
+    (automodule, which imports the module by its name: autosummary's recursion resolves
+    ``hhtsim.beats.segment`` through the package, where the name is the function, and lost the
+    modules whose names are also functions of their package). Private modules are left out."""
+    import importlib
+    import pkgutil
+
+    out = Path(__file__).parent / "api"
+    out.mkdir(exist_ok=True)
+    pages = []
+    for pkg in ("errors", "motion", "io", "hht", "beats", "edit", "physics", "render", "analysis", "batch"):
+        name = f"hhtsim.{pkg}"
+        module = importlib.import_module(name)
+        head = f"{name}\n{'=' * len(name)}\n\n.. automodule:: {name}\n"
+        pages.append(name)
+        if not hasattr(module, "__path__"):
+            (out / f"{name}.rst").write_text(head)
+            continue
+        subs = sorted(i.name for i in pkgutil.iter_modules(module.__path__) if not i.name.startswith("_"))
+        for sub in subs:
+            full = f"{name}.{sub}"
+            (out / f"{full}.rst").write_text(f"{full}\n{'=' * len(full)}\n\n.. automodule:: {full}\n")
+        toc = "".join(f"   {name}.{sub}\n" for sub in subs)
+        (out / f"{name}.rst").write_text(head + "   :no-members:\n\n.. toctree::\n   :maxdepth: 1\n\n" + toc)
+    (Path(__file__).parent / "_packages.inc").write_text(
+        ".. toctree::\n   :maxdepth: 1\n\n" + "".join(f"   api/{p}\n" for p in pages))
+
+
+_write_api_pages()
+
+
 def _check_coverage(app, exception) -> None:
     """Warn (an error under ``-W``) for a public name no page documents, and for a gallery
     example whose figure is not in the built pages (issue 21's acceptance, checked every build)."""
@@ -107,7 +139,8 @@ def _check_coverage(app, exception) -> None:
     log = logging.getLogger("hhtsim.docs")
     documented = set(app.env.get_domain("py").objects)
     for info in pkgutil.walk_packages(hhtsim.__path__, "hhtsim."):
-        if ".cli" in info.name or info.name.endswith("__main__"):
+        if ".cli" in info.name or info.name.endswith("__main__") or any(
+                part.startswith("_") for part in info.name.split(".")):
             continue
         module = importlib.import_module(info.name)
         for name in getattr(module, "__all__", ()):
