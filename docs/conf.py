@@ -37,7 +37,7 @@ extensions = [
 ]
 
 source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
-exclude_patterns = ["_build", "Thumbs.db", ".DS_Store", "**/*.py", "**/*.md5", "**/*.zip",
+exclude_patterns = ["_build", "generated", "Thumbs.db", ".DS_Store", "**/*.py", "**/*.md5", "**/*.zip",
                     "auto_examples/*.ipynb"]
 templates_path = ["_templates"]
 root_doc = "index"
