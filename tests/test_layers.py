@@ -20,28 +20,30 @@ def _layer_of(parts: list[str]) -> str:
     return parts[0] if parts else "__init__"
 
 
-def _imports(path: Path) -> list[tuple[str, int]]:
-    """(top-level hhtsim subpackage, line) of every hhtsim import in a module."""
+def _hhtsim_imports(path: Path):
+    """(target, imported names, line) of every hhtsim import in a module, at any depth of its
+    code; ``target`` is the dotted module path after ``hhtsim`` (relative imports resolved
+    against the module's package), as a list."""
     rel = path.relative_to(PKG).with_suffix("").parts
-    package = list(rel[:-1]) if rel[-1] != "__init__" else list(rel[:-1])
-    out = []
+    package = list(rel[:-1])
     for node in ast.walk(ast.parse(path.read_text())):
         if isinstance(node, ast.ImportFrom):
+            names = [a.name for a in node.names]
             if node.level:  # relative: resolve against this module's package
                 base = package[: len(package) - (node.level - 1)] if node.level > 1 else package
-                target = base + (node.module.split(".") if node.module else [])
-                if not target:  # "from . import x" in the top package
-                    target = [a.name for a in node.names][:1]
+                yield base + (node.module.split(".") if node.module else []), names, node.lineno
             elif node.module and node.module.split(".")[0] == "hhtsim":
-                target = node.module.split(".")[1:]
-            else:
-                continue
-            out.append((_layer_of(target), node.lineno))
+                yield node.module.split(".")[1:], names, node.lineno
         elif isinstance(node, ast.Import):
             for a in node.names:
                 if a.name.split(".")[0] == "hhtsim":
-                    out.append((_layer_of(a.name.split(".")[1:]), node.lineno))
-    return out
+                    yield a.name.split(".")[1:], [], node.lineno
+
+
+def _imports(path: Path) -> list[tuple[str, int]]:
+    """(top-level hhtsim subpackage, line) of every hhtsim import in a module."""
+    # "from . import x" in the top package imports the subpackage x
+    return [(_layer_of(target or names[:1]), line) for target, names, line in _hhtsim_imports(path)]
 
 
 @pytest.mark.parametrize("path", MODULES, ids=[p.relative_to(PKG).as_posix() for p in MODULES])
@@ -114,22 +116,11 @@ def _module_imports(path: Path, modules: dict) -> set[str]:
     """hhtsim modules (not packages) a module imports, at any depth of its code (an import
     inside a function is an edge too: it runs whenever the function does)."""
     name = _module_name(path)
-    package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
     out = set()
-    for node in ast.walk(ast.parse(path.read_text())):
-        if isinstance(node, ast.ImportFrom):
-            if node.level:
-                base = package.split(".")
-                base = base[: len(base) - (node.level - 1)] if node.level > 1 else base
-                target = ".".join(base + ([node.module] if node.module else []))
-            elif (node.module or "").split(".")[0] == "hhtsim":
-                target = node.module
-            else:
-                continue
-            found = [f"{target}.{a.name}" for a in node.names if f"{target}.{a.name}" in modules]
-            out.update(found or ([target] if target in modules else []))
-        elif isinstance(node, ast.Import):
-            out.update(a.name for a in node.names if a.name in modules)
+    for target, names, _ in _hhtsim_imports(path):
+        target = ".".join(["hhtsim", *target])
+        found = [f"{target}.{n}" for n in names if f"{target}.{n}" in modules]
+        out.update(found or ([target] if target in modules else []))
     # a package's __init__ only re-exports: importing through it is not a dependency on it
     return {m for m in out if m != name and modules[m].name != "__init__.py"}
 
