@@ -14,10 +14,11 @@ measured:
   repaired over damaged (:func:`~hhtsim.physics.change.motion_change`); target <= 1.2;
 * ``bone mm``: the largest change of any bone's length over the frames;
 * ``turn deg/f``: the largest change of a foot's world orientation between two consecutive
-  frames the repair locked (``info["locked"]``); target <= 0.2; ``locked %``: the share of the
-  plants' frame steps that are locked (the rest roll or pivot, as the dance does, see
-  :data:`~hhtsim.physics.footlock.PIVOT_SPAN_DEG`), ``plant p95 deg/f``: the 95th percentile of
-  the change per frame over all plant steps;
+  frames in which it stands flat in contact (a plant), measured on the output's own check
+  (:func:`hhtsim.physics.cleanup.plant_turns`: heel and toes level within the contact height,
+  not the repair's labels); target <= 0.2; ``plant %``: the share of the contact steps that are
+  plants (the rest roll about heel or toes: heel strike, toe-off), ``contact p95 deg/f``: the
+  95th percentile of the change per frame over all contact steps, the rolls included;
 * ``root cm``: the distance of the repaired root's last-frame position from the clean clip's;
   target <= 5.
 
@@ -68,27 +69,20 @@ def bone_error_mm(a, b) -> float:
     return float(np.abs(la - lb).max() * 1000.0)
 
 
-def plant_turns(motion, held: dict, locked: dict) -> tuple[float, float, float]:
-    """Of a repaired motion's feet: the largest change (deg) of a foot's world orientation over
-    one of the steps the repair locked (``info["locked"]``: frames t held from t - 1), the
-    share of the plants' steps (``info["held"]``) that are locked, and the 95th percentile of the
-    change per step over all the plants' steps (a rolling or pivoting foot included)."""
-    from hhtsim.physics.anatomy import anatomy
-
-    R = joint_world_positions(motion)[0]
-    worst, n_locked, plant_steps = 0.0, 0, []
-    for side, leg in anatomy(motion.skeleton).legs.items():
-        step = np.zeros(len(R))
-        cos = (np.einsum("tab,tab->t", R[:-1, leg.ankle], R[1:, leg.ankle]) - 1.0) / 2.0
-        step[1:] = np.degrees(np.arccos(np.clip(cos, -1, 1)))
-        for a, b in locked.get(side, ()):
-            worst = max(worst, float(step[a:b].max()))
-            n_locked += b - a
-        for a, b in held.get(side, ()):
-            plant_steps.append(step[a + 1:b])
-    steps = np.concatenate(plant_steps) if plant_steps else np.zeros(0)
-    share = n_locked / max(len(steps), 1)
-    return worst, 100.0 * share, float(np.percentile(steps, 95)) if steps.size else 0.0
+def plant_turns(info) -> tuple[float, float, float]:
+    """Of the repaired motion, measured on its own check (``info["plant_turns"]["after"]``,
+    :func:`hhtsim.physics.cleanup.plant_turns`): the largest turn (deg) of a foot between two
+    frames in which it stands flat on the floor in contact (a plant), the share of the contact
+    steps that are plants (the rest roll: heel strike, toe-off), the 95th percentile of the
+    turn per step over all contact steps (the rolls included) and the share (%) of the plant
+    steps that turn more than 0.2 degrees."""
+    after = info["plant_turns"]["after"].values()
+    worst = max((f["plant_turn_max_deg"] or 0.0) for f in after) if after else 0.0
+    plants = sum(f["plant_steps"] for f in after)
+    contacts = sum(f["contact_steps"] for f in after)
+    p95 = max((f["contact_turn_p95_deg"] or 0.0) for f in after) if after else 0.0
+    over = sum(f["plant_steps_over_0_2_deg"] for f in after)
+    return worst, 100.0 * plants / max(contacts, 1), p95, 100.0 * over / max(plants, 1)
 
 
 def root_error_cm(fixed, clean) -> float:
@@ -108,7 +102,7 @@ def run(clean, body, damaged, label: str, with_source: bool = True) -> dict:
         "gate": "fail: " + ",".join(foot_failures(info["report"])) if foot_failures(info["report"]) else "pass",
         "acc": s["acceleration_m_s2"]["ratio"], "knee": s["knee_speed_deg_s"]["ratio"],
         "bone": bone_error_mm(damaged, fixed),
-        **dict(zip(("turn", "locked", "turn95"), plant_turns(fixed, info.get("held", {}), info.get("locked", {})))),
+        **dict(zip(("turn", "locked", "turn95", "over"), plant_turns(info))),
         "root": root_error_cm(fixed, clean), "s": time.perf_counter() - t0,
     }
 
@@ -147,20 +141,21 @@ def main(argv=None) -> int:
         clean_rows.append((name, n, float(moved.max() * 1000.0)))
     if not rows:
         return 0
-    head = ("clip", "artefact", "before", "gate", "acc x", "knee x", "bone mm", "turn deg/f", "locked %",
-            "plant p95 deg/f", "root cm", "s")
+    head = ("clip", "artefact", "before", "gate", "acc x", "knee x", "bone mm", "turn deg/f", "> 0.2 %", "plant %",
+            "contact p95 deg/f", "root cm", "s")
     table = [(r["clip"], r["artefact"], r["before"], r["gate"], f"{r['acc']:.2f}", f"{r['knee']:.2f}",
-              f"{r['bone']:.1e}", f"{r['turn']:.3f}", f"{r['locked']:.0f}", f"{r['turn95']:.2f}",
+              f"{r['bone']:.1e}", f"{r['turn']:.3f}", f"{r['over']:.1f}", f"{r['locked']:.0f}", f"{r['turn95']:.2f}",
               f"{r['root']:.1f}", f"{r['s']:.0f}") for r in rows]
     if args.markdown:  # per clip the worst over its artefacts
-        print("| clip | gate passes | acc x | knee x | bone mm | turn deg/f | locked % | root cm | clean mm |")
+        print("| clip | gate passes | acc x | knee x | bone mm | turn deg/f (> 0.2: % of plant steps) | plant % | root cm | clean mm |")
         print("|---|---|---|---|---|---|---|---|---|")
         for name, n, mm in clean_rows:
             rs = [r for r in rows if r["clip"] == name]
             fails = sorted({m for r in rs if r["gate"] != "pass" for m in r["gate"][6:].split(",")})
             gate = f"{sum(r['gate'] == 'pass' for r in rs)}/{len(rs)}" + (f" ({', '.join(fails)})" if fails else "")
             print(f"| {name} | {gate} | {max(r['acc'] for r in rs):.2f} | {max(r['knee'] for r in rs):.2f} | "
-                  f"{max(r['bone'] for r in rs):.0e} | {max(r['turn'] for r in rs):.3f} | "
+                  f"{max(r['bone'] for r in rs):.0e} | {max(r['turn'] for r in rs):.3f} "
+                  f"({max(r['over'] for r in rs):.1f}) | "
                   f"{min(r['locked'] for r in rs):.0f} | {max(r['root'] for r in rs):.1f} | {mm:.2g} |")
     else:
         widths = [max(len(h), *(len(t[i]) for t in table)) for i, h in enumerate(head)]

@@ -15,7 +15,8 @@ from hhtsim.motion.ik import leg_ik, spring_blend, spring_tail
 from hhtsim.physics.anatomy import anatomy
 from hhtsim.physics.artefacts import drift_root, shift_floor
 from hhtsim.physics.change import joint_world_positions
-from hhtsim.physics.footlock import PIVOT_SPAN_DEG, RELEASE_HALFLIFE_S, drift_correction, plant_offsets, runs
+from hhtsim.physics.footlock import (PIVOT_SPAN_DEG, RELEASE_HALFLIFE_S, drift_correction, flat_feet,
+                                     plant_offsets, runs)
 from hhtsim.physics.repair import FOOT_METRIC_PREFIXES, repair
 
 WALK = "bandai/dataset-1_walk_normal_001.bvh"
@@ -53,6 +54,58 @@ def test_drift_correction_leaves_a_fast_slip_to_the_foot():
     assert c[-1, 0] == pytest.approx(-0.003 * (T - 1), abs=0.004)  # the stamp is not walked back
     c_all = drift_correction({"left": slips}, {"left": plant}, fps)
     assert c_all[-1, 0] < c[-1, 0] - 0.05
+
+
+def test_the_robust_drift_fit_keeps_only_the_slip_all_plants_share():
+    # a 2 mm/frame drift of the body, and the dance's own slides: 4 bursts of 10 frames in
+    # which one foot glides 8 mm/frame in changing directions (no source to tell them apart)
+    T, fps = 600, 30.0
+    plant = {"left": np.ones(T, bool), "right": np.ones(T, bool)}
+    drift = np.array([0.002, 0.0])
+    slips = {side: np.tile(drift, (T, 1)) for side in plant}
+    for k, start in enumerate((50, 200, 350, 500)):
+        ang = 1.3 * k
+        slips["left" if k % 2 else "right"][start:start + 10] += 0.008 * np.array([np.cos(ang), np.sin(ang)])
+    true_end = -drift * (T - 1)
+    robust = drift_correction(slips, plant, fps, robust=True)
+    plain = drift_correction(slips, plant, fps)
+    assert np.linalg.norm(robust[-1] - true_end) < 0.01                         # within 1 cm
+    assert np.linalg.norm(plain[-1] - true_end) > 3 * np.linalg.norm(robust[-1] - true_end)
+
+
+def test_flat_feet_are_heel_and_toes_level():
+    T = 10
+    local = np.tile([[[-0.05, 0.0, -0.06], [0.10, 0.0, -0.06], [0.15, 0.0, -0.06]]], (T, 1, 1))  # heel, ball, toes
+    bottoms = np.full((T, 3), 0.004)  # level, 4 mm above the floor (a rig's sole need not be at 0)
+    bottoms[6:, 0] += 0.03            # the heel up: a toe-off, rolling on the ball and toes
+    bottoms[8:, 1] += 0.01
+    plants = np.ones(T, bool)
+    plants[0] = False
+    flat = flat_feet(local, bottoms, plants, 0.01)
+    np.testing.assert_array_equal(flat, [False, True, True, True, True, True, False, False, False, False])
+    with pytest.raises(ParameterError, match="tolerance_m"):
+        flat_feet(local, bottoms, plants, 0.0)
+
+
+def test_plant_offsets_hold_a_flat_foot_exactly_and_let_it_roll_after():
+    T = 40
+    yaw = Rotation.from_euler("z", np.radians(1.5) * np.arange(T)[:, None])  # a flat foot swivelling 1.5 deg/frame
+    R = yaw.as_matrix()
+    p = np.tile([0.0, 0.0, 0.08], (T, 1))
+    local = np.tile([[[0.0, -0.05, -0.06], [0.0, 0.15, -0.06]]], (T, 1, 1))
+    radii = np.array([0.02, 0.02])
+    plants = np.zeros(T, bool)
+    plants[5:30] = True
+    flat = np.zeros(T, bool)
+    flat[5:22] = True  # then the heel rises
+    _shift, turn, locked = plant_offsets(R, p, local, radii, plants, 0.0, 30.0, 3.0, flat=flat)
+    R_out = Rotation.from_rotvec(turn) * yaw
+    steps = np.degrees((R_out[1:] * R_out[:-1].inv()).magnitude())
+    assert locked[6:22].all() and not locked[22:].any() and not locked[:6].any()
+    assert steps[5:21].max() < 1e-9  # frames 5..21: one orientation, the swivel taken out
+    # after the flat run the foot goes back to the input's orientation (the spring's release)
+    lag = np.degrees((R_out * yaw.inv()).magnitude())
+    assert lag[-1] < 0.05 * lag[21]
 
 
 def test_spring_blend_keeps_position_and_velocity_at_the_edges():
@@ -198,6 +251,27 @@ def test_a_clean_clip_with_itself_as_source_is_left_alone(walk):
     fixed, _info = repair(clean, body, sources=[clean], progress=False, dynamics=False)
     moved = np.linalg.norm(joint_world_positions(fixed)[1] - joint_world_positions(clean)[1], axis=2)
     assert moved.max() <= 1e-3
+
+
+def test_a_clean_clip_the_gate_passes_is_left_alone_without_sources(walk):
+    clean, body = walk
+    fixed, info = repair(clean, body, progress=False, dynamics=False)
+    assert info["footskate"].startswith("left alone") and info["self_penetration"].startswith("left alone")
+    moved = np.linalg.norm(joint_world_positions(fixed)[1] - joint_world_positions(clean)[1], axis=2)
+    assert moved.max() <= 1e-3
+
+
+def test_standing_feet_turn_less_after_the_repair_measured_on_the_output(repaired):
+    _damaged, _fixed, info = repaired["drift"]
+    turns = info["plant_turns"]
+
+    def share(k):
+        f = turns[k].values()
+        return sum(x["plant_steps_over_0_2_deg"] for x in f) / max(sum(x["plant_steps"] for x in f), 1)
+
+    # the input's flat feet swivel (its drift and capture jitter), the repair's stand still
+    # but where a lock is released at a toe-off (issue 18 asks for none: see its note)
+    assert share("before") > 0.3 and share("after") < 0.5 * share("before")
 
 
 def test_leg_ik_turns_the_foot_rigidly(walk):

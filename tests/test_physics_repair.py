@@ -23,7 +23,7 @@ def drifted_walk():
     drift_m = 0.3 * np.arange(c.motion.n_frames) / c.motion.n_frames  # 30 cm over the walk
     values[:, sk.position_columns[root][0]] += drift_m / sk.length_unit_m
     drifted = c.motion.with_values(values)
-    fixed, info = repair(drifted, c.humanoid, progress=False)
+    fixed, info = repair(drifted, c.humanoid, progress=False, only_failing=False)  # a drift the gate passes
     return c, drifted, fixed, info
 
 

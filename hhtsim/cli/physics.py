@@ -46,6 +46,10 @@ def register(sub) -> None:
     r.add_argument("--report", metavar="OUT.json", default=None,
                    help="write the quality report of the repaired motion (JSON)")
     r.add_argument("--no-self", action="store_true", help="leave self-penetration alone")
+    r.add_argument("--always", action="store_true",
+                   help="clean up feet and self-contacts even where the gate passes them (by default "
+                        "only what it fails is treated; without --source the clip's own sliding is "
+                        "then walked back too)")
     r.add_argument("--lock-sliding", action="store_true",
                    help="also lock feet that stay on the floor while sliding too fast to count as contacts")
     r.set_defaults(func=_cmd_repair)
@@ -178,10 +182,14 @@ def _cmd_repair(args) -> int:
         # contacts kept, their feet's own sliding left alone)
         fixed, info = repair(motion, body, th, self_penetration=not args.no_self,
                              lock_sliding=args.lock_sliding, dynamics=not args.no_dynamics,
-                             progress=not args.quiet, sources=sources or None)
+                             progress=not args.quiet, sources=sources or None, only_failing=not args.always)
         write_bvh(fixed, args.output)
         print(_frames_line(args.file, motion, written=args.output))
         print(_format_repair(info))
+        if not sources:
+            print("note         without --source the gate alone tells an artefact from the dance: a "
+                  "drift it passes is left, the clip's own sliding is walked back with one it fails; "
+                  "--source CLEAN.bvh (the clip this file was made from) repairs only what it adds")
         print(f"wrote {args.output}")
         report = info["report"]
         print(report.format_summary())
@@ -239,11 +247,19 @@ def _format_repair(info: dict) -> str:
                      + ("" if sep["within_own_range"] else " (faster than the clip's own arm somewhere)"))
     if "footskate" in info:
         lines.append(f"  footskate cleanup: {info['footskate']}")
+    if "self_penetration" in info:
+        lines.append(f"  self-penetration: {info['self_penetration']}")
     fl = info.get("footlock") or {}
     if "drift_m" in fl:
         lines.append(f"  feet: drift walked back {fl['drift_m']:.3f} m by the last frame; "
                      f"{100.0 * fl.get('locked_share', 0.0):.0f} % of plant steps locked in orientation "
-                     f"(the rest roll or pivot); released with a {fl['release_halflife_s']:.2f} s half-life")
+                     f"(flat on the floor; the rest roll about heel or toes); released with a "
+                     f"{fl['release_halflife_s']:.2f} s half-life")
+    turns = info.get("plant_turns", {}).get("after")
+    if turns and fl:
+        n = sum(f["plant_steps"] for f in turns.values())
+        over = sum(f["plant_steps_over_0_2_deg"] for f in turns.values())
+        lines.append(f"  feet standing flat: {n} frame steps, {over} turning more than 0.2 deg (measured on the output)")
     for k, label in keys:
         lines.append(f"  {label:26s} {b[k]:10.4g} -> {a[k]:10.4g}")
     if "self_penetration_added_severity" in b:

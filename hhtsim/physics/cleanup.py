@@ -17,7 +17,7 @@ from .mjcf import Humanoid, world_rotation
 from .thresholds import Thresholds
 
 __all__ = ["BLEND_S", "HALFLIFE_FACTORS", "PLANT_MAX_SPEED_M_S", "PLANT_MIN_S", "REACH_SLACK_M", "SMOOTH_LIMIT",
-           "feet_of", "hold_plants", "shift_root", "source_feet", "walk_back"]
+           "feet_of", "hold_plants", "plant_turns", "shift_root", "source_feet", "walk_back"]
 
 BLEND_S = 0.2          # corrections fade in and out over this many seconds
 PLANT_MIN_S = 0.1      # with lock_sliding, a foot low this long is planted even while it slides
@@ -110,6 +110,47 @@ def source_feet(sources, body: Humanoid, th: Thresholds) -> dict:
             "offset_m": offset if np.isfinite(offset) else 0.0}
 
 
+def plant_turns(motion: Motion, body: Humanoid, report, th: Thresholds) -> dict:
+    """How much each foot of ``motion`` turns while it stands, measured on the motion itself.
+
+    The frames are the gate's contacts of ``report`` (a check of ``motion`` on ``body``); of
+    them, those in which the foot stands flat (:func:`~hhtsim.physics.footlock.flat_feet`,
+    heel and toes level within the contact height) are its plants, the others rolls (heel
+    strike, toe-off, on the toes). The turn of a step is the angle between the ankle's world
+    orientations at t - 1 and t.
+
+    Returns
+    -------
+    dict
+        side -> ``plant_steps`` and ``contact_steps`` (frame steps with the foot flat, resp. in
+        contact, at both ends), ``plant_steps_over_0_2_deg`` (plant steps turning more than 0.2
+        degrees, the limit of issue 18), ``plant_turn_max_deg``, ``plant_turn_p99_deg`` (per frame, over
+        the plant steps; ``None`` without any), ``contact_turn_p95_deg`` (over all contact
+        steps, rolls included).
+    """
+    from .change import joint_world_positions
+    from .footlock import flat_feet
+
+    an = anatomy(motion.skeleton)
+    feet = feet_of(motion, body)
+    R, p = joint_world_positions(motion)
+    out = {}
+    for side, fs in feet.items():
+        ankle = an.legs[side].ankle
+        contact = np.asarray(report.series[f"contact_{side}"], dtype=bool)
+        local = np.einsum("tba,tkb->tka", R[:, ankle], fs.centres - p[:, None, ankle])
+        flat = flat_feet(local, fs.centres[..., 2] - fs.radii, contact, th.contact_height_m * th.scale(body.height_m))
+        cos = (np.einsum("tab,tab->t", R[:-1, ankle], R[1:, ankle]) - 1.0) / 2.0
+        turn = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
+        on_flat, on_contact = turn[flat[1:] & flat[:-1]], turn[contact[1:] & contact[:-1]]
+        out[side] = {"plant_steps": int(on_flat.size), "contact_steps": int(on_contact.size),
+                     "plant_steps_over_0_2_deg": int((on_flat > 0.2).sum()),
+                     "plant_turn_max_deg": float(on_flat.max()) if on_flat.size else None,
+                     "plant_turn_p99_deg": float(np.percentile(on_flat, 99)) if on_flat.size else None,
+                     "contact_turn_p95_deg": float(np.percentile(on_contact, 95)) if on_contact.size else None}
+    return out
+
+
 def walk_back(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep, lock_sliding: bool,
                own: dict | None) -> tuple[Motion, np.ndarray]:
     """``motion`` with its root walked back along its plants' slips (step 1 of
@@ -127,10 +168,10 @@ def walk_back(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep, 
         slips = {side: v - own["slips"][side] for side, v in slips.items()}
         # the slip beyond the sources' is drift wherever the foot is down, fast or not
         plants = {side: m | np.asarray(report.series[f"contact_{side}"], dtype=bool) for side, m in plants.items()}
-    # without sources a slip faster than a step is the foot's own (a stamp, a swivel), no drift
-    # of the body: walking the root back by it would jolt the whole body
-    fast = None if own else PLANT_MAX_SPEED_M_S * th.scale(body.height_m) / motion.fps
-    drift[:, :2] = drift_correction(slips, plants, motion.fps, touching=bool(own), max_slip_m=fast)
+    # without sources nothing tells the dance's own slides (a stamp, a swivel, a shuffle) from a
+    # drift of the body but that a drift is shared by the plants: a robust fit keeps only that
+    # (a slip the smooth correction does not explain loses its weight)
+    drift[:, :2] = drift_correction(slips, plants, motion.fps, touching=bool(own), robust=not own)
     return motion.with_values(shift_root(motion, drift)), drift
 
 
@@ -141,7 +182,7 @@ def hold_plants(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep
     drift :func:`walk_back` has taken out). With the sources' feet ``own`` their own sliding and
     sole heights are kept."""
     from .change import joint_world_positions
-    from .footlock import RELEASE_HALFLIFE_S, plant_offsets
+    from .footlock import RELEASE_HALFLIFE_S, flat_feet, plant_offsets
 
     sk = motion.skeleton
     an = anatomy(sk)
@@ -163,6 +204,11 @@ def hold_plants(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep
     # of a floor deeper than the sources' own feet stand
     soles = {side: np.maximum((feet_rep[side].centres[..., 2] - feet_rep[side].radii).min(axis=1),
                               np.minimum(floor_z, own_soles[side])) for side in own_soles if side in locked}
+    bottoms = {side: feet_rep[side].centres[..., 2] - feet_rep[side].radii for side in locked}
+    # the foot is locked in orientation too where it stands flat (heel and toes level within
+    # the gate's contact height); in a heel strike or toe-off it rolls about the point held
+    flat = {side: flat_feet(local[side], bottoms[side], locked[side], th.contact_height_m * th.scale(body.height_m))
+            for side in locked}
     best = None
     for factor in HALFLIFE_FACTORS:
         # 2. each plant locked in position and orientation, 3. released by inertialization
@@ -173,7 +219,7 @@ def hold_plants(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep
             shifts[side], turns[side], still[side] = plant_offsets(
                 R[:, leg.ankle], p[:, leg.ankle], local[side], feet_rep[side].radii, locked[side],
                 soles.get(side, floor_z), fps, halflife, own_slip=own_slips.get(side),
-                sphere_R=feet_rep[side].rotations, every_frame=side in soles)
+                sphere_R=feet_rep[side].rotations, every_frame=side in soles, flat=flat[side])
         drop = _reach_drop(p, an, shifts, width, (0.0 if own else REACH_SLACK_M) * th.scale(body.height_m))
         lowered = walked.with_values(shift_root(walked, -drop[:, None] * [0.0, 0.0, 1.0]))
         ik_shift = {side: shifts[side] + drop[:, None] * [0.0, 0.0, 1.0] for side in shifts}

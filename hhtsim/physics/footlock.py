@@ -33,7 +33,7 @@ from scipy.spatial.transform import Rotation
 from ..errors import ParameterError
 from ..motion.ik import spring_blend
 
-__all__ = ["DRIFT_SMOOTH_S", "PIVOT_SPAN_DEG", "RELEASE_HALFLIFE_S", "drift_correction", "plant_offsets", "runs"]
+__all__ = ["DRIFT_SMOOTH_S", "PIVOT_SPAN_DEG", "RELEASE_HALFLIFE_S", "ROBUST_ITERATIONS", "ROBUST_SCALE_FLOOR_M", "drift_correction", "flat_feet", "plant_offsets", "runs"]
 
 #: Time constant (s) of the drift correction's smoothness penalty: its second difference weighs
 #: (DRIFT_SMOOTH_S x fps)^2 against the plants' slips, so the correction's velocity changes over
@@ -51,6 +51,12 @@ RELEASE_HALFLIFE_S = 0.05
 PIVOT_SPAN_DEG = 2.0
 
 
+#: The robust drift fit (:func:`drift_correction` with ``robust``): reweighting passes, and the
+#: least residual scale (m per frame), about a capture's own jitter of a standing foot.
+ROBUST_ITERATIONS = 8
+ROBUST_SCALE_FLOOR_M = 0.0005
+
+
 def runs(mask: np.ndarray) -> list[tuple[int, int]]:
     """[start, end) frame ranges where ``mask`` (T,) holds."""
     edges = np.flatnonzero(np.diff(np.r_[0, np.asarray(mask, dtype=int), 0]))
@@ -58,7 +64,8 @@ def runs(mask: np.ndarray) -> list[tuple[int, int]]:
 
 
 def drift_correction(slips: dict, plants: dict, fps: float, smooth_s: float = DRIFT_SMOOTH_S,
-                     touching: bool = False, max_slip_m: float | None = None) -> np.ndarray:
+                     touching: bool = False, max_slip_m: float | None = None,
+                     robust: bool = False) -> np.ndarray:
     """The smooth root offset that holds the plants still (step 1 of the module docstring).
 
     Parameters
@@ -79,6 +86,12 @@ def drift_correction(slips: dict, plants: dict, fps: float, smooth_s: float = DR
         Steps whose slip is longer than this (m per frame) are the foot's own (a stamp, a
         swivel), not the body's drift: they hold nothing, and the smoothness carries the
         correction's speed through them.
+    robust : bool
+        Fit by iteratively reweighted least squares with Tukey's biweight (scale from the
+        residuals' median absolute deviation, at least :data:`ROBUST_SCALE_FLOOR_M`): a slip that
+        the smooth correction does not explain (a foot's own stamp, swivel or shuffle) loses its
+        weight, so only what all plants share, a drift of the whole body, is walked back. For a
+        repair without sources, where nothing else tells the dance's slides from a drift.
 
     Returns
     -------
@@ -117,20 +130,68 @@ def drift_correction(slips: dict, plants: dict, fps: float, smooth_s: float = DR
     D2 = diags([np.ones(T - 2), -2 * np.ones(T - 2), np.ones(T - 2)], [0, 1, 2], shape=(T - 2, T), format="csr")
     A = vstack(rows).tocsr()
     b = np.vstack(rhs)
+    n_slip = len(b) - (free.size if free.size else 0)  # the slip rows come first
     anchor = np.zeros(T)
     anchor[0] = 1e6  # c[0] = 0
-    M = (A.T @ A + lam * (D2.T @ D2) + diags(anchor)).tocsc()
-    c = spsolve(M, A.T @ b)
-    return np.asarray(c).reshape(T, 2)
+    prior = lam * (D2.T @ D2) + diags(anchor + 1e-12)  # the ridge: a frame every weight left
+    w = np.ones(len(b))
+    for _ in range(ROBUST_ITERATIONS if robust else 1):
+        W = diags(w)
+        c = np.asarray(spsolve((A.T @ W @ A + prior).tocsc(), A.T @ (w[:, None] * b))).reshape(T, 2)
+        if not robust or not n_slip:
+            break
+        r = np.linalg.norm(A[:n_slip] @ c - b[:n_slip], axis=1)
+        scale = max(1.4826 * float(np.median(r)), ROBUST_SCALE_FLOOR_M)
+        u = r / (4.685 * scale)  # Tukey's biweight, 95 % efficient at the normal
+        w[:n_slip] = np.where(u < 1.0, (1.0 - u**2) ** 2, 0.0)
+    return c
+
+
+def flat_feet(local: np.ndarray, bottoms_m: np.ndarray, plants: np.ndarray, tolerance_m: float) -> np.ndarray:
+    """(T,) frames of ``plants`` in which the foot stands flat: heel and ball on the floor.
+
+    Of the foot's spheres, ordered along the foot (the direction from the ankle to the spheres'
+    mean, in the ankle's frame), the rearmost is the heel and the foremost the toes' tip (the
+    ball, between them, stays down in a toe-off); the foot is flat where their bottoms are level,
+    within ``tolerance_m`` of the height difference they have over most of the plants (its
+    median: the rig's own foot need not be level when the sole is). A heel strike, a toe-off,
+    a stand on the toes is not flat: there the foot rolls about the point it stands on.
+
+    Parameters
+    ----------
+    local : np.ndarray [shape=(T, K, 3)]
+        The sphere centres in the ankle's frame, m.
+    bottoms_m : np.ndarray [shape=(T, K)]
+        World height of each sphere's bottom, m.
+    plants : np.ndarray [shape=(T,), dtype=bool]
+    tolerance_m : float
+        Of the heel-ball height difference, m (> 0); 1 cm is about 3 degrees of pitch on a 20 cm foot.
+    """
+    plants = np.asarray(plants, dtype=bool)
+    if not (tolerance_m > 0 and np.isfinite(tolerance_m)):
+        raise ParameterError(f"tolerance_m={tolerance_m!r} must be > 0 (metres)")
+    K = local.shape[1]
+    if K < 2 or not plants.any():
+        return plants.copy()
+    fwd = local.reshape(-1, 3).mean(axis=0)
+    along = np.median(local @ (fwd / max(float(np.linalg.norm(fwd)), 1e-12)), axis=0)  # (K,)
+    level = bottoms_m[:, int(np.argmin(along))] - bottoms_m[:, int(np.argmax(along))]
+    return plants & (np.abs(level - np.median(level[plants])) <= tolerance_m)
 
 
 def plant_offsets(R_foot: np.ndarray, p_ankle: np.ndarray, local: np.ndarray, radii: np.ndarray,
                   plants: np.ndarray, floor_z: float, fps: float, halflife_frames: float,
                   pivot_deg: float = PIVOT_SPAN_DEG, own_slip: np.ndarray | None = None,
-                  sphere_R: np.ndarray | None = None, every_frame: bool = False):
+                  sphere_R: np.ndarray | None = None, every_frame: bool = False,
+                  flat: np.ndarray | None = None):
     """Ankle shifts and foot turns that hold one foot in its plants (steps 2 and 3).
 
-    Orientation: from a plant's first frame the foot holds its world orientation as long as
+    Orientation, with ``flat`` (:func:`flat_feet`): over each run of frames in which the planted
+    foot stands flat the foot holds one world orientation exactly (the input's mean over the
+    run: its jitter and a flat foot's swivel, which only sliding makes, are taken out); the
+    offset is brought in and released around the run by :func:`hhtsim.motion.ik.spring_blend`,
+    so in a heel strike or a toe-off the foot rolls as the input's does. Without ``flat``: from
+    a plant's first frame the foot holds its world orientation as long as
     the input's stays within ``pivot_deg`` of it (a foot flat on the floor, its capture
     jitter and small wobbles: locked); a turn further than that (a roll onto heel or toes, a
     pivot) drags the held orientation along, so it lags the input's by ``pivot_deg`` at most;
@@ -168,6 +229,8 @@ def plant_offsets(R_foot: np.ndarray, p_ankle: np.ndarray, local: np.ndarray, ra
         Put the lowest sphere at ``floor_z`` in every frame, the releases too (``floor_z`` the
         motion's own sole heights: a released turn then never lifts or lowers a sole, which
         would move where the gate sees the foot touch down); default only in the plants.
+    flat : np.ndarray [shape=(T,), dtype=bool], optional
+        Frames in which the foot stands flat (:func:`flat_feet`): the orientation lock above.
 
     Returns
     -------
@@ -188,22 +251,35 @@ def plant_offsets(R_foot: np.ndarray, p_ankle: np.ndarray, local: np.ndarray, ra
     floor = np.broadcast_to(np.asarray(floor_z, dtype=float), (T,))
     turn = np.zeros((T, 3))
     locked = np.zeros(T, dtype=bool)
-    for a, b in runs(plants):
-        if b - a < 2:
-            continue
-        # the held orientation: still while the input stays within the span of it, dragged
-        # along (at the input's own rate) by a turn that goes further (backlash)
-        held = R_in[a]
-        for t in range(a + 1, b):
-            dev = (R_in[t] * held.inv()).as_rotvec()
-            angle = float(np.linalg.norm(dev))
-            if angle > span:
-                held = Rotation.from_rotvec(dev * (1.0 - span / angle)) * held
-            else:
-                locked[t] = True
-            turn[t] = (held * R_in[t].inv()).as_rotvec()
-    if plants.any():
-        turn = spring_blend(turn, plants, halflife_frames)
+    if flat is not None:
+        standing = plants & np.asarray(flat, dtype=bool)
+        for a, b in runs(standing):
+            if b - a < 2:
+                continue
+            held = R_in[a:b].mean()
+            turn[a:b] = (held * R_in[a:b].inv()).as_rotvec()
+            locked[a + 1:b] = True
+        turned = np.zeros(T, dtype=bool)
+        for a, b in runs(standing):
+            turned[a:b] = b - a >= 2
+    else:
+        turned = plants
+        for a, b in runs(plants):
+            if b - a < 2:
+                continue
+            # the held orientation: still while the input stays within the span of it, dragged
+            # along (at the input's own rate) by a turn that goes further (backlash)
+            held = R_in[a]
+            for t in range(a + 1, b):
+                dev = (R_in[t] * held.inv()).as_rotvec()
+                angle = float(np.linalg.norm(dev))
+                if angle > span:
+                    held = Rotation.from_rotvec(dev * (1.0 - span / angle)) * held
+                else:
+                    locked[t] = True
+                turn[t] = (held * R_in[t].inv()).as_rotvec()
+    if turned.any():
+        turn = spring_blend(turn, turned, halflife_frames)
     dR = Rotation.from_rotvec(turn).as_matrix()
     world = np.einsum("tab,tkb->tka", dR @ R_foot, local)
     # the turned geoms: the bottom point of sphere k at t - 1 is at world[t-1, k] - r_k z and

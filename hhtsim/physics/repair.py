@@ -49,7 +49,7 @@ from ..motion.kinematics import global_transforms, local_rotations
 from ..motion.motion import Motion
 from .anatomy import anatomy
 from .change import motion_change
-from .cleanup import BLEND_S, feet_of, hold_plants, shift_root, source_feet, walk_back
+from .cleanup import BLEND_S, feet_of, hold_plants, plant_turns, shift_root, source_feet, walk_back
 from .footlock import runs as _runs
 from .mjcf import Humanoid
 from .thresholds import Thresholds
@@ -347,6 +347,11 @@ def _foot_failures(report) -> list[str]:
     return [f["metric"] for f in report.failures if f["metric"].startswith(FOOT_METRIC_PREFIXES)]
 
 
+def _self_failures(report) -> list[str]:
+    """Names of the failed self-penetration metrics of ``report`` (what the limb passes treat)."""
+    return [f["metric"] for f in report.failures if f["metric"].startswith("self_penetration_")]
+
+
 def _source_leg_crossings(sources, body: Humanoid, th: Thresholds) -> np.ndarray:
     """(T,) frames where some source has its legs in each other deeper than the tolerance
     (a crossing the dance has is no fault of the repair's leg IK)."""
@@ -371,7 +376,7 @@ def _source_leg_crossings(sources, body: Humanoid, th: Thresholds) -> np.ndarray
 
 def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresholds | None = None,
            *, footskate: bool = True, self_penetration: bool = True, lock_sliding: bool = False,
-           dynamics: bool = True, progress: bool = True, sources=None):
+           dynamics: bool = True, progress: bool = True, sources=None, only_failing: bool = True):
     """Clean up foot skating, ground the plants and push limbs out of the body.
 
     Parameters
@@ -384,11 +389,15 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
     thresholds : Thresholds, optional
         Contact detection and the self-penetration tolerance.
     footskate : bool
-        Lock the plants and ground them (Kovar et al. 2002); with ``sources`` only where the
-        relative gate fails a foot metric (:data:`FOOT_METRIC_PREFIXES`). Without sources every
-        plant is cleaned up, the clip's own sliding too (which walks the body off its path).
+        Lock the plants and ground them (Kovar et al. 2002), only where the gate fails a foot
+        metric (:data:`FOOT_METRIC_PREFIXES`; with ``sources`` the relative gate). Without
+        sources every plant of a failing clip is cleaned up, and the drift is fitted robustly
+        (a slip shared by the plants is drift, one foot's own slide is the dance's): the clip's
+        own systematic sliding is then walked back too, which only ``sources`` can tell apart.
     self_penetration : bool
-        Move arms (and legs against legs) out of other body parts.
+        Move arms (and legs against legs) out of other body parts: with ``sources`` the
+        contacts they do not have, without only when the gate fails a self-penetration metric
+        (a clean clip's hands on its hips are the dance's).
     lock_sliding : bool
         Also lock feet that stay low for :data:`~hhtsim.physics.cleanup.PLANT_MIN_S` while
         sliding too fast to count as a contact (a shuffling dance's feet); off by default: the
@@ -396,6 +405,10 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
     dynamics : bool
         Run the ``mj_inverse`` pass in the before/after checks.
     progress : bool
+    only_failing : bool
+        Treat the feet and the self-contacts only where the gate fails them (default; see
+        ``footskate`` and ``self_penetration``). False treats them whatever the gate says
+        (without sources the clip's own sliding and self-contacts are then changed too).
     sources : sequence of Motion, optional
         The dances ``motion`` was made of, on its skeleton and frames (a blend's aligned
         dances; the original clip of an edited one). Only what the motion gets wrong over them
@@ -403,7 +416,8 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
         (only the contacts the sources do not have; theirs are kept), the footskate cleanup
         and grounding only when the relative gate fails a foot metric, the legs' swivel only
         where no source crosses its legs.
-        A clean clip repaired with itself as source is returned unchanged. The before and
+        A clean clip repaired with itself as source, or one the gate passes without, is
+        returned unchanged. The before and
         after checks are relative to the sources.
 
     Returns
@@ -421,8 +435,11 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
         ``smoothness`` (what the repair changed and whether it made the motion rougher:
         per-joint maximum displacement, the upper body's change relative to the pelvis, peak
         acceleration, jerk and knee angular speed before and after and their ratios; see
-        :func:`hhtsim.physics.change.motion_change`), ``footskate`` ("treated", with sources
-        the failed foot metrics, or why it was left alone); with ``sources`` also ``separate``
+        :func:`hhtsim.physics.change.motion_change`), ``plant_turns`` (``before`` and ``after``:
+        :func:`~hhtsim.physics.cleanup.plant_turns` of the input and of the output, each on its
+        own check), ``footskate`` ("treated", with sources
+        the failed foot metrics, or why it was left alone), ``self_penetration`` (likewise); with
+        ``sources`` also ``separate``
         (the info of :func:`~hhtsim.physics.contacts_pass.separate_limbs`).
     """
     from .check import check_motion, humanoid_for
@@ -435,7 +452,12 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
     srcs = [m.replace(skeleton=body.skeleton) for m in sources] if sources else None
     before = check_motion(motion, body, th, progress=progress, dynamics=dynamics, sources=srcs)
     fixed, n_self, separate = motion, 0, None
-    if self_penetration and srcs:  # only the contacts the sources do not have
+    self_status = "treated" if self_penetration else "not asked"
+    treat_self = self_penetration
+    if self_penetration and only_failing and not srcs and not _self_failures(before):
+        # only what is wrong: without sources the gate is the judge of what the dance may have
+        treat_self, self_status = False, "left alone: the gate passes the body's self-contacts"
+    if treat_self and srcs:  # only the contacts the sources do not have
         from .contacts_pass import separate_limbs
 
         if progress:
@@ -443,7 +465,7 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
         fixed, separate = separate_limbs(motion, body, th, sources=srcs, progress=progress)
         fixed = motion.with_values(fixed.values, repaired=True) if separate["frames_changed"] else motion
         n_self = separate["frames_treated"]
-    elif self_penetration:  # first, so that the feet the leg changes move are locked after
+    elif treat_self:  # first, so that the feet the leg changes move are locked after
         values, n_self = _self_penetration(motion, body, th, progress)
         fixed = motion.with_values(values, repaired=True)
     footskate_status = "treated" if footskate else "not asked"
@@ -451,10 +473,11 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
     if n_self:  # the feet as the self-penetration pass left them (it may move the legs)
         before_fix = check_motion(fixed, body, th, progress=False, dynamics=False)
         before_fix = before_fix if not dynamics else _with_support(before_fix, before)
-    if footskate and srcs:  # only feet worse than the sources' (their own sliding is the dance's)
+    if footskate and (only_failing or srcs):  # only feet the gate fails (with sources: worse than theirs)
         failing = _foot_failures(before)
         if not failing:
-            footskate, footskate_status = False, "left alone: the feet are no worse than the sources'"
+            footskate, footskate_status = False, ("left alone: the feet are no worse than the sources'" if srcs
+                                                  else "left alone: the gate passes the feet")
         else:
             footskate_status = "treated: " + ", ".join(failing)
     plants, drop, locked, still, guard = 0, np.zeros(motion.n_frames), {}, {}, {}
@@ -492,7 +515,9 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
         "locked": {side: _runs(mask) for side, mask in still.items()}, "footlock": guard,
     }
     info.update(motion_change(motion, fixed))  # displacement, smoothness
+    # measured on the output, as on the input: how far the standing feet turn
+    info["plant_turns"] = {"before": plant_turns(motion, body, before, th), "after": plant_turns(fixed, body, after, th)}
     if srcs:
         info.update(separate=separate)
-    info.update(footskate=footskate_status)
+    info.update(footskate=footskate_status, self_penetration=self_status)
     return fixed, info
