@@ -47,8 +47,12 @@ def _plants(contact: np.ndarray, sole_m: np.ndarray, height_m: float, hysteresis
     return contact | keep
 
 
-def _plant_masks(report, feet_rep, th: Thresholds, body: Humanoid, fps: float, lock_sliding: bool) -> dict:
-    """side -> (T,) frames in which the repair holds that foot still (see the module docstring)."""
+def _plant_masks(report, feet_rep, th: Thresholds, body: Humanoid, fps: float, lock_sliding: bool,
+                 trim: bool = False) -> dict:
+    """side -> (T,) frames in which the repair holds that foot still (see the module docstring);
+    with ``trim`` a long contact run is held from its first frame slower than a step to its
+    last (a foot still landing or already lifting is not held back to the run's mean; the
+    drift fit reads those frames too)."""
     out = {}
     for side in anatomy(body.skeleton).legs:
         fs = feet_rep[side]
@@ -60,10 +64,14 @@ def _plant_masks(report, feet_rep, th: Thresholds, body: Humanoid, fps: float, l
             # the frames slower than a step (a heel strike or toe-off brushing the floor)
             slip = fs.horizontal_slips(heights.argmin(axis=1))
             speed = np.linalg.norm(slip, axis=1) * fps
-            held = contact & (speed <= PLANT_MAX_SPEED_M_S * th.scale(body.height_m))
+            slow = speed <= PLANT_MAX_SPEED_M_S * th.scale(body.height_m)
+            held = contact & slow
             for a, b in _runs(contact):
-                if (b - a) / fps >= PLANT_MIN_S:
-                    held[a:b] = True
+                # from the first slow frame to the last: a foot still landing (or already
+                # lifting) faster than a step at the run's ends is not held back to its mean
+                inner = np.flatnonzero(slow[a:b]) if trim else np.array([0, b - a - 1])
+                if (b - a) / fps >= PLANT_MIN_S and inner.size:
+                    held[a + inner[0]:a + inner[-1] + 1] = True
             contact = held
         out[side] = _plants(contact, heights.min(axis=1), th.contact_height_m * th.scale(body.height_m),
                             th.hysteresis, fps, lock_sliding)
@@ -188,7 +196,7 @@ def hold_plants(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep
     an = anatomy(sk)
     T = motion.n_frames
     width = max(1, round(BLEND_S * fps))
-    locked = _plant_masks(report, feet_rep, th, body, fps, lock_sliding)
+    locked = _plant_masks(report, feet_rep, th, body, fps, lock_sliding, trim=True)
     if not locked:
         return motion.values.copy(), 0, np.zeros(T), {}, {}, {}
     n_plants = sum(1 for m in locked.values() for a, b in _runs(m) if b - a >= 2)
