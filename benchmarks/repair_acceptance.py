@@ -114,8 +114,11 @@ def main(argv=None) -> int:
                     help="print a Markdown table of each clip's worst figures (for the README)")
     ap.add_argument("--without-sources", action="store_true",
                     help="repair without the clean clip as source (the gate then is the absolute one)")
+    ap.add_argument("--clips", nargs="+", metavar="REL.bvh", default=None,
+                    help="other clips (paths under ../shared, or absolute) instead of the four "
+                         "developed on, e.g. a held-out set")
     args = ap.parse_args(argv)
-    clips = CLIPS[:1] if args.quick else CLIPS
+    clips = args.clips or (CLIPS[:1] if args.quick else CLIPS)
     drifts, lowers = ((4.0,), (5.0,)) if args.quick else (DRIFTS_MM, LOWER_CM)
     rows, clean_rows = [], []
     for rel in clips:

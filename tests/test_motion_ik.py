@@ -120,3 +120,31 @@ def test_soft_reach_is_c1_and_bounded():
     for bad in (-0.1, 1.0, float("nan")):
         with pytest.raises(ParameterError):
             soft_reach(d, d, L, bad)
+
+
+def test_a_straightening_knee_keeps_bending_in_its_own_plane_over_frames():
+    # a knee bending in a plane turned 30 degrees out from where the toes point (a turned-out
+    # leg), straightening to exactly straight over the frames, each asked to reach 3 cm closer:
+    # frame by frame, the straight frames would bend in the toes' plane (the knee swinging
+    # sideways by 30 degrees between two frames); in sequence they keep the plane they had
+    from scipy.spatial.transform import Rotation
+
+    turn = Rotation.from_euler("z", 30.0, degrees=True).as_matrix()
+    legs = [_leg(f) for f in (12.0, 8.0, 3.0, 1.0, 0.0, 0.0)]
+    hip, knee, ankle = (np.stack([leg[i][0] for leg in legs]) @ turn.T for i in range(3))
+    toe = np.tile([0.0, 1.0, 0.0], (len(legs), 1))
+    target = hip + (ankle - hip) * (1.0 - 0.03 / np.linalg.norm(ankle - hip, axis=1, keepdims=True))
+
+    def plane(new_knee, new_ankle):
+        n = np.cross(hip - new_knee, new_ankle - new_knee)
+        return n / np.linalg.norm(n, axis=1, keepdims=True)
+
+    k_seq, a_seq = _solve(hip, knee, ankle, target, toe, sequential=True)
+    k_one, a_one = _solve(hip, knee, ankle, target, toe)
+    np.testing.assert_allclose(a_seq, target, atol=2e-4)  # the reach as asked, in either
+    np.testing.assert_allclose(a_one, target, atol=2e-4)
+    own = plane(k_seq, a_seq)[0]
+    swing_seq = np.degrees(np.arccos(np.clip(plane(k_seq, a_seq) @ own, -1, 1)))
+    swing_one = np.degrees(np.arccos(np.clip(plane(k_one, a_one) @ own, -1, 1)))
+    assert swing_seq.max() < 2.0
+    assert swing_one[-2:].min() > 25.0

@@ -250,7 +250,9 @@ def _format_repair(info: dict) -> str:
     if "self_penetration" in info:
         lines.append(f"  self-penetration: {info['self_penetration']}")
     fl = info.get("footlock") or {}
-    if "drift_m" in fl:
+    if "drift_m" in fl and "release_halflife_s" not in fl:
+        lines.append(f"  feet: drift walked back {fl['drift_m']:.3f} m by the last frame (root only)")
+    elif "drift_m" in fl:
         lines.append(f"  feet: drift walked back {fl['drift_m']:.3f} m by the last frame; "
                      f"{100.0 * fl.get('locked_share', 0.0):.0f} % of plant steps locked in orientation "
                      f"(flat on the floor; the rest roll about heel or toes); released with a "

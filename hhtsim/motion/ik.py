@@ -19,7 +19,7 @@ from .kinematics import Y_UP_TO_Z_UP, global_transforms, local_rotations
 from .motion import Motion
 from .rotations import matrix_to_euler
 
-__all__ = ["SOFT_IK_FRACTION", "euler_near", "leg_ik", "set_world_rotations", "smoothstep_blend", "soft_reach",
+__all__ = ["SOFT_IK_FRACTION", "STRAIGHT_KNEE_DEG", "euler_near", "leg_ik", "set_world_rotations", "smoothstep_blend", "soft_reach",
            "spring_blend", "spring_tail", "two_bone_ik"]
 
 
@@ -178,10 +178,6 @@ def _rotation_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return Rotation.from_rotvec(safe * angle[:, None]).as_matrix()
 
 
-def _rotation_about(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    return Rotation.from_rotvec(axis * angle[:, None]).as_matrix()
-
-
 #: Default softness of :func:`two_bone_ik`'s reach limit, as a fraction of the leg length
 #: l1 + l2: the soft zone starts at 0.995 of the leg (a knee at 11.5 degrees with equal bones),
 #: where the hard limit of earlier versions clamped, and eases to the full length.
@@ -228,8 +224,50 @@ def soft_reach(d: np.ndarray, d_input: np.ndarray, length: np.ndarray,
     return np.where(d <= d_soft, d, eased)
 
 
+#: A knee within this many degrees of straight has no plane of its own to bend in: capture
+#: noise, or a hyperextension, flips it from frame to frame (:func:`_knee_plane`).
+STRAIGHT_KNEE_DEG = 5.0
+
+
+def _knee_plane(u, v, l1, l2, toe_dir, sequential: bool) -> np.ndarray:
+    """(N, 3) unit normal of the plane a knee bends in (thigh ``u`` = hip - knee, shank ``v`` =
+    ankle - knee; lengths ``l1``, ``l2``).
+
+    The input's plane, ``u x v``. About a straight knee it is ill-conditioned: with
+    ``sequential`` (rows in time order) the plane of the nearest frame in which the knee was
+    bent by :data:`STRAIGHT_KNEE_DEG` or more (the last before, else the next after) is blended
+    in as the knee straightens (smoothstep in the flexion's sine), so the knee never swings
+    sideways between two frames; where the leg is never bent enough, or without ``sequential``
+    for an exactly straight knee, the anatomical plane (the ankle moving away from the toes,
+    ``u x -toe_dir``). Any normal at right angles to the thigh is within that angle of the
+    shank's normal there, so the reach stays as asked.
+    """
+    n = np.cross(u, v)
+    sin_flex = np.linalg.norm(n, axis=1) / np.maximum(l1 * l2, 1e-30)
+    unit = n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
+    fallback = np.cross(u, -toe_dir)
+    fallback = fallback / np.maximum(np.linalg.norm(fallback, axis=1, keepdims=True), 1e-30)
+    if not sequential:
+        return np.where((sin_flex > 1e-6)[:, None], unit, fallback)
+    w = np.clip(sin_flex / np.sin(np.radians(STRAIGHT_KNEE_DEG)), 0.0, 1.0)
+    bent = np.flatnonzero(w >= 1.0)
+    if not bent.size:
+        return fallback
+    idx = np.arange(len(n))
+    last = np.maximum.accumulate(np.where(w >= 1.0, idx, -1))
+    nxt = np.minimum.accumulate(np.where(w >= 1.0, idx, len(n))[::-1])[::-1]
+    held = unit[np.where(last >= 0, last, nxt)]
+    held = held - np.sum(held * u, axis=1, keepdims=True) * u / np.maximum(l1**2, 1e-30)[:, None]
+    held = held / np.maximum(np.linalg.norm(held, axis=1, keepdims=True), 1e-30)
+    # the input's own plane weighs in only where it points the held one's way
+    w = np.where(np.sum(unit * held, axis=1) > 0.0, w * w * (3.0 - 2.0 * w), 0.0)
+    out = w[:, None] * unit + (1.0 - w[:, None]) * held
+    return out / np.maximum(np.linalg.norm(out, axis=1, keepdims=True), 1e-30)
+
+
 def two_bone_ik(hip: np.ndarray, knee: np.ndarray, ankle: np.ndarray, target: np.ndarray,
-                toe_dir: np.ndarray, softness: float = SOFT_IK_FRACTION) -> tuple[np.ndarray, np.ndarray]:
+                toe_dir: np.ndarray, softness: float = SOFT_IK_FRACTION,
+                sequential: bool = False) -> tuple[np.ndarray, np.ndarray]:
     """Analytic two-bone IK with a soft reach limit.
 
     Parameters
@@ -242,6 +280,10 @@ def two_bone_ik(hip: np.ndarray, knee: np.ndarray, ankle: np.ndarray, target: np
     softness : float
         Width of the soft zone below the full leg length, as a fraction of it (see
         :func:`soft_reach`; default :data:`SOFT_IK_FRACTION`, 0 for a hard limit).
+    sequential : bool
+        The rows are frames of one leg in time order: a knee within :data:`STRAIGHT_KNEE_DEG`
+        of straight bends in the plane it last bent in (see :func:`_knee_plane`), not in one
+        its capture noise gives it.
 
     Returns
     -------
@@ -265,12 +307,15 @@ def two_bone_ik(hip: np.ndarray, knee: np.ndarray, ankle: np.ndarray, target: np
     # the same distance is the same knee: no rounding of the two arccos near a straight knee
     # (where arccos is ill-conditioned) may bend a leg that is asked to stay as it is
     dphi = np.where(np.abs(d - d_in) <= 1e-12 * (l1 + l2), 0.0, phi1 - phi0)
-    n = np.cross(u, v)
-    nn = np.linalg.norm(n, axis=1)
-    fallback = np.cross(u, -toe_dir)
-    n = np.where((nn > 1e-6 * l1 * l2)[:, None], n, fallback)
-    n = n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
-    dR_knee = _rotation_about(n, dphi)
+    n = _knee_plane(u, v, l1, l2, toe_dir, sequential)
+    # the shank at the knee angle phi0 + dphi in that plane (exactly: the law of cosines gives
+    # the reach even where the plane is not the input's own, about a straight knee)
+    u_hat = u / np.maximum(l1, 1e-30)[:, None]
+    e = np.cross(n, u_hat)
+    e = e / np.maximum(np.linalg.norm(e, axis=1, keepdims=True), 1e-30)
+    phi = (phi0 + dphi)[:, None]
+    v_new = l2[:, None] * (np.cos(phi) * u_hat + np.sin(phi) * e)
+    dR_knee = np.where((dphi == 0.0)[:, None, None], np.eye(3), _rotation_between(v, v_new))
     ankle1 = knee + np.einsum("nab,nb->na", dR_knee, v)
     dR_hip = _rotation_between(ankle1 - hip, target - hip)
     return dR_knee, dR_hip
@@ -349,7 +394,7 @@ def leg_ik(motion: Motion, legs, shifts_m, turns_rad=None) -> Motion:
         target = p_file[ts, ankle] + (d[ts] @ A) / sk.length_unit_m  # world m -> file axes, units
         H, K, Aq = p_file[ts, hip], p_file[ts, knee], p_file[ts, ankle]
         tip = p_file[ts, toe] if toe is not None else Aq + (Aq - K)
-        dR_knee, dR_hip = two_bone_ik(H, K, Aq, target, tip - Aq)
+        dR_knee, dR_hip = two_bone_ik(H, K, Aq, target, tip - Aq, sequential=True)
         below_knee = set(sk.descendants(knee))
         for j in sk.descendants(hip):
             if j in below_knee:

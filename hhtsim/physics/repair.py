@@ -54,11 +54,14 @@ from .footlock import runs as _runs
 from .mjcf import Humanoid
 from .thresholds import Thresholds
 
-__all__ = ["euler_near", "repair", "set_world_rotations", "smoothstep_blend", "two_bone_ik", "upper_body_change_deg"]
+__all__ = ["DRIFT_ONLY_MIN_M", "euler_near", "repair", "set_world_rotations", "smoothstep_blend", "two_bone_ik", "upper_body_change_deg"]
 
 SELF_WEIGHT_DEG = 5.0  # 1 cm of penetration costs as much as this change of a channel
 SELF_MAX_DEG = 60.0    # a channel moves at most this far
 SELF_PASSES = 3        # optimisation passes over the frames still penetrating
+#: With one source and feet the relative gate passes, a drift over the source's plants this
+#: large (m, for a 1.70 m figure; the most it reaches over the clip) is still walked back, root only.
+DRIFT_ONLY_MIN_M = 0.02
 
 
 
@@ -469,6 +472,7 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
         values, n_self = _self_penetration(motion, body, th, progress)
         fixed = motion.with_values(values, repaired=True)
     footskate_status = "treated" if footskate else "not asked"
+    footskate_asked = footskate
     before_fix = before
     if n_self:  # the feet as the self-penetration pass left them (it may move the legs)
         before_fix = check_motion(fixed, body, th, progress=False, dynamics=False)
@@ -502,6 +506,18 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
             values, n_legs = _leg_swivel(fixed, body, th, locked, skip)
             fixed = motion.with_values(values, repaired=True)
             n_self += n_legs
+    elif footskate_asked and srcs and len(srcs) == 1:
+        # the feet pass the relative gate, yet the body may have drifted off the source's path
+        # by less than a slide it would notice (a short clip): against the clip it was made from
+        # the drift is exact, so it is walked back when it comes to DRIFT_ONLY_MIN_M; nothing
+        # else moves (a blend of several dances has no one path to hold it to)
+        walked, drift = walk_back(fixed, body, th, before_fix, feet_of(fixed, body), lock_sliding,
+                                  source_feet(srcs, body, th))
+        drift_m = float(np.linalg.norm(drift, axis=1).max())
+        if drift_m >= DRIFT_ONLY_MIN_M * th.scale(body.height_m):
+            fixed = motion.with_values(walked.values, repaired=True)
+            guard = {"drift_m": float(np.linalg.norm(drift[-1]))}
+            footskate_status += f"; the drift over the sources' plants walked back ({drift_m:.3f} m at most)"
     after = check_motion(fixed, body, th, progress=progress, dynamics=dynamics, sources=srcs)
     if locked:  # the share of the plants' frame steps held in orientation too
         steps = sum(max(b - a - 1, 0) for m in locked.values() for a, b in _runs(m))
