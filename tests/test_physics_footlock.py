@@ -253,6 +253,28 @@ def test_a_clean_clip_with_itself_as_source_is_left_alone(walk):
     assert moved.max() <= 1e-3
 
 
+def test_a_drift_the_relative_gate_passes_is_walked_back_against_the_source(walk):
+    clean, body = walk
+    drifted = drift_root(clean, 0.25, humanoid=body)  # 5 cm by the end: under the gate's notice
+    fixed, info = repair(drifted, body, sources=[clean], progress=False, dynamics=False)
+    assert info["footskate"].startswith("left alone") and "walked back" in info["footskate"]
+    root = clean.skeleton.moving_roots[-1]
+    P_fixed, P_drift, P_clean = (joint_world_positions(m)[1] for m in (fixed, drifted, clean))
+    assert np.linalg.norm(P_drift[-1, root] - P_clean[-1, root]) > 0.04
+    assert np.linalg.norm(P_fixed[-1, root] - P_clean[-1, root]) < 0.005
+    # the root only: every joint of the body keeps its place relative to it
+    sk = clean.skeleton
+
+    def under_root(j):
+        while j >= 0 and j != root:
+            j = int(sk.parents[j])
+        return j == root
+
+    body_joints = [j for j in range(sk.n_joints) if under_root(j)]
+    rel = lambda P: P[:, body_joints] - P[:, root:root + 1]  # noqa: E731
+    np.testing.assert_allclose(rel(P_fixed), rel(P_drift), atol=1e-9)
+
+
 def test_a_clean_clip_the_gate_passes_is_left_alone_without_sources(walk):
     clean, body = walk
     fixed, info = repair(clean, body, progress=False, dynamics=False)
