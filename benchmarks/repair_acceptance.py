@@ -2,7 +2,8 @@
 
 For each clip (rest frame dropped; humanoid built with the clip as reference) and each artefact
 (root drift of 2, 4 and 8 mm per frame at 30 fps while a foot is down, :func:`drift_root`; the
-body lowered by 2 and 5 cm, :func:`shift_floor`), the damaged motion is repaired with the clean
+body lowered by 2 and 5 cm, :func:`shift_floor`; with ``--jitter`` also the legs jittered by 2
+and 4 degrees at 5 Hz, :func:`leg_jitter`, which only holding the plants could undo), the damaged motion is repaired with the clean
 clip as its source (``repair(..., sources=[clean])``: only what the damaged motion gets wrong
 over the dance is treated) and the output motion (forward kinematics of its BVH values) is
 measured:
@@ -24,7 +25,7 @@ measured:
 
 Last, the clean clip repaired with itself as source: its largest joint displacement (mm; target
 <= 1). Run: ``PYTHONPATH=. .venv/bin/python benchmarks/repair_acceptance.py [--quick]
-[--markdown] [--without-sources]``; ``--quick`` runs one walk, drift 4 mm and lowering 5 cm;
+[--markdown] [--without-sources]``; ``--quick`` runs one walk, drift 4 mm and lowering 5 cm (and jitter 4 degrees);
 ``--markdown`` prints each clip's worst figures over its artefacts; ``--without-sources``
 repairs as ``hhtsim repair`` does without ``--source`` (the absolute gate; the clip's own foot
 sliding is then cleaned up too, which moves the body off the clean clip's path).
@@ -41,7 +42,7 @@ import numpy as np
 
 import hhtsim
 from hhtsim.physics import build_model
-from hhtsim.physics.artefacts import drift_root, shift_floor
+from hhtsim.physics.artefacts import drift_root, leg_jitter, shift_floor
 from hhtsim.physics.change import joint_world_positions
 from hhtsim.physics.repair import FOOT_METRIC_PREFIXES, repair
 
@@ -51,6 +52,7 @@ CLIPS = ("data/bandai/dataset-1_walk_normal_001.bvh", "corpus/bandai1/walk_sad.b
 MAX_S = 20.0  # long clips are cut to this many seconds (the figures are per frame)
 DRIFTS_MM = (2.0, 4.0, 8.0)
 LOWER_CM = (2.0, 5.0)
+JITTER_DEG = (2.0, 4.0)  # leg rotations at 5 Hz: feet that slide and turn, which only the plant holds fix
 
 
 def foot_failures(report) -> list[str]:
@@ -109,17 +111,21 @@ def run(clean, body, damaged, label: str, with_source: bool = True) -> dict:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--quick", action="store_true", help="one walk, drift 4 mm, lowering 5 cm")
+    ap.add_argument("--quick", action="store_true", help="one walk, drift 4 mm, lowering 5 cm (with --jitter: 4 degrees)")
     ap.add_argument("--markdown", action="store_true",
                     help="print a Markdown table of each clip's worst figures (for the README)")
     ap.add_argument("--without-sources", action="store_true",
                     help="repair without the clean clip as source (the gate then is the absolute one)")
+    ap.add_argument("--jitter", action="store_true",
+                    help="also the legs jittered by 2 and 4 degrees (beyond issue 18's artefacts: "
+                         "only the plant holds can undo it)")
     ap.add_argument("--clips", nargs="+", metavar="REL.bvh", default=None,
                     help="other clips (paths under ../shared, or absolute) instead of the four "
                          "developed on, e.g. a held-out set")
     args = ap.parse_args(argv)
     clips = args.clips or (CLIPS[:1] if args.quick else CLIPS)
-    drifts, lowers = ((4.0,), (5.0,)) if args.quick else (DRIFTS_MM, LOWER_CM)
+    drifts, lowers, jitters = ((4.0,), (5.0,), (4.0,)) if args.quick else (DRIFTS_MM, LOWER_CM, JITTER_DEG)
+    jitters = jitters if args.jitter else ()
     rows, clean_rows = [], []
     for rel in clips:
         path = SHARED / rel
@@ -139,6 +145,8 @@ def main(argv=None) -> int:
         for cm in lowers:
             rows.append({"clip": name, **run(clean, body, shift_floor(clean, -cm / 100.0),
                                              f"lowered {cm:g} cm", src)})
+        for deg in jitters:
+            rows.append({"clip": name, **run(clean, body, leg_jitter(clean, deg), f"jitter {deg:g} deg", src)})
         fixed, _info = repair(clean, body, sources=[clean] if src else None, progress=False, dynamics=False)
         moved = np.linalg.norm(joint_world_positions(fixed)[1] - joint_world_positions(clean)[1], axis=2)
         clean_rows.append((name, n, float(moved.max() * 1000.0)))

@@ -78,7 +78,13 @@ def test_repair_writes_the_same_channels(walk, tmp_path, capsys):
     drifted = tmp_path / "drifted.bvh"  # feet that fail the gate: the footskate cleanup runs
     write_bvh(drift_root(read_bvh(walk), 8.0), drifted)
     out, rep = tmp_path / "fixed.bvh", tmp_path / "fixed.json"
-    assert main(["repair", str(drifted), "-o", str(out), "--report", str(rep), "-q", "--no-dynamics"]) == 0
+    # by default the drift walked back and the floor restored are all this needs (root only)
+    assert main(["repair", str(drifted), "-o", str(out), "-q", "--no-dynamics"]) == 0
+    text = capsys.readouterr().out
+    assert "no plant held" in text and "drift walked back" in text and "(root only)" in text
+    # --always holds the plants too
+    assert main(["repair", str(drifted), "-o", str(out), "--report", str(rep), "-q", "--no-dynamics",
+                 "--always"]) == 0
     text = capsys.readouterr().out
     assert "plants locked" in text and "skating total m" in text and "drift walked back" in text
     assert read_bvh(out).skeleton.channels == read_bvh(walk).skeleton.channels

@@ -188,27 +188,55 @@ def walk():
 
 @pytest.fixture(scope="module")
 def repaired(walk):
+    """Each artefact repaired as asked (the drift walked back and the floor restored are all it
+    takes) and with the plants held too (``only_failing=False``, what ``--always`` does: the
+    holds' own figures)."""
     clean, body = walk
     out = {}
     for name, damaged in (("drift", drift_root(clean, 4.0, humanoid=body)),
                           ("lowered", shift_floor(clean, -0.05))):
-        fixed, info = repair(damaged, body, sources=[clean], progress=False, dynamics=False)
-        out[name] = (damaged, fixed, info)
+        for held in (False, True):
+            fixed, info = repair(damaged, body, sources=[clean], progress=False, dynamics=False,
+                                 only_failing=not held)
+            out[name + ("_held" if held else "")] = (damaged, fixed, info)
     return out
+
+
+def test_a_drift_or_a_lowering_is_repaired_by_the_root_alone(walk, repaired):
+    clean, _body = walk
+    for name in ("drift", "lowered"):
+        _damaged, fixed, info = repaired[name]
+        assert "no plant held" in info["footskate"] and not info["plants"]
+        body_joints = _under_root(clean.skeleton)  # (a static world root above may carry the drift)
+        moved = np.linalg.norm(joint_world_positions(fixed)[1][:, body_joints]
+                               - joint_world_positions(clean)[1][:, body_joints], axis=2)
+        assert moved.max() < 0.02  # the clean dance back, within the floor level's reading
+
+
+def _under_root(sk) -> list[int]:
+    """Joints at or below the body's moving root."""
+    root = sk.moving_roots[-1]
+
+    def under(j):
+        while j >= 0 and j != root:
+            j = int(sk.parents[j])
+        return j == root
+
+    return [j for j in range(sk.n_joints) if under(j)]
 
 
 def _foot_failures(report):
     return [f["metric"] for f in report.failures if f["metric"].startswith(FOOT_METRIC_PREFIXES)]
 
 
-@pytest.mark.parametrize("name", ["drift", "lowered"])
+@pytest.mark.parametrize("name", ["drift", "lowered", "drift_held", "lowered_held"])
 def test_the_artefact_is_removed_by_the_gates_measure(repaired, name):
     _damaged, _fixed, info = repaired[name]
     assert _foot_failures(info["before_report"])  # the artefact is there...
     assert not _foot_failures(info["report"])      # ...and gone
 
 
-@pytest.mark.parametrize("name", ["drift", "lowered"])
+@pytest.mark.parametrize("name", ["drift", "lowered", "drift_held", "lowered_held"])
 def test_the_body_ends_where_the_clean_dance_does(walk, repaired, name):
     clean, _body = walk
     _damaged, fixed, _info = repaired[name]
@@ -217,7 +245,7 @@ def test_the_body_ends_where_the_clean_dance_does(walk, repaired, name):
     assert np.linalg.norm(end) <= 0.05
 
 
-@pytest.mark.parametrize("name", ["drift", "lowered"])
+@pytest.mark.parametrize("name", ["drift", "lowered", "drift_held", "lowered_held"])
 def test_no_rougher_than_the_input_and_bones_exact(repaired, name):
     damaged, fixed, info = repaired[name]
     s = info["smoothness"]
@@ -234,7 +262,7 @@ def test_no_rougher_than_the_input_and_bones_exact(repaired, name):
 
 
 def test_locked_feet_do_not_turn(repaired):
-    _damaged, fixed, info = repaired["drift"]
+    _damaged, fixed, info = repaired["drift_held"]
     R = joint_world_positions(fixed)[0]
     n = 0
     for side, leg in anatomy(fixed.skeleton).legs.items():
@@ -263,14 +291,7 @@ def test_a_drift_the_relative_gate_passes_is_walked_back_against_the_source(walk
     assert np.linalg.norm(P_drift[-1, root] - P_clean[-1, root]) > 0.04
     assert np.linalg.norm(P_fixed[-1, root] - P_clean[-1, root]) < 0.005
     # the root only: every joint of the body keeps its place relative to it
-    sk = clean.skeleton
-
-    def under_root(j):
-        while j >= 0 and j != root:
-            j = int(sk.parents[j])
-        return j == root
-
-    body_joints = [j for j in range(sk.n_joints) if under_root(j)]
+    body_joints = _under_root(clean.skeleton)
     rel = lambda P: P[:, body_joints] - P[:, root:root + 1]  # noqa: E731
     np.testing.assert_allclose(rel(P_fixed), rel(P_drift), atol=1e-9)
 
@@ -284,7 +305,7 @@ def test_a_clean_clip_the_gate_passes_is_left_alone_without_sources(walk):
 
 
 def test_standing_feet_turn_less_after_the_repair_measured_on_the_output(repaired):
-    _damaged, _fixed, info = repaired["drift"]
+    _damaged, _fixed, info = repaired["drift_held"]
     turns = info["plant_turns"]
 
     def share(k):
@@ -319,9 +340,9 @@ def test_the_smoothness_guard_keeps_the_smoothest_release(walk, repaired, monkey
     import hhtsim.physics.cleanup as R
 
     clean, body = walk
-    damaged, _fixed, info = repaired["drift"]
+    damaged, _fixed, info = repaired["drift_held"]
     monkeypatch.setattr(R, "SMOOTH_LIMIT", 0.0)  # never smooth enough: every half-life is tried
-    _fixed2, info2 = repair(damaged, body, sources=[clean], progress=False, dynamics=False)
+    _fixed2, info2 = repair(damaged, body, sources=[clean], progress=False, dynamics=False, only_failing=False)
     g1, g2 = info["footlock"], info2["footlock"]
     assert g2["rough_ratio"] <= g1["rough_ratio"] + 1e-12
     assert min(abs(g2["release_halflife_s"] - f * RELEASE_HALFLIFE_S) for f in R.HALFLIFE_FACTORS) < 1e-12

@@ -496,12 +496,20 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
         walked = walked if not dynamics else _with_support(walked, before)
         fixed = motion.with_values(_grounding(fixed, body, walked, per_frame=not srcs,
                                               level_m=own["offset_m"] if own else 0.0), repaired=True)
-        labels = check_motion(fixed, body, th, progress=False, dynamics=False)
-        values, plants, drop, locked, still, guard = hold_plants(fixed, body, th, labels, feet_of(fixed, body),
-                                                                motion.fps, lock_sliding, own)
+        # only as far as needed: a drift walked back or a floor restored may be all that was
+        # wrong (a lowered clip comes back as it was); the plants are held only if the gate
+        # still fails the feet
+        grounded = check_motion(fixed, body, th, progress=False, dynamics=False, sources=srcs)
+        hold = bool(_foot_failures(grounded)) or not only_failing
+        if hold:
+            labels = check_motion(fixed, body, th, progress=False, dynamics=False)
+            values, plants, drop, locked, still, guard = hold_plants(fixed, body, th, labels, feet_of(fixed, body),
+                                                                    motion.fps, lock_sliding, own)
+            fixed = motion.with_values(values, repaired=True)
+        else:
+            footskate_status += "; the drift and floor level were all: no plant held"
         guard["drift_m"] = float(np.linalg.norm(drift[-1]))
-        fixed = motion.with_values(values, repaired=True)
-        if self_penetration:  # legs the IK crossed: swing the knees apart, feet stay
+        if self_penetration and hold:  # legs the IK crossed: swing the knees apart, feet stay
             skip = _source_leg_crossings(srcs, body, th) if srcs else None
             values, n_legs = _leg_swivel(fixed, body, th, locked, skip)
             fixed = motion.with_values(values, repaired=True)
