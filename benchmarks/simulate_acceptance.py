@@ -9,7 +9,9 @@ clips' global MPJPE medians, and the residual force RMS in % of body weight (med
 share of clips at most 10 %). Artefacts (``hhtsim.physics.artefacts``: lowered 5 cm, a root
 drift of 8 mm per frame at 30 fps, 4-degree leg jitter) are injected into ``--artefact-clips``
 clips and simulated on the clean clip's model; printed: the ratio of the residual RMS and of
-the MPJPE median to the clean clip's, and whether the larger ratio is >= 2.
+the MPJPE median to the clean clip's, and whether the larger ratio is >= 2. Figures are
+printed for all clips, for the calibration set (the data clips and the quick corpus sample,
+on which the controller's constants were chosen) and for the held-out rest of the corpus.
 
 Run: ``PYTHONPATH=. .venv/bin/python benchmarks/simulate_acceptance.py [--quick]``.
 """
@@ -42,7 +44,8 @@ def _figures(m, sim):
     r = simulate(m, sim, progress=False)
     g, _ = mpjpe_mm(m, r.motion, sim.segments)
     res = np.linalg.norm(r.residual_force_n, axis=1) / r.body_weight_n * 100
-    return float(np.median(g)), float(np.sqrt(np.mean(res ** 2)))
+    tq = np.linalg.norm(r.residual_torque_nm, axis=1) / (r.body_weight_n * sim.height_m) * 100
+    return float(np.median(g)), float(np.sqrt(np.mean(res ** 2))), float(np.sqrt(np.mean(tq ** 2)))
 
 
 def main() -> None:
@@ -55,9 +58,12 @@ def main() -> None:
     n_art = args.artefact_clips or (4 if args.quick else 8)
     files = sorted((SHARED / "data").rglob("*.bvh"))
     corpus = sorted((SHARED / "corpus").rglob("*.bvh"))
+    # the calibration set (the clips the controller's constants were tuned on): the data clips
+    # and the quick corpus sample; the other corpus clips are held out
+    calibration = set(files + corpus[:: max(1, len(corpus) // 12)][:12])
     if args.quick:
         corpus = corpus[:: max(1, len(corpus) // 12)][:12]
-    files += corpus
+    files += [c for c in corpus if c not in files]
     if not files:
         raise SystemExit(f"no clips under {SHARED}")
     rows = []
@@ -68,29 +74,36 @@ def main() -> None:
             m = drop_rest_frame(read_bvh(f))
             m = m.with_values(m.values[: int(seconds * m.fps)])
             sim = build_sim_model(m)
-            mp, res = _figures(m, sim)
+            mp, res, tq = _figures(m, sim)
             ok = mp <= PERFORMED_MM
         except HHTSimError as exc:
             print(f"{name:60s} not performed: {exc}")
-            rows.append((name, None, None, False, None, None))
+            rows.append((name, None, None, False, None, None, f in calibration, None))
             continue
-        print(f"{name:60s} MPJPE {mp:6.1f} mm  residual RMS {res:6.1f} % BW  {'ok' if ok else 'NOT performed'}", flush=True)
-        rows.append((name, mp, res, ok, m, sim))
+        print(f"{name:60s} MPJPE {mp:6.1f} mm  residual RMS {res:6.1f} % BW  torque {tq:5.1f} % BW x H  "
+              f"{'ok' if ok else 'NOT performed'}", flush=True)
+        rows.append((name, mp, res, ok, m, sim, f in calibration, tq))
     done = [r for r in rows if r[1] is not None]
-    mps = np.array([r[1] for r in done])
-    ress = np.array([r[2] for r in done])
-    print(f"\nclean clips: {len(rows)}; performed with the residual: {sum(r[3] for r in rows)} "
-          f"({100 * sum(r[3] for r in rows) / len(rows):.1f} %)")
-    print(f"global MPJPE: median of clip medians {np.median(mps):.1f} mm (target <= 40)")
-    print(f"residual force RMS: median {np.median(ress):.1f} % BW, clips <= 10 %: "
-          f"{int((ress <= 10).sum())} of {len(ress)} (target: all clean clips <= 10 %)")
+    for label, part in (("all", rows), ("calibration", [r for r in rows if r[6]]),
+                        ("held out", [r for r in rows if not r[6]])):
+        ok = [r for r in part if r[1] is not None]
+        if not ok:
+            continue
+        mps = np.array([r[1] for r in ok])
+        ress = np.array([r[2] for r in ok])
+        tqs = np.array([r[7] for r in ok])
+        print(f"\n{label}: clean clips {len(part)}; performed with the residual: {sum(r[3] for r in part)} "
+              f"({100 * sum(r[3] for r in part) / len(part):.1f} %)")
+        print(f"  global MPJPE: median of clip medians {np.median(mps):.1f} mm (target <= 40)")
+        print(f"  residual force RMS: median {np.median(ress):.1f} % BW (target <= 10), clips <= 10 %: "
+              f"{int((ress <= 10).sum())} of {len(ress)}; residual torque RMS median {np.median(tqs):.1f} % BW x H")
     picks = [done[i] for i in np.linspace(0, len(done) - 1, min(n_art, len(done))).astype(int)]
     detected = total = 0
     print("\nartefacts (ratio to the clean clip: residual RMS, MPJPE median)")
-    for name, mp, res, _, m, sim in picks:
+    for name, mp, res, _, m, sim, _, _ in picks:
         for label, make in ARTEFACTS.items():
             try:
-                mp_a, res_a = _figures(make(m), sim)
+                mp_a, res_a, _ = _figures(make(m), sim)
             except HHTSimError as exc:
                 print(f"  {name:52s} {label:18s} failed: {exc}")
                 continue

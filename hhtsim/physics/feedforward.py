@@ -17,8 +17,8 @@ import numpy as np
 from ..motion.motion import Motion
 from .dynamics import euler_quat_wxyz, velocities_accelerations
 
-__all__ = ["CONE_FRICTION", "CUT_SPEED_M_S", "VELOCITY_CUTOFF_HZ", "contact_share", "feedforward_torques",
-           "reference_state", "segment_starts"]
+__all__ = ["CONE_FRICTION", "ContactGeoms", "CUT_SPEED_M_S", "VELOCITY_CUTOFF_HZ", "contact_share", "feedforward_torques",
+           "planned_contacts", "reference_state", "segment_starts"]
 
 VELOCITY_CUTOFF_HZ = 8.0
 #: Friction coefficient of the planned contact forces (below the model's 1.0, for a margin).
@@ -31,7 +31,7 @@ CONTACT_SPEED = 0.6
 #: pelvis stays under 10 m/s).
 CUT_SPEED_M_S = 12.0
 #: Weight of the root torque against the force in the contact fit, per height (1/m).
-TORQUE_WEIGHT = 2.0
+TORQUE_WEIGHT = 0.1
 
 
 def _ball_adr(model, n_balls: int):
@@ -151,13 +151,68 @@ def contact_share(model, data, points: np.ndarray, bodies, wrench: np.ndarray, h
 _REG = 1e-3
 
 
+class ContactGeoms:
+    """The body geoms that may touch the floor (feet, and hands, knees or the back in floor
+    work) and how to find their lowest point: a sphere's bottom, a capsule's lower cap."""
+
+    def __init__(self, model):
+        import mujoco
+
+        self.floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "floor")
+        self.geoms = np.array([g for g in range(model.ngeom)
+                               if g != self.floor and model.geom_bodyid[g] > 0], dtype=int)
+        self.bodies = model.geom_bodyid[self.geoms].astype(int)
+        self.radius = model.geom_size[self.geoms, 0].copy()
+        self.half = np.where(model.geom_type[self.geoms] == int(mujoco.mjtGeom.mjGEOM_CAPSULE),
+                             model.geom_size[self.geoms, 1], 0.0)
+        self._sign = np.array([-1.0, 1.0])[None, :, None]
+
+    def lowest(self, data, ks=None) -> np.ndarray:
+        """(K, 3) lowest surface points of geoms ``ks`` (indices into ``geoms``; default all),
+        world metres, at ``data``'s kinematics."""
+        ks = slice(None) if ks is None else ks
+        g = self.geoms[ks]
+        axis = data.geom_xmat[g].reshape(-1, 3, 3)[:, :, 2]  # capsule axis, world
+        ends = data.geom_xpos[g][:, None] + self._sign * (self.half[ks][:, None] * axis)[:, None]
+        low = ends[np.arange(len(g)), ends[:, :, 2].argmin(axis=1)]
+        low[:, 2] -= self.radius[ks]
+        return low
+
+
+def planned_contacts(sim, qpos: np.ndarray, fps: float | None = None):
+    """The reference's floor contacts: (ContactGeoms, (T, G) bool near, (T, G, 3) lowest points).
+
+    A geom is a planned contact at a frame when its lowest point is within
+    :data:`CONTACT_HEIGHT` x height of the model's floor and (with ``fps``) it moves slower than
+    :data:`CONTACT_SPEED` x height per second.
+    """
+    import mujoco
+
+    model = sim.model()
+    data = mujoco.MjData(model)
+    cg = ContactGeoms(model)
+    T = len(qpos)
+    low = np.empty((T, len(cg.geoms), 3))
+    for t in range(T):
+        data.qpos[:] = qpos[t]
+        mujoco.mj_kinematics(model, data)
+        low[t] = cg.lowest(data)
+    H = sim.height_m
+    near = low[:, :, 2] - sim.floor_m <= CONTACT_HEIGHT * H
+    if fps is not None and T > 1:
+        speed = np.zeros((T, len(cg.geoms)))
+        speed[1:] = np.linalg.norm(np.diff(low[:, :, :2], axis=0), axis=2) * fps
+        near &= speed <= CONTACT_SPEED * H
+    return cg, near, low
+
+
 def feedforward_torques(sim, qpos: np.ndarray, qvel: np.ndarray, qacc: np.ndarray,
-                        fps: float | None = None) -> np.ndarray:
+                        fps: float | None = None, *, plan_contacts: bool = True) -> np.ndarray:
     """(T, nv) generalised forces of the reference with its floor contacts.
 
     The joint entries are the torques that make the reference with the planned contact
-    forces; the root's six entries are what those contacts cannot supply (world force, N;
-    root-frame torque, N m).
+    forces (:func:`planned_contacts`); the root's six entries are what those contacts cannot
+    supply (world force, N; root-frame torque, N m).
 
     Parameters
     ----------
@@ -167,33 +222,17 @@ def feedforward_torques(sim, qpos: np.ndarray, qvel: np.ndarray, qacc: np.ndarra
         From :func:`reference_state`.
     fps : float, optional
         Frame rate, for the contact speeds (default: no speed test).
+    plan_contacts : bool
+        Spread the root wrench over the reference's contacts (False: the plain inverse
+        dynamics with contacts off, the whole root wrench in the root's six entries).
     """
     import mujoco
-    from scipy.optimize import nnls
 
     model = sim.model()
     data = mujoco.MjData(model)
     T = len(qpos)
-    # every body geom may be planned as a contact (feet, and hands, knees or the back in floor
-    # work): its lowest point, a sphere's bottom or a capsule's lower cap
-    floor = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, "floor")
-    geoms = [g for g in range(model.ngeom) if g != floor and model.geom_bodyid[g] > 0]
-    radius = model.geom_size[geoms, 0]
-    half = np.where(model.geom_type[geoms] == int(mujoco.mjtGeom.mjGEOM_CAPSULE),
-                    model.geom_size[geoms, 1], 0.0)
-    centres = np.empty((T, len(geoms), 3))
-    for t in range(T):
-        data.qpos[:] = qpos[t]
-        mujoco.mj_kinematics(model, data)
-        axis = data.geom_xmat[geoms].reshape(-1, 3, 3)[:, :, 2]  # capsule axis, world
-        ends = data.geom_xpos[geoms][:, None] + np.array([-1.0, 1.0])[None, :, None] * (half[:, None] * axis)[:, None]
-        centres[t] = ends[np.arange(len(geoms)), ends[:, :, 2].argmin(axis=1)]
-    H = sim.height_m
-    near = centres[:, :, 2] - radius - sim.floor_m <= CONTACT_HEIGHT * H
-    if fps is not None and T > 1:
-        speed = np.zeros((T, len(geoms)))
-        speed[1:] = np.linalg.norm(np.diff(centres[:, :, :2], axis=0), axis=2) * fps
-        near &= speed <= CONTACT_SPEED * H
+    if plan_contacts:
+        cg, near, low = planned_contacts(sim, qpos, fps)
     flags = model.opt.disableflags
     model.opt.disableflags = flags | int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
     out = np.empty_like(qvel)
@@ -203,11 +242,11 @@ def feedforward_torques(sim, qpos: np.ndarray, qvel: np.ndarray, qacc: np.ndarra
             data.qpos[:], data.qvel[:], data.qacc[:] = qpos[t], qvel[t], qacc[t]
             mujoco.mj_inverse(model, data)
             tau = data.qfrc_inverse.copy()
-            ks = np.flatnonzero(near[t])
-            if ks.size:
-                points = centres[t, ks] - radius[ks, None] * np.array([0.0, 0.0, 1.0])
-                tau -= contact_share(model, data, points, model.geom_bodyid[np.array(geoms)[ks]],
-                                     tau[:6], H, jacp)
+            if plan_contacts:
+                ks = np.flatnonzero(near[t])
+                if ks.size:
+                    tau -= contact_share(model, data, low[t, ks], cg.bodies[ks], tau[:6],
+                                         sim.height_m, jacp)
             out[t] = tau
     finally:
         model.opt.disableflags = flags

@@ -51,10 +51,10 @@ SEGMENT_MASS_FRACTIONS = MappingProxyType({
 TIMESTEP_S = 0.002
 FLOOR_FRICTION = 1.0
 #: Natural frequency (Hz) and damping ratio of the joint PD loops.
-JOINT_FREQ_HZ = 20.0
+JOINT_FREQ_HZ = 8.0
 JOINT_ZETA = 1.0
 #: Natural frequency (Hz) of the root's residual PD loop.
-ROOT_FREQ_HZ = 2.0
+ROOT_FREQ_HZ = 1.0
 #: Contact softness of the feet on the floor (MuJoCo solref: time constant s, damping ratio).
 CONTACT_SOLREF = (0.02, 1.0)
 #: Rotor inertia added to every joint (kg m^2) for a 70 kg, 1.7 m figure (scaled by m H^2).
@@ -211,7 +211,7 @@ def _clip_max_angles_deg(reference: Motion, balls) -> dict:
 def build_sim_model(reference: Motion, *, mass_kg: float | None = None,
                     humanoid: Humanoid | None = None,
                     limit_margin_deg: float = LIMIT_MARGIN_DEG,
-                    joint_freq_hz: float = JOINT_FREQ_HZ) -> SimHumanoid:
+                    joint_freq_hz: float = JOINT_FREQ_HZ, floor: str = "clip") -> SimHumanoid:
     """Build the simulation-ready humanoid of a clip's skeleton.
 
     Parameters
@@ -229,6 +229,13 @@ def build_sim_model(reference: Motion, *, mass_kg: float | None = None,
         Margin of each ball-joint limit over the clip's own largest rotation, degrees.
     joint_freq_hz : float
         Natural frequency of the joint PD loops (Hz, 1-20).
+    floor : {"clip", "model"}
+        Where the floor plane is: ``"clip"``, the reference's own floor level (where its
+        planted soles stand on the body, as the physics check reads it:
+        :func:`hhtsim.physics.footwork.floor_offset`), so that a take captured a few cm above
+        or below z = 0 stands on its floor; ``"model"``, the body's sole offset (z = 0 of the
+        rig's calibration), so that a clip lowered or raised as a whole must be held by the
+        residual.
 
     Returns
     -------
@@ -246,6 +253,8 @@ def build_sim_model(reference: Motion, *, mass_kg: float | None = None,
         raise ParameterError(f"limit_margin_deg={limit_margin_deg} must be between 0 and 90")
     if not (np.isfinite(joint_freq_hz) and 1 <= joint_freq_hz <= 20):
         raise ParameterError(f"joint_freq_hz={joint_freq_hz} must be between 1 and 20 Hz")
+    if floor not in ("clip", "model"):
+        raise ParameterError(f"floor={floor!r} must be 'clip' or 'model'")
     sk = reference.skeleton
     from .check import humanoid_for
 
@@ -331,6 +340,10 @@ def build_sim_model(reference: Motion, *, mass_kg: float | None = None,
     meta = {"format": "hhtsim.simhumanoid", "version": 1, "root": root, "balls": list(balls),
             "mass_kg": total, "height_m": H}
     floor_m = float(hum.build.get("sole_offset_m", 0.0))
+    if floor == "clip":
+        from .mjcf import _reference_floor_offset
+
+        floor_m = _reference_floor_offset(hum, reference)
 
     def xml_text(damping: dict) -> str:
         return _sim_xml(sk, hum, root, kept, balls, geoms, body_mass, limits, armature, damping,
@@ -359,6 +372,7 @@ def build_sim_model(reference: Motion, *, mass_kg: float | None = None,
                   for side in hum.foot_geoms}
     build = {"n_bodies": len(kept), "n_merged": len(merged), "armature_kg_m2": armature,
              "joint_freq_hz": joint_freq_hz, "limit_margin_deg": limit_margin_deg,
+             "floor": floor, "floor_m": floor_m,
              "clip_max_deg": {sk.joint_names[j]: v for j, v in clip_max.items()},
              "body_mass_kg": {sk.joint_names[j]: v for j, v in body_mass.items()}}
     return SimHumanoid(xml=xml, humanoid=hum, root=root, balls=balls, merged=merged,

@@ -31,20 +31,33 @@ from .._progress import progress as _progress
 from ..errors import ParameterError
 from ..motion.motion import Motion
 from .dynamics import GRAVITY
-from .feedforward import _ball_adr, contact_share, feedforward_torques, reference_state
+from .feedforward import _ball_adr, contact_share, feedforward_torques, planned_contacts, reference_state
 from .simmodel import SimHumanoid
 
 __all__ = ["FALL_DISTANCE", "Simulation", "simulate"]
 
 #: A fall: the root further than this fraction of the height from the reference's root.
 FALL_DISTANCE = 0.2
-#: Steps between two shares of the root's PD correction among the floor contacts (0: none).
+#: Steps between two control updates (the contact share of the root's demand, the legs'
+#: offsets).
 FEEDBACK_EVERY = 4
-#: Which of the root PD's six components are shared (the vertical force: sharing the
-#: horizontal ones too let walks drift away, 126 mm MPJPE on Bandai walk_feminine).
+#: Which of the root PD's six components are asked of the contacts (the vertical force: the
+#: horizontal ones are delivered by the legs' offsets, :data:`LEG_GAIN`; asked of the
+#: contacts too they let walks drift away).
 FEEDBACK_AXES = np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
-#: The share falls to 0 as the root's error grows to this fraction of the height.
+#: The PD part of the share falls to 0 as the root's error grows to this fraction of the height.
 SHARE_OFF = 0.03
+#: Share of the root's position error a standing leg takes per control update into its hip
+#: and knee targets (integrated: the legs carry the root where the reference's is).
+LEG_GAIN = 0.05
+#: Per control update, the offset of a leg in the air keeps this share.
+LEG_FADE = 0.8
+#: Longest horizontal and vertical shifts of the root against a foot the legs take, per
+#: height (vertically little: a clip whose feet stand on its floor needs none).
+LEG_SHIFT_MAX = 0.02
+LEG_LIFT_MAX = 0.003
+#: Damping of the legs' least squares (m^2).
+LEG_DAMPING = 1e-3
 
 
 @dataclass(frozen=True, eq=False)
@@ -179,7 +192,8 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
     data = mujoco.MjData(model)
     T, fps, dt = motion.n_frames, motion.fps, float(model.opt.timestep)
     qref, vref, aref, starts = reference_state(motion, sim)
-    ff = feedforward_torques(sim, qref, vref, aref, fps) if feedforward else np.zeros_like(vref)
+    ff = feedforward_torques(sim, qref, vref, aref, fps, plan_contacts=False) \
+        if feedforward else np.zeros_like(vref)
     nb = len(sim.balls)
     qa, _ = _ball_adr(model, nb)  # the ball dofs are 6..nv-1, in order
     kp, kd = sim.kp, sim.kd
@@ -196,8 +210,8 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
     q_steps[:, qa] = (qb_steps / np.linalg.norm(qb_steps, axis=2, keepdims=True)).reshape(S, -1)
     q_steps[:, 3:7] /= np.linalg.norm(q_steps[:, 3:7], axis=1, keepdims=True)
     ctrl_ff = f_steps[:, 6:] + kd_b * v_steps[:, 6:]
-    # the residual's feed-forward: what the planned contacts cannot supply, plus kd x v_ref
-    # (the -kd x v part is the root's implicit damping)
+    # the root's inverse dynamics (less what the contacts take, each control update) plus
+    # kd x v_ref (the -kd x v part is the root's implicit damping)
     root_ff = f_steps[:, :6] + kd[:6] * v_steps[:, :6]
     kp_root = kp[:6]
     err = np.zeros(model.nv)
@@ -216,11 +230,24 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
     fall_m = FALL_DISTANCE * sim.height_m
 
     feet = np.flatnonzero(side_of >= 0)
+    cg, planned, _ = planned_contacts(sim, qref, fps)
+    cgeoms_idx = np.arange(len(cg.geoms))
+    k_of_geom = np.full(model.ngeom, -1)
+    k_of_geom[cg.geoms] = cgeoms_idx
+    plan_frame = np.minimum(np.round(pos_f).astype(int), T - 1)
+    legs = _leg_chains(model, sim)
+    cside = side_of[cg.geoms]
+    leg_off = np.zeros(model.nv - 6)
+    leg_shift = np.zeros((len(legs), 3))
+    leg_cap_m = (LEG_SHIFT_MAX * sim.height_m, LEG_LIFT_MAX * sim.height_m)
 
     def reset(k: int) -> None:
         """Start from the reference at frame k, lifted out of the floor (a sole below it would
         start with a kick of several body weights)."""
         data.qpos[:], data.qvel[:] = qref[k], vref[k]
+        leg_off[:] = 0.0
+        leg_shift[:] = 0.0
+        share[:] = 0.0
         mujoco.mj_kinematics(model, data)
         if feet.size:
             low = float((data.geom_xpos[feet, 2] - model.geom_size[feet, 0]).min())
@@ -249,23 +276,30 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
             q, v = data.qpos, data.qvel
             # PD errors of every dof in one call: world position and local rotation vectors
             mujoco.mj_differentiatePos(model, err, 1.0, q, q_steps[s])
-            data.ctrl[:] = kp_b * err[6:] + ctrl_ff[s]
+            control = s % FEEDBACK_EVERY == 0
+            if control:
+                on = np.flatnonzero(data.contact.geom[: data.ncon] == floor)
+                touching = data.contact.geom[on // 2, 1 - on % 2]
+                fp = planned[plan_frame[s]]
+                reach = [float(cg.lowest(data, np.flatnonzero(fp & (cside == k)))[:, 2].min()) - sim.floor_m
+                         if np.any(fp & (cside == k)) else None for k in range(len(legs))]
+                _leg_offsets(model, data, legs, side_of[touching], q_steps[s, :3] - q[:3], reach,
+                             leg_shift, leg_cap_m, leg_off, jacp)
+            data.ctrl[:] = kp_b * (err[6:] + leg_off) + ctrl_ff[s]
             if residual:
-                if FEEDBACK_EVERY and s % FEEDBACK_EVERY == 0:
+                if control:
                     share[:] = 0.0
-                    on = np.flatnonzero(data.contact.geom[: data.ncon] == floor)
-                    # legs that cannot deliver it let the root drift: the further the root is
-                    # from the reference, the less of the correction is theirs
-                    trust = 1.0 - np.sqrt(err[0] ** 2 + err[1] ** 2 + err[2] ** 2) / share_off_m
-                    if on.size and trust > 0:
-                        # the root's PD correction, as far as the legs can push it through the
-                        # floor contacts: joint torques, not residual
-                        k = on // 2
-                        other = data.contact.geom[k, 1 - on % 2]
-                        w_fb = (kp_root * err[:6] + kd[:6] * (v_steps[s, :6] - v[:6])) * FEEDBACK_AXES
-                        share[:] = trust * contact_share(model, data, data.contact.pos[k],
-                                                         model.geom_bodyid[other], w_fb,
-                                                         sim.height_m, jacp)
+                    # the root's inverse dynamics and (the vertical force of) its PD, as far as
+                    # the planned and the touching contacts can push them: joint torques, not
+                    # residual; the PD part less the further the root strays (legs that
+                    # cannot deliver it let the root drift)
+                    ks = np.flatnonzero(fp | np.isin(cgeoms_idx, k_of_geom[touching]))
+                    if ks.size:
+                        trust = max(0.0, 1.0 - np.sqrt(err[0] ** 2 + err[1] ** 2 + err[2] ** 2) / share_off_m)
+                        w_fb = f_steps[s, :6] + trust * FEEDBACK_AXES * (
+                            kp_root * err[:6] + kd[:6] * (v_steps[s, :6] - v[:6]))
+                        share[:] = contact_share(model, data, cg.lowest(data, ks), cg.bodies[ks],
+                                                 w_fb, sim.height_m, jacp)
                 data.ctrl[:] -= share[6:]
                 data.qfrc_applied[:6] = kp_root * err[:6] + root_ff[s] - share[:6]
             if recording:
@@ -291,6 +325,67 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
                       residual_torque_nm=res_out[:, 3:], grf_n=grf, zmp_m=zmp,
                       zmp_outside_m=zmp_out, joint_torque_nm=tau_out, falls=tuple(falls),
                       mass_kg=sim.mass_kg, sim=sim)
+
+
+def _leg_chains(model, sim) -> list:
+    """Per side with a foot: (ankle body id, dof addresses of the hip-to-knee chain above it)."""
+    import mujoco
+
+    out = []
+    for side in ("left", "right"):
+        feet = [j for j, seg in sim.segments.items() if seg == f"{side}_foot"]
+        if not feet:
+            continue
+        sk = sim.skeleton
+        ankle = min(feet)  # BVH order: the ankle comes before its toe
+        dofs = []
+        x = int(sk.parents[ankle])
+        while x >= 0 and x != sim.root:
+            if x in sim.balls and sim.segments.get(x, "").startswith(side):
+                k = sim.balls.index(x)
+                a = int(model.jnt_dofadr[k + 1])
+                dofs += [a, a + 1, a + 2]
+            x = int(sk.parents[x])
+        if dofs:
+            out.append((mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, sim.body_name(ankle)),
+                        np.array(sorted(dofs))))
+    return out
+
+
+def _leg_offsets(model, data, legs, sides_on, root_err, reach, shift, cap_m, out, jacp) -> None:
+    """Update the legs' shifts of the root against the foot (``shift``, (legs, 3), world m) and
+    their joint-target offsets (``out``, (nv-6,), rad: damped least squares of the shift on
+    the ankle's position Jacobian over the hip-to-knee dofs).
+
+    A leg whose foot touches the floor takes :data:`LEG_GAIN` of the root's error
+    (``root_err``, world m) into its shift, so that the legs, not the residual, carry the root
+    to the reference's through the standing foot; a leg whose foot is planned on the floor but
+    does not touch it reaches down by that share of its height above the floor (``reach``, m,
+    None when not planned); any other leg's shift fades (:data:`LEG_FADE`). A shift is at most
+    ``cap_m`` long: the legs absorb foot-placement errors of a few cm, not a clip lowered into
+    the floor or a root that drifts away from its feet (the residual's part).
+    """
+    import mujoco
+
+    for k, (b, dofs) in enumerate(legs):
+        on = bool(np.any(sides_on == k))
+        if on:
+            shift[k] -= LEG_GAIN * root_err
+        elif reach[k] is not None:
+            shift[k, 2] -= LEG_GAIN * max(reach[k], 0.0)
+        else:
+            shift[k] *= LEG_FADE
+        n = float(np.linalg.norm(shift[k, :2]))
+        if n > cap_m[0]:
+            shift[k, :2] *= cap_m[0] / n
+        shift[k, 2] = min(max(shift[k, 2], -cap_m[1]), cap_m[1])
+        n = float(np.linalg.norm(shift[k]))
+        if n < 1e-9:
+            out[dofs - 6] = 0.0
+            continue
+        mujoco.mj_jacBody(model, data, jacp, None, b)
+        J = jacp[:, dofs]
+        out[dofs - 6] = J.T @ np.linalg.solve(J @ J.T + LEG_DAMPING * np.eye(3), shift[k])
 
 
 def _contacts(model, data, floor, side_of, wrench, t, grf, zmp, zmp_out, f6, bw) -> None:
