@@ -47,6 +47,8 @@ FEEDBACK_EVERY = 4
 FEEDBACK_AXES = np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
 #: The PD part of the share falls to 0 as the root's error grows to this fraction of the height.
 SHARE_OFF = 0.03
+#: The root's position gain grows as 1 + (error / (this x height))^2.
+ROOT_STIFFEN = 0.03
 #: Share of the root's position error a standing leg takes per control update into its hip
 #: and knee targets (integrated: the legs carry the root where the reference's is).
 LEG_GAIN = 0.05
@@ -56,6 +58,7 @@ LEG_FADE = 0.8
 #: height (vertically little: a clip whose feet stand on its floor needs none).
 LEG_SHIFT_MAX = 0.02
 LEG_LIFT_MAX = 0.003
+LEG_REACH_MAX = 0.02
 #: Damping of the legs' least squares (m^2).
 LEG_DAMPING = 1e-3
 
@@ -213,7 +216,9 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
     # the root's inverse dynamics (less what the contacts take, each control update) plus
     # kd x v_ref (the -kd x v part is the root's implicit damping)
     root_ff = f_steps[:, :6] + kd[:6] * v_steps[:, :6]
-    kp_root = kp[:6]
+    kp_root = kp[:6].copy()
+    kp_root0 = kp[:6].copy()
+    stiffen_m = ROOT_STIFFEN * sim.height_m
     err = np.zeros(model.nv)
     share = np.zeros(model.nv)
     share_off_m = SHARE_OFF * sim.height_m
@@ -239,7 +244,7 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
     cside = side_of[cg.geoms]
     leg_off = np.zeros(model.nv - 6)
     leg_shift = np.zeros((len(legs), 3))
-    leg_cap_m = (LEG_SHIFT_MAX * sim.height_m, LEG_LIFT_MAX * sim.height_m)
+    leg_cap_m = (LEG_SHIFT_MAX * sim.height_m, LEG_LIFT_MAX * sim.height_m, LEG_REACH_MAX * sim.height_m)
 
     def reset(k: int) -> None:
         """Start from the reference at frame k, lifted out of the floor (a sole below it would
@@ -287,6 +292,10 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
                              leg_shift, leg_cap_m, leg_off, jacp)
             data.ctrl[:] = kp_b * (err[6:] + leg_off) + ctrl_ff[s]
             if residual:
+                # the root's spring stiffens with its error: soft while the legs carry the root,
+                # firm once it strays (a body that cannot follow is held near the reference)
+                e2 = (err[0] ** 2 + err[1] ** 2 + err[2] ** 2) / (stiffen_m * stiffen_m)
+                kp_root[:3] = kp_root0[:3] * (1.0 + e2)
                 if control:
                     share[:] = 0.0
                     # the root's inverse dynamics and (the vertical force of) its PD, as far as
@@ -378,7 +387,7 @@ def _leg_offsets(model, data, legs, sides_on, root_err, reach, shift, cap_m, out
         n = float(np.linalg.norm(shift[k, :2]))
         if n > cap_m[0]:
             shift[k, :2] *= cap_m[0] / n
-        shift[k, 2] = min(max(shift[k, 2], -cap_m[1]), cap_m[1])
+        shift[k, 2] = min(max(shift[k, 2], -cap_m[2]), cap_m[1])
         n = float(np.linalg.norm(shift[k]))
         if n < 1e-9:
             out[dofs - 6] = 0.0
