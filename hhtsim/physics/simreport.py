@@ -69,8 +69,10 @@ def simulation_report(reference: Motion, result: Simulation, *, source: str = "m
         Seconds of compute the simulation took (reported per second of motion).
     """
     sim = result.sim
-    ref = reference.replace(skeleton=sim.skeleton)
-    g, loc = mpjpe_mm(ref, result.motion, sim.segments)
+    # both on the clip's own skeleton (the simulated motion is written on it): a shipped model's
+    # skeleton may place the hips elsewhere (Bandai's world-placement OFFSETs), which would
+    # read as metres of tracking error
+    g, loc = mpjpe_mm(reference, result.motion.replace(skeleton=reference.skeleton), sim.segments)
     bw = result.body_weight_n
     f = np.linalg.norm(result.residual_force_n, axis=1)
     tq = np.linalg.norm(result.residual_torque_nm, axis=1)
@@ -94,7 +96,7 @@ def simulation_report(reference: Motion, result: Simulation, *, source: str = "m
         "model": {"bodies": int(sim.model().nbody - 1), "merged_joints": len(sim.merged),
                   "mass_kg": float(sim.mass_kg), "height_m": float(sim.height_m),
                   "timestep_s": float(sim.model().opt.timestep), "integrator": "implicitfast",
-                  "floor_m": float(sim.floor_m)},
+                  "floor_m": float(sim.floor_m), "floor": str(sim.build.get("floor", "model"))},
         "performed": bool(np.median(g) <= PERFORMED_MM and not result.falls),
         "falls": [{"time_s": t, "cause": c} for t, c in result.falls],
         "tracking_mm": {"global": _stats(g), "local": _stats(loc)},
