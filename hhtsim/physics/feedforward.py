@@ -110,8 +110,8 @@ def _cone_basis(mu: float) -> np.ndarray:
 _BASIS = _cone_basis(CONE_FRICTION)
 
 
-def contact_share(model, data, points: np.ndarray, bodies, wrench: np.ndarray, height_m: float,
-                  jacp: np.ndarray | None = None) -> np.ndarray:
+def contact_share(model, data, points: np.ndarray, bodies, wrench: np.ndarray,
+                  height_m: float) -> np.ndarray:
     """(nv,) generalised force of the floor contact forces that best supply a root wrench.
 
     Parameters
@@ -134,16 +134,21 @@ def contact_share(model, data, points: np.ndarray, bodies, wrench: np.ndarray, h
     import mujoco
     from scipy.optimize import nnls
 
-    jacp = np.zeros((3, model.nv)) if jacp is None else jacp
-    jts = []
-    for p, b in zip(points, bodies):
-        mujoco.mj_jac(model, data, jacp, None, p, int(b))
-        jts.append(jacp.T @ _BASIS.T)  # (nv, 4): each cone edge's generalised force
-    E = np.concatenate(jts, axis=1)
+    K = len(points)
+    J = np.empty((K, 3, model.nv))
+    for k in range(K):
+        mujoco.mj_jac(model, data, J[k], None, points[k], int(bodies[k]))
+    # (nv, 4K): each cone edge's generalised force, contact by contact
+    E = np.einsum("kcn,ec->nke", J, _BASIS).reshape(model.nv, 4 * K)
     wrow = np.concatenate([np.ones(3), np.full(3, TORQUE_WEIGHT / height_m)])
     n = E.shape[1]
-    A = np.vstack([E[:6] * wrow[:, None], np.sqrt(_REG) * np.eye(n)])
-    beta, _ = nnls(A, np.concatenate([wrench * wrow, np.zeros(n)]), maxiter=50 * n)
+    A6 = E[:6] * wrow[:, None]
+    # the ridge solution without the sign constraints (a 6 x 6 solve) is the answer when no
+    # weight comes out negative (the problem is convex); else non-negative least squares
+    beta = A6.T @ np.linalg.solve(A6 @ A6.T + _REG * np.eye(6), wrench * wrow)
+    if beta.min() < 0:
+        A = np.vstack([A6, np.sqrt(_REG) * np.eye(n)])
+        beta, _ = nnls(A, np.concatenate([wrench * wrow, np.zeros(n)]), maxiter=50 * n)
     return E @ beta
 
 
@@ -236,7 +241,6 @@ def feedforward_torques(sim, qpos: np.ndarray, qvel: np.ndarray, qacc: np.ndarra
     flags = model.opt.disableflags
     model.opt.disableflags = flags | int(mujoco.mjtDisableBit.mjDSBL_CONTACT)
     out = np.empty_like(qvel)
-    jacp = np.zeros((3, model.nv))
     try:
         for t in range(T):
             data.qpos[:], data.qvel[:], data.qacc[:] = qpos[t], qvel[t], qacc[t]
@@ -246,7 +250,7 @@ def feedforward_torques(sim, qpos: np.ndarray, qvel: np.ndarray, qacc: np.ndarra
                 ks = np.flatnonzero(near[t])
                 if ks.size:
                     tau -= contact_share(model, data, low[t, ks], cg.bodies[ks], tau[:6],
-                                         sim.height_m, jacp)
+                                         sim.height_m)
             out[t] = tau
     finally:
         model.opt.disableflags = flags

@@ -286,10 +286,14 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
                 on = np.flatnonzero(data.contact.geom[: data.ncon] == floor)
                 touching = data.contact.geom[on // 2, 1 - on % 2]
                 fp = planned[plan_frame[s]]
-                reach = [float(cg.lowest(data, np.flatnonzero(fp & (cside == k)))[:, 2].min()) - sim.floor_m
-                         if np.any(fp & (cside == k)) else None for k in range(len(legs))]
-                _leg_offsets(model, data, legs, side_of[touching], q_steps[s, :3] - q[:3], reach,
-                             leg_shift, leg_cap_m, leg_off, jacp)
+                low = cg.lowest(data)
+                sides_on = side_of[touching]
+                reach = []
+                for k in range(len(legs)):
+                    mine = fp & (cside == k)
+                    reach.append(float(low[mine, 2].min()) - sim.floor_m if mine.any() else None)
+                _leg_offsets(model, data, legs, [bool((sides_on == k).any()) for k in range(len(legs))],
+                             q_steps[s, :3] - q[:3], reach, leg_shift, leg_cap_m, leg_off, jacp)
             data.ctrl[:] = kp_b * (err[6:] + leg_off) + ctrl_ff[s]
             if residual:
                 # the root's spring stiffens with its error: soft while the legs carry the root,
@@ -302,13 +306,16 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
                     # the planned and the touching contacts can push them: joint torques, not
                     # residual; the PD part less the further the root strays (legs that
                     # cannot deliver it let the root drift)
-                    ks = np.flatnonzero(fp | np.isin(cgeoms_idx, k_of_geom[touching]))
+                    cand = fp.copy()
+                    kt = k_of_geom[touching]
+                    cand[kt[kt >= 0]] = True
+                    ks = np.flatnonzero(cand)
                     if ks.size:
                         trust = max(0.0, 1.0 - np.sqrt(err[0] ** 2 + err[1] ** 2 + err[2] ** 2) / share_off_m)
                         w_fb = f_steps[s, :6] + trust * FEEDBACK_AXES * (
                             kp_root * err[:6] + kd[:6] * (v_steps[s, :6] - v[:6]))
-                        share[:] = contact_share(model, data, cg.lowest(data, ks), cg.bodies[ks],
-                                                 w_fb, sim.height_m, jacp)
+                        share[:] = contact_share(model, data, low[ks], cg.bodies[ks], w_fb,
+                                                 sim.height_m)
                 data.ctrl[:] -= share[6:]
                 data.qfrc_applied[:6] = kp_root * err[:6] + root_ff[s] - share[:6]
             if recording:
@@ -361,12 +368,25 @@ def _leg_chains(model, sim) -> list:
     return out
 
 
-def _leg_offsets(model, data, legs, sides_on, root_err, reach, shift, cap_m, out, jacp) -> None:
+def _solve_spd3(A: np.ndarray, lam: float, b: np.ndarray) -> np.ndarray:
+    """x of (A + lam I) x = b for a 3 x 3 symmetric A (Cramer's rule in floats: a numpy solve
+    call costs more than the arithmetic)."""
+    a, bb, c = float(A[0, 0]) + lam, float(A[0, 1]), float(A[0, 2])
+    d, e, f = float(A[1, 1]) + lam, float(A[1, 2]), float(A[2, 2]) + lam
+    c00, c01, c02 = d * f - e * e, c * e - bb * f, bb * e - c * d
+    c11, c12, c22 = a * f - c * c, bb * c - a * e, a * d - bb * bb
+    det = a * c00 + bb * c01 + c * c02
+    x, y, z = float(b[0]), float(b[1]), float(b[2])
+    return np.array([c00 * x + c01 * y + c02 * z, c01 * x + c11 * y + c12 * z,
+                     c02 * x + c12 * y + c22 * z]) / det
+
+
+def _leg_offsets(model, data, legs, on, root_err, reach, shift, cap_m, out, jacp) -> None:
     """Update the legs' shifts of the root against the foot (``shift``, (legs, 3), world m) and
     their joint-target offsets (``out``, (nv-6,), rad: damped least squares of the shift on
     the ankle's position Jacobian over the hip-to-knee dofs).
 
-    A leg whose foot touches the floor takes :data:`LEG_GAIN` of the root's error
+    A leg whose foot touches the floor (``on[k]``) takes :data:`LEG_GAIN` of the root's error
     (``root_err``, world m) into its shift, so that the legs, not the residual, carry the root
     to the reference's through the standing foot; a leg whose foot is planned on the floor but
     does not touch it reaches down by that share of its height above the floor (``reach``, m,
@@ -377,8 +397,7 @@ def _leg_offsets(model, data, legs, sides_on, root_err, reach, shift, cap_m, out
     import mujoco
 
     for k, (b, dofs) in enumerate(legs):
-        on = bool(np.any(sides_on == k))
-        if on:
+        if on[k]:
             shift[k] -= LEG_GAIN * root_err
         elif reach[k] is not None:
             shift[k, 2] -= LEG_GAIN * max(reach[k], 0.0)
@@ -394,7 +413,7 @@ def _leg_offsets(model, data, legs, sides_on, root_err, reach, shift, cap_m, out
             continue
         mujoco.mj_jacBody(model, data, jacp, None, b)
         J = jacp[:, dofs]
-        out[dofs - 6] = J.T @ np.linalg.solve(J @ J.T + LEG_DAMPING * np.eye(3), shift[k])
+        out[dofs - 6] = J.T @ _solve_spd3(J @ J.T, LEG_DAMPING, shift[k])
 
 
 def _contacts(model, data, floor, side_of, wrench, t, grf, zmp, zmp_out, f6, bw) -> None:
