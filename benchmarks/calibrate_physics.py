@@ -99,7 +99,7 @@ def _limit(values: np.ndarray, key: str) -> float:
     from hhtsim.physics.thresholds import DEFAULT_MARGINS
 
     q = float(np.percentile(values, QUANTILE))
-    return round_up(max(MARGIN * q, q + DEFAULT_MARGINS[key]))
+    return round_up(max(MARGIN * q, q + DEFAULT_MARGINS.get(key, 0.0)))
 
 
 def calibrate(rows: list[dict], keys) -> tuple[dict, dict]:

@@ -58,22 +58,37 @@ def blend_simulate_step(args, result, written) -> None:
     print(f"\nsimulation of the blend: {paths['line']}")
 
 
-def simulation_group(report, motion, body, *, source: str):
-    """(the quality report with its ``simulation`` group, a summary line) for ``check --simulate``."""
-    import dataclasses
-
+def simulation_group(report, motion, body, *, source: str, sources=(), source_names=()):
+    """(the quality report with its gated ``simulation`` group, a summary line) for
+    ``check --simulate`` (:func:`hhtsim.physics.simgate.with_simulation`; with ``sources``,
+    Motions on the body's skeleton, the relative gate)."""
+    from ..motion.groups import detect_naming
+    from ..physics.simgate import GATE_FLOOR, with_simulation
     from ..physics.simmodel import build_sim_model
     from ..physics.simreport import simulation_report, simulation_summary
     from ..physics.simulate import simulate
 
-    sim = build_sim_model(motion, humanoid=body)
-    t0 = time.perf_counter()
-    result = simulate(motion, sim)
-    rep = simulation_report(motion, result, source=source, compute_s=time.perf_counter() - t0)
-    line = (f"MPJPE median {rep['tracking_mm']['global']['median']:.1f} mm, residual force RMS "
-            f"{rep['residual_force']['pct_body_weight']['rms']:.1f} % of body weight "
-            f"(p95 {rep['residual_force']['pct_body_weight']['p95']:.1f} %)")
-    return dataclasses.replace(report, simulation=simulation_summary(rep)), line
+    def perform(m, name):
+        sim = build_sim_model(m, humanoid=body, floor=GATE_FLOOR)
+        t0 = time.perf_counter()
+        result = simulate(m, sim)
+        return simulation_report(m, result, source=name, compute_s=time.perf_counter() - t0)
+
+    rep = perform(motion, source)
+    srcs = []
+    for m, name in zip(sources, source_names):
+        with InFile(name):
+            srcs.append(simulation_summary(perform(m, name)))
+    gated = with_simulation(report, simulation_summary(rep), sources=srcs or None,
+                            family=detect_naming(body.skeleton))
+    g = gated.simulation
+    kind = "relative to the sources" if srcs else "for 1.70 m"
+    line = (f"{g['verdict'].upper()}  MPJPE median {rep['tracking_mm']['global']['median']:.1f} mm, "
+            f"residual force RMS {rep['residual_force']['pct_body_weight']['rms']:.1f} % of body weight "
+            f"(p95 {rep['residual_force']['pct_body_weight']['p95']:.1f} %; limits "
+            f"{g['limits']['sim_residual_force_rms_pct_bw']:.3g} %, "
+            f"{g['limits']['sim_mpjpe_global_median_mm']:.3g} mm {kind})")
+    return gated, line
 
 
 def _simulate_and_write(motion, sim, out, *, source: str, residual: bool, plot: bool,

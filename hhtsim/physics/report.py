@@ -116,7 +116,9 @@ class QualityReport:
         Height, mass, model sha256 and how it was built.
     simulation : Mapping
         Optional (``hhtsim check --simulate``): the physics simulation's figures
-        (:func:`hhtsim.physics.simreport.simulation_summary`); informational, not in the verdict.
+        (:func:`hhtsim.physics.simreport.simulation_summary`) with its gated ``metrics``,
+        ``limits`` and ``verdict`` (:func:`hhtsim.physics.simgate.with_simulation`); a figure
+        over its limit is among the failures (``"gate": "simulation"``).
     """
 
     fingerprint: Mapping
