@@ -147,16 +147,89 @@ def test_cli_simulate_bad_input_is_one_line_exit_2(tmp_path, capsys):
 
 
 
-def test_check_simulate_adds_the_simulation_group_to_the_report(tmp_path, capsys):
+def test_check_simulate_gates_the_simulation_group(tmp_path, capsys):
     from hhtsim.physics.report import read_report
+    from hhtsim.physics.simgate import SIMULATION_LIMITS, simulation_limits
 
     walk = real_bvh("bandai/dataset-1_walk_normal_001.bvh")
     out = tmp_path / "q.json"
-    assert main(["check", str(walk), "--simulate", "--report", str(out), "-q"]) == 0
-    assert "simulation   MPJPE median" in capsys.readouterr().out
-    sim = loads_strict(out.read_text())["simulation"]
+    rc = main(["check", str(walk), "--simulate", "--report", str(out), "-q"])
+    text = capsys.readouterr().out
+    assert "simulation   PASS" in text
+    rep = loads_strict(out.read_text())
+    sim = rep["simulation"]
     assert sim["tracking_mm"]["global"]["median"] > 0 and "per_frame" not in sim
+    assert sim["verdict"] == "pass" and sim["limits"] == simulation_limits("bandai")
+    assert set(sim["metrics"]) == set(SIMULATION_LIMITS)
+    assert not [f for f in rep["failures"] if f.get("gate") == "simulation"]
+    assert rc == (0 if rep["verdict"] == "pass" else 1)
     assert read_report(out).simulation["residual"] is True
+
+
+def test_check_simulate_with_a_source_gates_what_the_file_adds(tmp_path, capsys):
+    from hhtsim.io.bvh import write_bvh
+
+    m = _clip("bandai/dataset-1_walk_normal_001.bvh", 2.0)
+    walk = write_bvh(m, tmp_path / "walk.bvh")
+    low = write_bvh(shift_floor(m, -0.05), tmp_path / "lowered.bvh")
+    out = tmp_path / "q.json"
+    main(["check", str(low), "--simulate", "--source", str(walk), "--report", str(out), "-q"])
+    assert "relative to the sources" in capsys.readouterr().out
+    rep = loads_strict(out.read_text())
+    sim = rep["simulation"]
+    assert sim["verdict"] == "fail" and len(sim["source_metrics"]) == 1
+    bad = [f for f in rep["failures"] if f.get("gate") == "simulation relative"]
+    assert bad and all(f["value"] > f["limit"] > f["source"] for f in bad)
+
+
+def test_a_simulation_figure_over_its_limit_fails_the_verdict():
+    from hhtsim.physics.check import check_motion
+    from hhtsim.physics.simgate import simulation_metrics, with_simulation
+
+    m = demo_motion(1.0)
+    report = check_motion(m, progress=False, dynamics=False)
+    summary = {"residual_force": {"pct_body_weight": {"rms": 250.0}},
+               "tracking_mm": {"global": {"median": 17.0}}, "model": {"height_m": 1.70}}
+    assert simulation_metrics(summary) == {"sim_residual_force_rms_pct_bw": 250.0,
+                                           "sim_mpjpe_global_median_mm": 17.0}
+    gated = with_simulation(report, summary)
+    assert gated.verdict == "fail" and gated.simulation["verdict"] == "fail"
+    assert [f["metric"] for f in gated.failures if f["gate"] == "simulation"] == ["sim_residual_force_rms_pct_bw"]
+    assert report.simulation == {} and len(gated.failures) == len(report.failures) + 1  # input unchanged
+    ok = with_simulation(report, {**summary, "residual_force": {"pct_body_weight": {"rms": 1.0}}})
+    assert ok.verdict == report.verdict and ok.simulation["verdict"] == "pass"
+
+
+def test_repair_method_simulate_writes_the_projected_motion_and_its_deviation(tmp_path, capsys):
+    from hhtsim.io.bvh import write_bvh
+
+    walk = write_bvh(_clip("bandai/dataset-1_walk_normal_001.bvh", 2.0), tmp_path / "walk.bvh")
+    out, rep = tmp_path / "fixed.bvh", tmp_path / "r.json"
+    assert main(["repair", str(walk), "-o", str(out), "--method", "simulate", "--report", str(rep),
+                 "-q"]) == 0
+    assert "MPJPE against the input median" in capsys.readouterr().out
+    fixed, src = read_bvh(out), read_bvh(walk)
+    assert fixed.values.shape == src.values.shape and fixed.skeleton == src.skeleton
+    r = loads_strict(rep.read_text())["repair"]
+    assert r["method"] == "simulate" and r["deviation"]["mpjpe_global_mm"]["median"] > 0
+    assert r["displacement"]["max_mm"] > 0 and r["simulation"]["residual"] is True
+    one_line_error(capsys, main(["repair", str(walk), "-o", str(tmp_path / "x.bvh"), "--method",
+                                 "simulate", "--source", str(walk)]), "--source")
+    assert not (tmp_path / "x.bvh").exists()
+
+
+def test_the_floor_is_the_clip_s_own_unless_asked_for_the_model_s():
+    from hhtsim.errors import ParameterError
+
+    m = _clip("bandai/dataset-1_walk_normal_001.bvh", 2.0)
+    body = build_sim_model(m).humanoid
+    clean = build_sim_model(m, humanoid=body)
+    raised = build_sim_model(shift_floor(m, 0.05), humanoid=body)
+    assert raised.floor_m - clean.floor_m == pytest.approx(0.05, abs=0.003)
+    assert build_sim_model(shift_floor(m, 0.05), humanoid=body, floor="model").floor_m == \
+        pytest.approx(body.build.get("sole_offset_m", 0.0))
+    with pytest.raises(ParameterError, match="floor"):
+        build_sim_model(m, floor="ground")
 
 
 @pytest.mark.parametrize("name", ["bandai/dataset-1_walk_normal_001.bvh", "cmu/005_02.bvh", "demo"])
@@ -172,3 +245,22 @@ def test_the_state_mapping_round_trips_the_reference(name):
     qpos, _, _, _ = reference_state(m.replace(skeleton=sim.skeleton), sim)
     back = _to_motion(m.replace(skeleton=sim.skeleton), sim, qpos)
     assert np.abs(forward_kinematics(back) - forward_kinematics(m)).max() < 1e-6
+
+
+def test_the_report_measures_on_the_clip_s_own_skeleton():
+    """bandai1 files place the hips in the room (a 4.5 m OFFSET) where the shipped Bandai
+    model's skeleton does not: the report's MPJPE is the one on the clip's skeleton, not
+    metres of placement difference (it read 897 mm on run_old, 55 mm tracked)."""
+    from conftest import DATA_DIR
+
+    placed = DATA_DIR.parent / "corpus" / "bandai1" / "run_old.bvh"
+    if not placed.is_file():
+        pytest.skip(f"{placed} not found: this needs ../shared/corpus")
+    m = drop_rest_frame(read_bvh(placed))
+    m = m.with_values(m.values[: int(1.0 * m.fps)])
+    sim = build_sim_model(m)
+    r = simulate(m, sim, progress=False)
+    g, _ = mpjpe_mm(m, r.motion, sim.segments)
+    rep = simulation_report(m, r)
+    assert rep["tracking_mm"]["global"]["median"] == pytest.approx(float(np.median(g)))
+    assert rep["tracking_mm"]["global"]["median"] < 100.0

@@ -33,8 +33,9 @@ def register(sub) -> None:
                    help="draw the findings frame by frame (feet, skating, floor, self-penetration, "
                         "root force) with the limits")
     c.add_argument("--simulate", action="store_true",
-                   help="also perform the clip on the simulated humanoid (hhtsim simulate) and add "
-                        "its figures to the report as the 'simulation' group (not in the verdict)")
+                   help="also perform the clip on the simulated humanoid (hhtsim simulate, seconds "
+                        "per second of motion) and gate its residual force and tracking error as "
+                        "the report's 'simulation' group (in the verdict)")
     c.set_defaults(func=_cmd_check)
 
     r = sub.add_parser(
@@ -48,6 +49,10 @@ def register(sub) -> None:
     r.add_argument("--no-self", action="store_true", help="leave self-penetration alone")
     r.add_argument("--lock-sliding", action="store_true",
                    help="also lock feet that stay on the floor while sliding too fast to count as contacts")
+    r.add_argument("--method", choices=("kinematic", "simulate"), default="kinematic",
+                   help="kinematic (default): plants locked, leg IK, grounding, limbs out of the "
+                        "body; simulate: the physics-projected motion (the clip as the simulated "
+                        "humanoid performs it, residual on), its deviation from the input reported")
     r.set_defaults(func=_cmd_repair)
 
     m = sub.add_parser("model", help="MuJoCo humanoids for BVH skeletons")
@@ -147,7 +152,8 @@ def _cmd_check(args) -> int:
         from .simulate import simulation_group
 
         with InFile(args.file):
-            report, line = simulation_group(report, motion, body, source=str(args.file))
+            report, line = simulation_group(report, motion, body, source=str(args.file),
+                                            sources=sources, source_names=args.source)
     print(_frames_line(args.file, motion))
     print(report.format_summary())
     if getattr(args, "simulate", False):
@@ -166,6 +172,8 @@ def _cmd_repair(args) -> int:
     from ..io.bvh import write_bvh
     from ..physics.repair import repair
 
+    if args.method == "simulate":
+        return _cmd_repair_simulate(args)
     motion, body, th, sources = _prepare(args)
     for src, m in zip(args.source, sources):
         if m.n_frames != motion.n_frames:
@@ -192,12 +200,50 @@ def _cmd_repair(args) -> int:
     return 0
 
 
+def _cmd_repair_simulate(args) -> int:
+    """``repair --method simulate``: the physics-projected motion, its deviation reported."""
+    from ..io.bvh import write_bvh
+    from ..physics.change import format_change
+    from ..physics.simrepair import simulate_repair
+
+    for flag, given in (("--source", bool(args.source)), ("--lock-sliding", args.lock_sliding),
+                        ("--no-self", args.no_self)):
+        if given:
+            raise ParameterError(f"{flag} applies to --method kinematic only (the simulation "
+                                 "performs the whole clip)")
+    motion, body, th, _ = _prepare(args)
+    with InFile(args.file):
+        fixed, info = simulate_repair(motion, body, th, dynamics=not args.no_dynamics,
+                                      progress=not args.quiet)
+        write_bvh(fixed, args.output)
+    print(_frames_line(args.file, motion, written=args.output))
+    dev, sim = info["deviation"], info["simulation"]
+    print(f"repair       physics-projected (simulated, residual on): MPJPE against the input median "
+          f"{dev['mpjpe_global_mm']['median']:.1f} mm, p95 {dev['mpjpe_global_mm']['p95']:.1f} mm, max "
+          f"{dev['mpjpe_global_mm']['max']:.1f} mm (root-relative median "
+          f"{dev['mpjpe_local_mm']['median']:.1f} mm); residual force RMS "
+          f"{sim['residual_force']['pct_body_weight']['rms']:.1f} % of body weight")
+    print(format_change(info))
+    b, a = info["before"], info["after"]
+    for k, label in (("skating_total_m", "skating total m"), ("ground_penetration_max_mm", "floor penetration max mm"),
+                     ("floating_mean_mm", "floating mm"), ("penalty", "penalty")):
+        print(f"  {label:26s} {b[k]:10.4g} -> {a[k]:10.4g}")
+    print(f"wrote {args.output}")
+    print(info["report"].format_summary())
+    if args.report:
+        _write_repaired_report(args.report, info)
+        print(f"wrote {args.report}")
+    return 0
+
+
 def _write_repaired_report(path, info: dict):
     """The repaired motion's quality report with the repair's ``displacement``, ``smoothness``
-    and ``footlock`` under ``"repair"`` (strict JSON: non-finite numbers as null)."""
+    and ``footlock`` (with ``--method simulate``: ``method``, ``deviation`` and ``simulation``)
+    under ``"repair"`` (strict JSON: non-finite numbers as null)."""
     from ..io.jsonio import write_json
 
-    extra = {k: info[k] for k in ("displacement", "smoothness", "footlock") if k in info}
+    extra = {k: info[k] for k in ("method", "displacement", "deviation", "smoothness", "footlock",
+                                  "simulation") if k in info}
     return write_json(path, {**info["report"].to_json(), "repair": extra})
 
 
