@@ -30,7 +30,9 @@ CONTACT_SPEED = 0.6
 #: A root faster than this (m/s) between two frames is a cut, not motion (a sprinter's
 #: pelvis stays under 10 m/s).
 CUT_SPEED_M_S = 12.0
-#: Weight of the root torque against the force in the contact fit, per height (1/m).
+#: Weight of the root torque against the force in the contact fit, per height (1/m): low, so
+#: that the contacts supply the force first (while tuning, on the 24 calibration clips of
+#: ``simulate_acceptance.py --quick``: residual force RMS median 20 -> 17.5 % against 2.0).
 TORQUE_WEIGHT = 0.1
 
 
@@ -123,7 +125,8 @@ def contact_share(model, data, points: np.ndarray, bodies, wrench: np.ndarray,
     wrench : np.ndarray [shape=(6,)]
         The root's generalised force to supply (world force N, root-frame torque N m).
     height_m : float
-        Figure height: the torque rows count per (height / 2).
+        Figure height: the torque rows weigh :data:`TORQUE_WEIGHT` / height (1/m) against
+        the force rows (the force first: what the contacts cannot turn stays a residual torque).
 
     Returns
     -------

@@ -1,16 +1,24 @@
 """Perform a clip on the simulation-ready humanoid: a tracking controller that steps MuJoCo.
 
 Per 2 ms step (implicitfast): the joint torques are the reference's inverse dynamics
-(``mj_inverse`` at the reference's pose, velocity and acceleration, with its contacts against
-the floor) plus PD feedback towards the reference (kp from the model, kd as the joints' own
-damping so that it is integrated implicitly, plus kd x the reference velocity). The root gets
-a residual wrench (residual force control, Yuan & Kitani 2020, "Residual Force Control for
-Agile Human Behavior Imitation and Extended Motion Synthesis", NeurIPS): its inverse-dynamics
-share plus a PD on the root's pose; its size is the measure of the non-physical help the clip
-needs. The vertical force of that PD, as far as the legs can push it through the floor
-contacts of the moment (:func:`hhtsim.physics.feedforward.contact_share`, every
-:data:`FEEDBACK_EVERY` steps), is asked of the leg joints instead, and less of it the further
-the root strays (:data:`SHARE_OFF`): holding the body up is the legs' job, not the residual's.
+(``mj_inverse`` at the reference's pose, velocity and acceleration, contacts off) plus PD
+feedback towards the reference (kp from the model, kd as the joints' own damping so that it is
+integrated implicitly, plus kd x the reference velocity). The root gets a residual wrench
+(residual force control, Yuan & Kitani 2020, "Residual Force Control for Agile Human Behavior
+Imitation and Extended Motion Synthesis", NeurIPS): the root's inverse-dynamics wrench plus a
+PD on its pose (its position gain growing with the error, :data:`ROOT_STIFFEN`), less what the
+floor contacts take; its size is the measure of the non-physical help the clip needs. Every
+:data:`FEEDBACK_EVERY` steps:
+
+* the contacts take what they can of that demand (:func:`hhtsim.physics.feedforward.contact_share`:
+  forces in friction cones at the geoms the reference has on the floor at that instant and those
+  touching it), applied through the leg (and any touching part's) joints instead of the root;
+  the PD part less the further the root strays (:data:`SHARE_OFF`);
+* the legs carry the root: a standing leg integrates hip and knee target offsets that move the
+  root towards the reference's through its foot (:data:`LEG_GAIN`, capped: :data:`LEG_SHIFT_MAX`,
+  :data:`LEG_LIFT_MAX`), a leg the reference has down reaches for the floor
+  (:data:`LEG_REACH_MAX`), any other leg's offset fades.
+
 Without the residual the character may fall: a fall (the root more than
 :data:`FALL_DISTANCE` x height from the reference's, or the trunk or head on the floor) is
 recorded with its time and cause, and the state is reset to the reference to go on.
@@ -41,12 +49,13 @@ FALL_DISTANCE = 0.2
 #: Steps between two control updates (the contact share of the root's demand, the legs'
 #: offsets).
 FEEDBACK_EVERY = 4
-#: Which of the root PD's six components are asked of the contacts (the vertical force: the
-#: horizontal ones are delivered by the legs' offsets, :data:`LEG_GAIN`; asked of the
-#: contacts too they let walks drift away).
-FEEDBACK_AXES = np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
-#: The PD part of the share falls to 0 as the root's error grows to this fraction of the height.
-SHARE_OFF = 0.03
+#: Which of the root PD's six components are asked of the contacts (all: with the standing
+#: legs carrying the root, :data:`LEG_GAIN`, the contacts deliver the horizontal force and the
+#: torque too; residual force RMS median 9.8 -> 3.8 % of body weight on the 101 clean clips).
+FEEDBACK_AXES = np.ones(6)
+#: The PD part of the share falls to 0 as the root's error grows to this fraction of the
+#: height (legs that cannot deliver it let the root drift: the residual takes it back).
+SHARE_OFF = 0.06
 #: The root's position gain grows as 1 + (error / (this x height))^2.
 ROOT_STIFFEN = 0.03
 #: Share of the root's position error a standing leg takes per control update into its hip
