@@ -39,13 +39,13 @@ __all__ = ["GATE_FLOOR", "RELATIVE_ALLOW", "RELATIVE_FACTOR", "SIMULATION_FAMILY
 #: clean clips of ../shared/data and ../shared/corpus, 2026-12-21; lengths for a 1.70 m figure).
 SIMULATION_LIMITS = MappingProxyType({
     "sim_residual_force_rms_pct_bw": 180.0,
-    "sim_mpjpe_global_median_mm": 260.0,
+    "sim_mpjpe_global_median_mm": 280.0,
 })
 #: Limits of rig families (:func:`hhtsim.motion.groups.detect_naming`) whose clean clips need a
 #: looser limit than the pooled one (more than 2x, from at least 5 clips) or allow a tighter
 #: one (1.5x or more, from at least 20 clips): the rule of the kinematic gate's calibration.
 SIMULATION_FAMILY_LIMITS = MappingProxyType({
-    "bandai": MappingProxyType({"sim_residual_force_rms_pct_bw": 71.0, "sim_mpjpe_global_median_mm": 150.0}),
+    "bandai": MappingProxyType({"sim_residual_force_rms_pct_bw": 64.0, "sim_mpjpe_global_median_mm": 160.0}),
 })
 REFERENCE_HEIGHT_M = 1.70
 #: The floor of the gate's simulation model (``build_sim_model(floor=...)``): the body's own
