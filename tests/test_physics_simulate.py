@@ -120,10 +120,11 @@ def _progress_default_after(progress_default_after):
 def test_cli_simulate_writes_bvh_json_and_plot(tmp_path, capsys):
     walk = real_bvh("bandai/dataset-1_walk_normal_001.bvh")
     out = tmp_path / "sim"
-    assert main(["simulate", str(walk), "-o", str(out), "--seconds", "0.5", "-q"]) == 0
+    assert main(["simulate", str(walk), "-o", str(out), "--seconds", "0.5", "--floor", "model", "-q"]) == 0
     assert "MPJPE median" in capsys.readouterr().out
     rep = loads_strict((out / "simulation.json").read_text())
     assert rep["format"] == "hhtsim.simulation" and rep["frames"] == 15
+    assert rep["model"]["floor"] == "model"
     assert read_bvh(out / "simulated.bvh").n_frames == 15
     assert (out / "simulation.png").stat().st_size > 1000
     import mujoco

@@ -28,6 +28,9 @@ def register(sub) -> None:
     s.add_argument("--model", metavar="MODEL.xml", default=None,
                    help="replay humanoid to start from (default: a models/ humanoid of this "
                         "skeleton, else one built for it)")
+    s.add_argument("--floor", choices=("clip", "model"), default="clip",
+                   help="the floor: the clip's own level, where its planted soles stand (default), "
+                        "or the body's calibrated z = 0 (a clip lowered as a whole needs the residual)")
     s.add_argument("--seconds", metavar="S", type=number(float, lo=0, lo_open=True), default=None,
                    help="simulate only the first S seconds")
     s.add_argument("--keep-rest-frame", action="store_true", help="do not drop a detected rest-pose frame 0")
@@ -143,7 +146,7 @@ def _cmd_simulate(args) -> int:
             body.check_motion(motion)
     with made_output_dir(args.output) as out:
         with InFile(args.file):
-            sim = build_sim_model(motion, mass_kg=args.mass, humanoid=body)
+            sim = build_sim_model(motion, mass_kg=args.mass, humanoid=body, floor=args.floor)
             paths = _simulate_and_write(motion, sim, out, source=str(args.file),
                                         residual=not args.no_residual, plot=not args.no_plot,
                                         progress=not args.quiet)
