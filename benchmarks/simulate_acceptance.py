@@ -96,7 +96,8 @@ def main() -> None:
               f"({100 * sum(r[3] for r in part) / len(part):.1f} %)")
         print(f"  global MPJPE: median of clip medians {np.median(mps):.1f} mm (target <= 40)")
         print(f"  residual force RMS: median {np.median(ress):.1f} % BW (target <= 10), clips <= 10 %: "
-              f"{int((ress <= 10).sum())} of {len(ress)}; residual torque RMS median {np.median(tqs):.1f} % BW x H")
+              f"{int((ress <= 10).sum())} of {len(ress)}; residual torque RMS median "
+              f"{np.median(tqs):.1f} % BW x H")
     picks = [done[i] for i in np.linspace(0, len(done) - 1, min(n_art, len(done))).astype(int)]
     detected = total = 0
     print("\nartefacts (ratio to the clean clip: residual RMS, MPJPE median)")

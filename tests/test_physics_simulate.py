@@ -195,7 +195,8 @@ def test_a_simulation_figure_over_its_limit_fails_the_verdict():
                                            "sim_mpjpe_global_median_mm": 17.0}
     gated = with_simulation(report, summary)
     assert gated.verdict == "fail" and gated.simulation["verdict"] == "fail"
-    assert [f["metric"] for f in gated.failures if f["gate"] == "simulation"] == ["sim_residual_force_rms_pct_bw"]
+    over = [f["metric"] for f in gated.failures if f["gate"] == "simulation"]
+    assert over == ["sim_residual_force_rms_pct_bw"]
     assert report.simulation == {} and len(gated.failures) == len(report.failures) + 1  # input unchanged
     ok = with_simulation(report, {**summary, "residual_force": {"pct_body_weight": {"rms": 1.0}}})
     assert ok.verdict == report.verdict and ok.simulation["verdict"] == "pass"

@@ -225,7 +225,8 @@ def _cmd_repair_simulate(args) -> int:
           f"{sim['residual_force']['pct_body_weight']['rms']:.1f} % of body weight")
     print(format_change(info))
     b, a = info["before"], info["after"]
-    for k, label in (("skating_total_m", "skating total m"), ("ground_penetration_max_mm", "floor penetration max mm"),
+    for k, label in (("skating_total_m", "skating total m"),
+                     ("ground_penetration_max_mm", "floor penetration max mm"),
                      ("floating_mean_mm", "floating mm"), ("penalty", "penalty")):
         print(f"  {label:26s} {b[k]:10.4g} -> {a[k]:10.4g}")
     print(f"wrote {args.output}")
