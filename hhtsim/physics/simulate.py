@@ -1,16 +1,24 @@
 """Perform a clip on the simulation-ready humanoid: a tracking controller that steps MuJoCo.
 
 Per 2 ms step (implicitfast): the joint torques are the reference's inverse dynamics
-(``mj_inverse`` at the reference's pose, velocity and acceleration, with its contacts against
-the floor) plus PD feedback towards the reference (kp from the model, kd as the joints' own
-damping so that it is integrated implicitly, plus kd x the reference velocity). The root gets
-a residual wrench (residual force control, Yuan & Kitani 2020, "Residual Force Control for
-Agile Human Behavior Imitation and Extended Motion Synthesis", NeurIPS): its inverse-dynamics
-share plus a PD on the root's pose; its size is the measure of the non-physical help the clip
-needs. The vertical force of that PD, as far as the legs can push it through the floor
-contacts of the moment (:func:`hhtsim.physics.feedforward.contact_share`, every
-:data:`FEEDBACK_EVERY` steps), is asked of the leg joints instead, and less of it the further
-the root strays (:data:`SHARE_OFF`): holding the body up is the legs' job, not the residual's.
+(``mj_inverse`` at the reference's pose, velocity and acceleration, contacts off) plus PD
+feedback towards the reference (kp from the model, kd as the joints' own damping so that it is
+integrated implicitly, plus kd x the reference velocity). The root gets a residual wrench
+(residual force control, Yuan & Kitani 2020, "Residual Force Control for Agile Human Behavior
+Imitation and Extended Motion Synthesis", NeurIPS): the root's inverse-dynamics wrench plus a
+PD on its pose (its position gain growing with the error, :data:`ROOT_STIFFEN`), less what the
+floor contacts take; its size is the measure of the non-physical help the clip needs. Every
+:data:`FEEDBACK_EVERY` steps:
+
+* the contacts take what they can of that demand (:func:`hhtsim.physics.feedforward.contact_share`:
+  forces in friction cones at the geoms the reference has on the floor at that instant and those
+  touching it), applied through the leg (and any touching part's) joints instead of the root;
+  the PD part less the further the root strays (:data:`SHARE_OFF`);
+* the legs carry the root: a standing leg integrates hip and knee target offsets that move the
+  root towards the reference's through its foot (:data:`LEG_GAIN`, capped: :data:`LEG_SHIFT_MAX`,
+  :data:`LEG_LIFT_MAX`), a leg the reference has down reaches for the floor
+  (:data:`LEG_REACH_MAX`), any other leg's offset fades.
+
 Without the residual the character may fall: a fall (the root more than
 :data:`FALL_DISTANCE` x height from the reference's, or the trunk or head on the floor) is
 recorded with its time and cause, and the state is reset to the reference to go on.
@@ -31,20 +39,37 @@ from .._progress import progress as _progress
 from ..errors import ParameterError
 from ..motion.motion import Motion
 from .dynamics import GRAVITY
-from .feedforward import _ball_adr, contact_share, feedforward_torques, reference_state
+from .feedforward import _ball_adr, contact_share, feedforward_torques, planned_contacts, reference_state
 from .simmodel import SimHumanoid
 
 __all__ = ["FALL_DISTANCE", "Simulation", "simulate"]
 
 #: A fall: the root further than this fraction of the height from the reference's root.
 FALL_DISTANCE = 0.2
-#: Steps between two shares of the root's PD correction among the floor contacts (0: none).
+#: Steps between two control updates (the contact share of the root's demand, the legs'
+#: offsets).
 FEEDBACK_EVERY = 4
-#: Which of the root PD's six components are shared (the vertical force: sharing the
-#: horizontal ones too let walks drift away, 126 mm MPJPE on Bandai walk_feminine).
-FEEDBACK_AXES = np.array([0.0, 0.0, 1.0, 0.0, 0.0, 0.0])
-#: The share falls to 0 as the root's error grows to this fraction of the height.
-SHARE_OFF = 0.03
+#: Which of the root PD's six components are asked of the contacts (all: with the standing
+#: legs carrying the root, :data:`LEG_GAIN`, the contacts deliver the horizontal force and the
+#: torque too; residual force RMS median 9.8 -> 3.8 % of body weight on the 101 clean clips).
+FEEDBACK_AXES = np.ones(6)
+#: The PD part of the share falls to 0 as the root's error grows to this fraction of the
+#: height (legs that cannot deliver it let the root drift: the residual takes it back).
+SHARE_OFF = 0.06
+#: The root's position gain grows as 1 + (error / (this x height))^2.
+ROOT_STIFFEN = 0.03
+#: Share of the root's position error a standing leg takes per control update into its hip
+#: and knee targets (integrated: the legs carry the root where the reference's is).
+LEG_GAIN = 0.05
+#: Per control update, the offset of a leg in the air keeps this share.
+LEG_FADE = 0.8
+#: Longest horizontal and vertical shifts of the root against a foot the legs take, per
+#: height (vertically little: a clip whose feet stand on its floor needs none).
+LEG_SHIFT_MAX = 0.02
+LEG_LIFT_MAX = 0.003
+LEG_REACH_MAX = 0.02
+#: Damping of the legs' least squares (m^2).
+LEG_DAMPING = 1e-3
 
 
 @dataclass(frozen=True, eq=False)
@@ -179,7 +204,8 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
     data = mujoco.MjData(model)
     T, fps, dt = motion.n_frames, motion.fps, float(model.opt.timestep)
     qref, vref, aref, starts = reference_state(motion, sim)
-    ff = feedforward_torques(sim, qref, vref, aref, fps) if feedforward else np.zeros_like(vref)
+    ff = feedforward_torques(sim, qref, vref, aref, fps, plan_contacts=False) \
+        if feedforward else np.zeros_like(vref)
     nb = len(sim.balls)
     qa, _ = _ball_adr(model, nb)  # the ball dofs are 6..nv-1, in order
     kp, kd = sim.kp, sim.kd
@@ -196,10 +222,12 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
     q_steps[:, qa] = (qb_steps / np.linalg.norm(qb_steps, axis=2, keepdims=True)).reshape(S, -1)
     q_steps[:, 3:7] /= np.linalg.norm(q_steps[:, 3:7], axis=1, keepdims=True)
     ctrl_ff = f_steps[:, 6:] + kd_b * v_steps[:, 6:]
-    # the residual's feed-forward: what the planned contacts cannot supply, plus kd x v_ref
-    # (the -kd x v part is the root's implicit damping)
+    # the root's inverse dynamics (less what the contacts take, each control update) plus
+    # kd x v_ref (the -kd x v part is the root's implicit damping)
     root_ff = f_steps[:, :6] + kd[:6] * v_steps[:, :6]
-    kp_root = kp[:6]
+    kp_root = kp[:6].copy()
+    kp_root0 = kp[:6].copy()
+    stiffen_m = ROOT_STIFFEN * sim.height_m
     err = np.zeros(model.nv)
     share = np.zeros(model.nv)
     share_off_m = SHARE_OFF * sim.height_m
@@ -216,11 +244,24 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
     fall_m = FALL_DISTANCE * sim.height_m
 
     feet = np.flatnonzero(side_of >= 0)
+    cg, planned, _ = planned_contacts(sim, qref, fps)
+    cgeoms_idx = np.arange(len(cg.geoms))
+    k_of_geom = np.full(model.ngeom, -1)
+    k_of_geom[cg.geoms] = cgeoms_idx
+    plan_frame = np.minimum(np.round(pos_f).astype(int), T - 1)
+    legs = _leg_chains(model, sim)
+    cside = side_of[cg.geoms]
+    leg_off = np.zeros(model.nv - 6)
+    leg_shift = np.zeros((len(legs), 3))
+    leg_cap_m = (LEG_SHIFT_MAX * sim.height_m, LEG_LIFT_MAX * sim.height_m, LEG_REACH_MAX * sim.height_m)
 
     def reset(k: int) -> None:
         """Start from the reference at frame k, lifted out of the floor (a sole below it would
         start with a kick of several body weights)."""
         data.qpos[:], data.qvel[:] = qref[k], vref[k]
+        leg_off[:] = 0.0
+        leg_shift[:] = 0.0
+        share[:] = 0.0
         mujoco.mj_kinematics(model, data)
         if feet.size:
             low = float((data.geom_xpos[feet, 2] - model.geom_size[feet, 0]).min())
@@ -249,23 +290,41 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
             q, v = data.qpos, data.qvel
             # PD errors of every dof in one call: world position and local rotation vectors
             mujoco.mj_differentiatePos(model, err, 1.0, q, q_steps[s])
-            data.ctrl[:] = kp_b * err[6:] + ctrl_ff[s]
+            control = s % FEEDBACK_EVERY == 0
+            if control:
+                on = np.flatnonzero(data.contact.geom[: data.ncon] == floor)
+                touching = data.contact.geom[on // 2, 1 - on % 2]
+                fp = planned[plan_frame[s]]
+                low = cg.lowest(data)
+                sides_on = side_of[touching]
+                reach = []
+                for k in range(len(legs)):
+                    mine = fp & (cside == k)
+                    reach.append(float(low[mine, 2].min()) - sim.floor_m if mine.any() else None)
+                _leg_offsets(model, data, legs, [bool((sides_on == k).any()) for k in range(len(legs))],
+                             q_steps[s, :3] - q[:3], reach, leg_shift, leg_cap_m, leg_off, jacp)
+            data.ctrl[:] = kp_b * (err[6:] + leg_off) + ctrl_ff[s]
             if residual:
-                if FEEDBACK_EVERY and s % FEEDBACK_EVERY == 0:
+                # the root's spring stiffens with its error: soft while the legs carry the root,
+                # firm once it strays (a body that cannot follow is held near the reference)
+                e2 = (err[0] ** 2 + err[1] ** 2 + err[2] ** 2) / (stiffen_m * stiffen_m)
+                kp_root[:3] = kp_root0[:3] * (1.0 + e2)
+                if control:
                     share[:] = 0.0
-                    on = np.flatnonzero(data.contact.geom[: data.ncon] == floor)
-                    # legs that cannot deliver it let the root drift: the further the root is
-                    # from the reference, the less of the correction is theirs
-                    trust = 1.0 - np.sqrt(err[0] ** 2 + err[1] ** 2 + err[2] ** 2) / share_off_m
-                    if on.size and trust > 0:
-                        # the root's PD correction, as far as the legs can push it through the
-                        # floor contacts: joint torques, not residual
-                        k = on // 2
-                        other = data.contact.geom[k, 1 - on % 2]
-                        w_fb = (kp_root * err[:6] + kd[:6] * (v_steps[s, :6] - v[:6])) * FEEDBACK_AXES
-                        share[:] = trust * contact_share(model, data, data.contact.pos[k],
-                                                         model.geom_bodyid[other], w_fb,
-                                                         sim.height_m, jacp)
+                    # the root's inverse dynamics and (the vertical force of) its PD, as far as
+                    # the planned and the touching contacts can push them: joint torques, not
+                    # residual; the PD part less the further the root strays (legs that
+                    # cannot deliver it let the root drift)
+                    cand = fp.copy()
+                    kt = k_of_geom[touching]
+                    cand[kt[kt >= 0]] = True
+                    ks = np.flatnonzero(cand)
+                    if ks.size:
+                        trust = max(0.0, 1.0 - np.sqrt(err[0] ** 2 + err[1] ** 2 + err[2] ** 2) / share_off_m)
+                        w_fb = f_steps[s, :6] + trust * FEEDBACK_AXES * (
+                            kp_root * err[:6] + kd[:6] * (v_steps[s, :6] - v[:6]))
+                        share[:] = contact_share(model, data, low[ks], cg.bodies[ks], w_fb,
+                                                 sim.height_m)
                 data.ctrl[:] -= share[6:]
                 data.qfrc_applied[:6] = kp_root * err[:6] + root_ff[s] - share[:6]
             if recording:
@@ -291,6 +350,79 @@ def simulate(motion: Motion, sim: SimHumanoid, *, residual: bool = True,
                       residual_torque_nm=res_out[:, 3:], grf_n=grf, zmp_m=zmp,
                       zmp_outside_m=zmp_out, joint_torque_nm=tau_out, falls=tuple(falls),
                       mass_kg=sim.mass_kg, sim=sim)
+
+
+def _leg_chains(model, sim) -> list:
+    """Per side with a foot: (ankle body id, dof addresses of the hip-to-knee chain above it)."""
+    import mujoco
+
+    out = []
+    for side in ("left", "right"):
+        feet = [j for j, seg in sim.segments.items() if seg == f"{side}_foot"]
+        if not feet:
+            continue
+        sk = sim.skeleton
+        ankle = min(feet)  # BVH order: the ankle comes before its toe
+        dofs = []
+        x = int(sk.parents[ankle])
+        while x >= 0 and x != sim.root:
+            if x in sim.balls and sim.segments.get(x, "").startswith(side):
+                k = sim.balls.index(x)
+                a = int(model.jnt_dofadr[k + 1])
+                dofs += [a, a + 1, a + 2]
+            x = int(sk.parents[x])
+        if dofs:
+            out.append((mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, sim.body_name(ankle)),
+                        np.array(sorted(dofs))))
+    return out
+
+
+def _solve_spd3(A: np.ndarray, lam: float, b: np.ndarray) -> np.ndarray:
+    """x of (A + lam I) x = b for a 3 x 3 symmetric A (Cramer's rule in floats: a numpy solve
+    call costs more than the arithmetic)."""
+    a, bb, c = float(A[0, 0]) + lam, float(A[0, 1]), float(A[0, 2])
+    d, e, f = float(A[1, 1]) + lam, float(A[1, 2]), float(A[2, 2]) + lam
+    c00, c01, c02 = d * f - e * e, c * e - bb * f, bb * e - c * d
+    c11, c12, c22 = a * f - c * c, bb * c - a * e, a * d - bb * bb
+    det = a * c00 + bb * c01 + c * c02
+    x, y, z = float(b[0]), float(b[1]), float(b[2])
+    return np.array([c00 * x + c01 * y + c02 * z, c01 * x + c11 * y + c12 * z,
+                     c02 * x + c12 * y + c22 * z]) / det
+
+
+def _leg_offsets(model, data, legs, on, root_err, reach, shift, cap_m, out, jacp) -> None:
+    """Update the legs' shifts of the root against the foot (``shift``, (legs, 3), world m) and
+    their joint-target offsets (``out``, (nv-6,), rad: damped least squares of the shift on
+    the ankle's position Jacobian over the hip-to-knee dofs).
+
+    A leg whose foot touches the floor (``on[k]``) takes :data:`LEG_GAIN` of the root's error
+    (``root_err``, world m) into its shift, so that the legs, not the residual, carry the root
+    to the reference's through the standing foot; a leg whose foot is planned on the floor but
+    does not touch it reaches down by that share of its height above the floor (``reach``, m,
+    None when not planned); any other leg's shift fades (:data:`LEG_FADE`). A shift is at most
+    ``cap_m`` long: the legs absorb foot-placement errors of a few cm, not a clip lowered into
+    the floor or a root that drifts away from its feet (the residual's part).
+    """
+    import mujoco
+
+    for k, (b, dofs) in enumerate(legs):
+        if on[k]:
+            shift[k] -= LEG_GAIN * root_err
+        elif reach[k] is not None:
+            shift[k, 2] -= LEG_GAIN * max(reach[k], 0.0)
+        else:
+            shift[k] *= LEG_FADE
+        n = float(np.linalg.norm(shift[k, :2]))
+        if n > cap_m[0]:
+            shift[k, :2] *= cap_m[0] / n
+        shift[k, 2] = min(max(shift[k, 2], -cap_m[2]), cap_m[1])
+        n = float(np.linalg.norm(shift[k]))
+        if n < 1e-9:
+            out[dofs - 6] = 0.0
+            continue
+        mujoco.mj_jacBody(model, data, jacp, None, b)
+        J = jacp[:, dofs]
+        out[dofs - 6] = J.T @ _solve_spd3(J @ J.T, LEG_DAMPING, shift[k])
 
 
 def _contacts(model, data, floor, side_of, wrench, t, grf, zmp, zmp_out, f6, bw) -> None:
