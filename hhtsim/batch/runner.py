@@ -9,8 +9,10 @@ the row to ``results.jsonl`` at once and writes ``scenarios/<name>/result.json``
 ``summary.csv`` and ``report.html`` are rebuilt from all rows at the end, also after Ctrl-C
 (the report then says how many scenarios finished).
 
-Scenarios are submitted in a window (twice the worker threads), so the memory held in the
-cluster does not grow with the size of the batch.
+Scenarios are submitted longest first (:mod:`hhtsim.batch.costs`: the seconds an earlier batch
+measured, else the seconds of motion each works on), so the batch does not end on one worker
+running a long scenario while the others wait, and in a window (twice the worker threads), so
+the memory held in the cluster does not grow with the size of the batch.
 
 Fault tolerance:
 
@@ -56,6 +58,7 @@ from .results import (
     read_rows,
     write_summary_csv,
 )
+from .costs import longest_first, record_costs
 from .stages import BatchSettings, Job, Pipeline, StageCrash
 from .task import clear_partials, dead_attempts, live_marker, run_scenario, stopped
 
@@ -249,9 +252,10 @@ def run_batch(
         write_json(live, {"run": run_id, "pid": os.getpid()})
         client.register_plugin(WorkerSetup())  # also on workers that join or restart later
         check_workers(client, settings, todo, out, live, where=info.address if info.kind == "remote" else None)
+        order = longest_first(todo, settings)  # no long scenario left for the end (batch/costs.py)
         bar = _progress("batch", total=len(todo), unit="scenarios", show=progress)
         try:
-            return _run_on(client, info, pipeline, todo, settings, retries, run_id, live, record, stop)
+            return _run_on(client, info, pipeline, order, settings, retries, run_id, live, record, stop)
         finally:
             live.unlink(missing_ok=True)  # remote tasks still running stop at their next stage
 
@@ -279,6 +283,7 @@ def run_batch(
     all_rows = read_rows(results) if results.exists() else []
     rows = tuple(latest_rows(all_rows, names))
     ran = {r["scenario"] for r in all_rows[len(before):]} & {j.name for j in todo}
+    record_costs(settings, todo, all_rows[len(before):])  # the next batch's order
     if out.is_dir():  # not after a Ctrl-C that came before the cluster was up
         write_summary_csv(out / SUMMARY_NAME, rows)
         if write_report:
