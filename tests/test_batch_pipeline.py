@@ -207,3 +207,30 @@ def test_a_scenario_reads_its_cache_entry_once(sweep, first_batch, tmp_path, mon
                                                                 repair="never"))
     assert isinstance(done, StageDone) and done.value["cache"]["hits"] == 1
     assert len(reads) == 1, reads
+
+
+def test_the_scenarios_of_one_dance_share_its_humanoid_and_the_blend_is_the_same(tmp_path):
+    """The body the batch builds once per worker is the one humanoid_for_blend builds, and the
+    arm pass given it moves the arms as the one that builds its own."""
+    from hhtsim.batch import pipeline as P
+    from hhtsim.edit.blend import run_blend
+    from hhtsim.io.scenario import load_scenario
+    from hhtsim.physics.check import humanoid_for_blend
+    from hhtsim.physics.contacts_pass import blend_arm_pass
+
+    base = write_demo_scenario(tmp_path)
+    base.write_text(base.read_text().replace('skeleton = "steps"', 'skeleton = "steps"\nseparate_arms = true'))
+    (job,) = make_jobs([base], tmp_path / "out")
+    settings = BatchSettings(data_root=str(tmp_path), cache_dir=str(tmp_path / "cache"))
+    P._BODIES.clear()
+    scenario = P.load(job, settings)
+    first = P.blend(job, settings, scenario, P.decompose(job, settings, scenario))
+    assert len(P._BODIES) == 1  # the arm pass and the check: one body
+    again = P.blend(job, settings, P.load(job, settings), P.decompose(job, settings, P.load(job, settings)))
+    assert again.humanoid is first.humanoid and len(P._BODIES) == 1
+    assert np.array_equal(again.motion.values, first.motion.values)
+    plain = run_blend(load_scenario(job.path), data_root=settings.data_root, cache_dir=settings.cache_dir,
+                      progress=False, arm_pass=blend_arm_pass)  # the arm pass builds its own body
+    assert plain.report["output"]["arm_pass"] is not None
+    assert np.array_equal(plain.motion.values, first.motion.values)
+    assert humanoid_for_blend(plain).xml == first.humanoid.xml

@@ -104,22 +104,65 @@ def decompose(job: Job, settings: BatchSettings, scenario) -> Decomposed:
     return Decomposed(prep, decs, info)
 
 
+#: Humanoids built in this worker process, newest last: a batch's scenarios of one dance share
+#: its body (built from the same skeleton and the same whole performance, so the same body).
+_BODIES: dict = {}
+_MAX_BODIES = 8
+
+
+def _body_key(skeleton, reference, name: str) -> str:
+    import hashlib
+
+    import numpy as np
+
+    h = hashlib.sha256()
+    h.update(repr((name, skeleton.joint_names, skeleton.channels, skeleton.length_unit_m, skeleton.up_axis,
+                   reference.fps, sorted((str(k), repr(v)) for k, v in reference.meta.items()))).encode())
+    for a in (skeleton.parents, skeleton.offsets, skeleton.end_site_parents, skeleton.end_site_offsets,
+              skeleton.position_replaces_offset, reference.values):
+        a = np.ascontiguousarray(a)
+        h.update(repr((a.dtype.str, a.shape)).encode())
+        h.update(a.tobytes())
+    return h.hexdigest()
+
+
+def _humanoid(skeleton, reference, name: str):
+    """``build_model(skeleton, reference=reference, name=name)``, built once per worker
+    process for the same inputs (0.3 s a scenario otherwise; the arm pass built it again)."""
+    from ..physics.mjcf import build_model
+
+    key = _body_key(skeleton, reference, name)
+    body = _BODIES.pop(key, None)
+    if body is None:
+        body = build_model(skeleton, reference=reference, name=name)
+    _BODIES[key] = body
+    while len(_BODIES) > _MAX_BODIES:
+        _BODIES.pop(next(iter(_BODIES)))
+    return body
+
+
 def blend(job: Job, settings: BatchSettings, scenario, decomposed: Decomposed) -> Blended:
     from ..edit.blend import run_blend, write_blend
-    from ..physics.check import humanoid_for_blend
+    from ..physics.check import require_judgeable
+    from ..physics.contacts_pass import blend_arm_pass
     from ..render.plots import plot_decomposition_spectrum
 
-    from ..physics.contacts_pass import blend_arm_pass
+    name = f"{decomposed.prepared.base}_humanoid"  # as humanoid_for_blend names it
+
+    def arm_pass(motion, sources, reference, progress):  # on the body the blend is judged on
+        return blend_arm_pass(motion, sources, reference, progress,
+                              humanoid=_humanoid(motion.skeleton, reference, name))
 
     result = run_blend(scenario, data_root=settings.data_root, cache_dir=settings.cache_dir, progress=False,
                        prepared=decomposed.prepared, decomposed=(decomposed.decompositions, decomposed.info),
-                       arm_pass=blend_arm_pass)
+                       arm_pass=arm_pass)
     files = write_blend(result, job.out_dir)
     spectrum = plot_decomposition_spectrum(result.result, Path(job.out_dir) / "spectrum.png")
+    require_judgeable(result.motion)  # as humanoid_for_blend: the body it would build
+    body = _humanoid(result.motion.skeleton, result.performances[result.base], name)
     return Blended(result.motion, {"blend_bvh": str(files["bvh"]), "blend_json": str(files["json"]),
                                    "spectrum": str(spectrum)},
-                   dict(result.fidelity), dict(decomposed.info), humanoid_for_blend(result),
-                   tuple(result.sources.values()))
+                   dict(result.fidelity), dict(decomposed.info), body, tuple(result.sources.values()))
 
 
 def check(job: Job, settings: BatchSettings, scenario, blended: Blended):

@@ -269,7 +269,7 @@ _BLEND_KEYS = ("frames_treated", "frames_changed", "arm_change_rms_deg", "arm_ch
 
 
 def blend_arm_pass(motion: Motion, sources: Sequence[Motion], reference: Motion,
-                   progress: bool = False) -> tuple[Motion, dict]:
+                   progress: bool = False, *, humanoid: Humanoid | None = None) -> tuple[Motion, dict]:
     """The arm pass of a blend, as :func:`hhtsim.edit.blend.run_blend` calls it (``arm_pass=``)
     for a scenario with ``[output] separate_arms = true``.
 
@@ -283,6 +283,9 @@ def blend_arm_pass(motion: Motion, sources: Sequence[Motion], reference: Motion,
         The base dance's whole unedited performance, which the humanoid is fitted to (as
         :func:`hhtsim.physics.check.humanoid_for_blend`).
     progress : bool
+    humanoid : Humanoid, optional
+        That body when the caller has it already (the batch judges the blend on it): not
+        built again.
 
     Returns
     -------
@@ -294,7 +297,7 @@ def blend_arm_pass(motion: Motion, sources: Sequence[Motion], reference: Motion,
     """
     from .mjcf import build_model
 
-    body = build_model(motion.skeleton, reference=reference)
+    body = humanoid if humanoid is not None else build_model(motion.skeleton, reference=reference)
     fixed, info = separate_limbs(motion, body, sources=list(sources), progress=progress)
     out = {k: info[k] for k in _BLEND_KEYS if k in info}
     out["events_treated"] = len(info["events"])
