@@ -2,7 +2,8 @@
 
 Local workers are separate processes with one thread each (the stages are numpy, numba and
 MuJoCo bound and hold the GIL much of the time); numba's and Mesa llvmpipe's thread pools get
-one thread too, as dask does for OpenMP and BLAS, so N workers use N cores. They start with
+one thread too, as dask does for OpenMP and BLAS, so N workers use N cores, and dask's
+statistical profiler is off in them (it has no dashboard to serve). They start with
 dask's ``spawn`` method (the default; ``forkserver`` is also kept, ``fork`` is replaced by
 ``spawn``) because numba's OpenMP layer dies in forked children. Each worker's memory is bounded by ``memory_limit``: dask's nanny
 pauses a worker at 80 % of it and restarts it at 95 %; the task it was running goes to another
@@ -235,6 +236,13 @@ def _one_thread_env() -> dict:
     return {k: os.environ.get(k, "1") for k in _THREAD_VARS}
 
 
+#: The local workers' dask settings (passed to them by their nannies). No statistical profiler:
+#: it serves the dashboard, which a local batch cluster has not, and it samples the task's stack
+#: every 10 ms from the worker's event loop, holding the GIL the stages need (measured: the
+#: event loop's CPU time fell from 4.5 % to 1.8 % of the task's).
+_LOCAL_WORKER_CONFIG = {"distributed.worker.profile.enabled": False}
+
+
 def _start_method() -> str:
     import dask
 
@@ -281,7 +289,7 @@ def open_client(*, workers: int | None = None, scheduler: str | None = None,
 
     n = workers or os.cpu_count() or 1
     mem = memory_per_worker or default_memory_per_worker(n)
-    with dask.config.set({"distributed.worker.multiprocessing-method": _start_method()}), \
+    with dask.config.set({"distributed.worker.multiprocessing-method": _start_method(), **_LOCAL_WORKER_CONFIG}), \
             _held_sigint(), _sigint_blocked_in_new_threads():
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
                                memory_limit=mem, dashboard_address=None,
