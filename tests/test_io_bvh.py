@@ -510,3 +510,31 @@ def test_write_over_an_existing_file_when_the_source_is_no_path(tmp_path):
     dest.write_text("old")
     write_bvh(m, dest)
     assert read_bvh(dest).n_frames == m.n_frames
+
+
+def test_keep_parsed_returns_the_same_motion_for_the_same_file_content(tmp_path):
+    """A batch worker keeps its dances parsed (hhtsim.io.bvh.keep_parsed): the same path and bytes
+    give the same (immutable) Motion; changed bytes are parsed anew; off, every read parses."""
+    from hhtsim.io import bvh
+    from hhtsim.motion.demo import demo_motion
+
+    path = tmp_path / "a.bvh"
+    write_bvh(demo_motion(1.0, seed=1), path)
+    try:
+        bvh.keep_parsed(2)
+        first = read_bvh(path)
+        assert read_bvh(path) is first and read_bvh(str(path)) is first
+        assert read_bvh(path, length_unit_m=0.01) is not first  # other options: another Motion
+        bvh.keep_parsed(2)  # again: what it holds stays
+        assert read_bvh(path) is first
+        write_bvh(demo_motion(1.0, seed=2), path)  # new content at the same path
+        second = read_bvh(path)
+        assert second is not first and not np.array_equal(second.values, first.values)
+        assert np.array_equal(second.values, parse_bvh_text(path.read_text(), path).values)
+        with pytest.raises(BVHError):  # an unreadable file is still an error, and not kept
+            path.write_text("HIERARCHY\n")
+            read_bvh(path)
+    finally:
+        bvh.keep_parsed(0)
+    write_bvh(demo_motion(1.0, seed=1), path)
+    assert read_bvh(path) is not read_bvh(path)

@@ -106,3 +106,30 @@ def test_operations_do_not_mutate_their_input():
     np.testing.assert_array_equal(motion.values, before)
     with pytest.raises(ValueError, match="read-only"):
         motion.values[0, 0] = 1.0
+
+
+def test_detect_rest_frame_answers_again_for_the_same_motion_only():
+    """Its answer is kept by the Motion's identity (a batch worker asks it of one kept dance in
+    every scenario); another Motion, even at a reused id, is measured."""
+    import gc
+
+    from hhtsim.motion import ops
+    from hhtsim.motion.demo import demo_motion
+
+    m = demo_motion(2.0, seed=1)
+    rest = m.with_values(np.vstack([np.zeros((1, m.values.shape[1])), m.values]))
+    assert bool(ops.detect_rest_frame(rest)) and bool(ops.detect_rest_frame(rest))
+    assert not ops.detect_rest_frame(m)
+    calls = []
+    real = ops._rest_scores
+    try:
+        ops._rest_scores = lambda motion: calls.append(1) or real(motion)
+        assert bool(ops.detect_rest_frame(rest)) and not calls  # kept
+        ops.detect_rest_frame(rest, threshold=1e9)
+        assert calls == [1]  # another threshold is measured
+        del rest
+        gc.collect()
+        fresh = demo_motion(2.0, seed=3)
+        assert not ops.detect_rest_frame(fresh) and len(calls) == 2  # a new Motion is measured
+    finally:
+        ops._rest_scores = real

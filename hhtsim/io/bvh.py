@@ -15,6 +15,7 @@ position channels replaces, the file's convention is "replace" and its roots rep
 
 from __future__ import annotations
 
+import hashlib
 import os
 import re
 from dataclasses import replace
@@ -28,7 +29,7 @@ from ..motion.skeleton import POSITION_CHANNELS, ROTATION_CHANNELS, Skeleton
 from ..motion.units import detect_length_unit, detect_up_axis
 from .atomic import atomic_write_text
 
-__all__ = ["read_bvh", "write_bvh", "parse_bvh_text"]
+__all__ = ["keep_parsed", "read_bvh", "write_bvh", "parse_bvh_text"]
 
 _VALID_CHANNELS = POSITION_CHANNELS + ROTATION_CHANNELS
 _CANONICAL_CHANNEL = {c.lower(): c for c in _VALID_CHANNELS}
@@ -383,6 +384,27 @@ def parse_bvh_text(
     return Motion(skeleton, values, fps, meta)
 
 
+#: Motions of the files read_bvh parsed, newest last, while :func:`keep_parsed` is on (None: off).
+_PARSED: dict | None = None
+_PARSED_MAX = 0
+
+
+def keep_parsed(n: int = 8) -> None:
+    """Have :func:`read_bvh` keep, in this process, the Motions of the last ``n`` files it parsed
+    and return the same Motion when a file is read again with the same path, content (sha256 of
+    its bytes) and options. A batch worker reads a scenario's dances for every scenario (0.13 s
+    for a 70 s Perfume dance; the bytes' hash, 5 ms). Motions are immutable, so one can be
+    shared. ``n = 0`` turns it off; calling it again keeps what it holds (up to the new ``n``)."""
+    global _PARSED, _PARSED_MAX
+    _PARSED_MAX = max(0, int(n))
+    if not _PARSED_MAX:
+        _PARSED = None
+        return
+    _PARSED = {} if _PARSED is None else _PARSED
+    while len(_PARSED) > _PARSED_MAX:
+        _PARSED.pop(next(iter(_PARSED)))
+
+
 def read_bvh(
     path: str | os.PathLike,
     *,
@@ -423,10 +445,22 @@ def read_bvh(
         raise BVHError("is a directory, not a BVH file", p) from None
     except OSError as exc:
         raise BVHError(f"cannot read: {exc.strerror}", p) from None
-    return parse_bvh_text(
+    key = None
+    if _PARSED is not None:
+        key = (str(p), hashlib.sha256(data).hexdigest(), position_channels, length_unit_m, up_axis)
+        kept = _PARSED.pop(key, None)
+        if kept is not None:
+            _PARSED[key] = kept  # the newest again
+            return kept
+    motion = parse_bvh_text(
         _decode(data, p), p, position_channels=position_channels,
         length_unit_m=length_unit_m, up_axis=up_axis,
     )
+    if key is not None and _PARSED is not None:
+        _PARSED[key] = motion
+        while len(_PARSED) > _PARSED_MAX:
+            _PARSED.pop(next(iter(_PARSED)))
+    return motion
 
 
 def _format_number(v: float) -> str:

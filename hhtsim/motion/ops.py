@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import weakref
+
 import numpy as np
 
 from ..errors import ParameterError
@@ -63,8 +65,23 @@ def detect_rest_frame(motion: Motion, threshold: float = REST_SCORE_THRESHOLD) -
     cut to 0.5-10 s; over 2000 windows cut from the middle of every shared file it adds 3
     detections to the percentile rule's 3.
     """
+    key = (id(motion), float(threshold))
+    kept = _RESTS.get(key)
+    if kept is not None and kept[0]() is motion:  # the same (immutable) Motion: same answer
+        return kept[1]
     score, ratio = _rest_scores(motion)
-    return score > threshold or (score >= 1.0 and ratio > REST_MEDIAN_RATIO)
+    found = score > threshold or (score >= 1.0 and ratio > REST_MEDIAN_RATIO)
+    _RESTS[key] = (weakref.ref(motion), found)
+    while len(_RESTS) > _RESTS_MAX:
+        _RESTS.pop(next(iter(_RESTS)))
+    return found
+
+
+#: The last answers of detect_rest_frame, by the Motion's identity (a batch worker asks it of
+#: the same dance, kept by :func:`hhtsim.io.bvh.keep_parsed`, in every scenario: 0.17 s for a
+#: 70 s Perfume dance); a weak reference tells a reused id from the Motion it was.
+_RESTS: dict = {}
+_RESTS_MAX = 16
 
 
 def drop_rest_frame(motion: Motion, *, force: bool = False) -> Motion:
