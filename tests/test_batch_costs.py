@@ -91,3 +91,15 @@ def test_the_batch_runs_the_longest_scenarios_first(tmp_path):
     assert [r["scenario"] for r in outcome.rows] == [j.name for j in jobs]  # rows stay in job order
     measured = read_costs(settings)  # the batch recorded its own seconds for the next one
     assert all(0.1 < measured[cost_key(j, settings)] < 6 for j in jobs)
+
+
+def test_a_large_batch_is_not_held_back_estimating(tmp_path, monkeypatch):
+    import hhtsim.batch.costs as C
+
+    settings = BatchSettings(cache_dir=str(tmp_path))
+    jobs = sb.jobs(tmp_path / "out", ["a", "b", "c", "d"])
+    record_costs(settings, jobs, _rows(jobs[2:], [1.0, 7.0]))
+    monkeypatch.setattr(C, "MAX_ESTIMATES", 1)
+    monkeypatch.setattr(C, "estimated_s", lambda *a: pytest.fail("estimated"))
+    # a and b unmeasured: the median measured (7) each, keeping their order
+    assert [j.name for j in longest_first(jobs, settings)] == ["a", "b", "d", "c"]

@@ -11,7 +11,8 @@ sweep's last scenarios are its largest gains, whose repairs take three times the
   missing, unreadable or foreign file is ignored);
 - else estimated: the seconds of motion the scenario uses (each input's clip length, with its
   ``span`` and ``max_duration_s``), times the number of inputs, scaled by the median
-  measured / estimated ratio of the jobs that have both.
+  measured / estimated ratio of the jobs that have both (above MAX_ESTIMATES unmeasured jobs,
+  estimating would hold the first scenario back by seconds: they count as the median measured).
 
 Ties keep the given order. The order changes only when a scenario runs, never its row.
 """
@@ -26,7 +27,7 @@ from ..errors import HHTSimError
 from ..io.jsonio import write_json, read_json
 from .stages import BatchSettings, Job
 
-__all__ = ["COSTS_NAME", "cost_key", "estimated_s", "longest_first", "read_costs", "record_costs"]
+__all__ = ["COSTS_NAME", "MAX_ESTIMATES", "cost_key", "estimated_s", "longest_first", "read_costs", "record_costs"]
 
 COSTS_NAME = ".hhtsim-batch-costs.json"
 _FORMAT = "hhtsim.batch-costs"
@@ -104,9 +105,10 @@ def _clip_seconds(path: Path) -> float | None:
         return None
 
 
-def estimated_s(job: Job, settings: BatchSettings) -> float:
+def estimated_s(job: Job, settings: BatchSettings, clips: dict | None = None) -> float:
     """Seconds of motion the scenario works on (summed over its inputs); 0 when it cannot be
-    read (it becomes an error row soon enough)."""
+    read (it becomes an error row soon enough). ``clips``: path -> clip seconds already read
+    (filled in; the scenarios of a sweep share their dances)."""
     from ..io.scenario import load_scenario
 
     try:
@@ -114,9 +116,14 @@ def estimated_s(job: Job, settings: BatchSettings) -> float:
         paths = scenario.resolve_inputs(settings.data_root)
     except (HHTSimError, OSError, ValueError):
         return 0.0
+    clips = {} if clips is None else clips
     total = 0.0
     for name, spec in scenario.inputs.items():
-        seconds = _clip_seconds(paths[name]) if name in paths else None
+        if name not in paths:
+            continue
+        if paths[name] not in clips:
+            clips[paths[name]] = _clip_seconds(paths[name])
+        seconds = clips[paths[name]]
         if seconds is not None:
             total += _used_s(spec, seconds)
     return total * max(1, len(scenario.inputs))
@@ -136,6 +143,9 @@ def _used_s(spec, seconds: float) -> float:
     return seconds
 
 
+#: At most this many unmeasured scenarios are estimated (each read takes a few ms on the
+#: client before any scenario starts); beyond, they count as the median measured one.
+MAX_ESTIMATES = 2_000
 #: Jobs with both a measured and an estimated cost used to scale the estimates.
 _SCALE_SAMPLE = 50
 
@@ -146,10 +156,16 @@ def longest_first(jobs: Sequence[Job], settings: BatchSettings,
     :func:`read_costs` (read here when None)."""
     measured = read_costs(settings) if measured is None else measured
     known = [measured.get(cost_key(j, settings)) for j in jobs]
-    if any(k is None for k in known):
-        both = [(k, estimated_s(j, settings)) for j, k in zip(jobs, known) if k is not None][:_SCALE_SAMPLE]
-        ratios = sorted(k / e for k, e in both if e > 0)
+    unknown = sum(k is None for k in known)
+    if unknown > MAX_ESTIMATES:  # reading them all would delay the first scenario (4 ms each)
+        seen = sorted(k for k in known if k is not None)
+        middle = seen[len(seen) // 2] if seen else 0.0
+        known = [middle if k is None else k for k in known]
+    elif unknown:
+        clips: dict = {}
+        sample = [(j, k) for j, k in zip(jobs, known) if k is not None][:_SCALE_SAMPLE]
+        ratios = sorted(k / e for k, e in ((k, estimated_s(j, settings, clips)) for j, k in sample) if e > 0)
         scale = ratios[len(ratios) // 2] if ratios else 1.0
-        known = [k if k is not None else scale * estimated_s(j, settings) for j, k in zip(jobs, known)]
+        known = [k if k is not None else scale * estimated_s(j, settings, clips) for j, k in zip(jobs, known)]
     order = sorted(range(len(jobs)), key=lambda i: -known[i])
     return [jobs[i] for i in order]
