@@ -103,3 +103,10 @@ def test_a_large_batch_is_not_held_back_estimating(tmp_path, monkeypatch):
     monkeypatch.setattr(C, "estimated_s", lambda *a: pytest.fail("estimated"))
     # a and b unmeasured: the median measured (7) each, keeping their order
     assert [j.name for j in longest_first(jobs, settings)] == ["a", "b", "d", "c"]
+
+
+def test_a_cache_folder_that_cannot_take_the_record_is_no_failure(tmp_path):
+    settings = BatchSettings(cache_dir=str(tmp_path / "gone"))  # no such folder
+    jobs = sb.jobs(tmp_path / "out", ["a"])
+    record_costs(settings, jobs, _rows(jobs, [1.0]))
+    assert read_costs(settings) == {}

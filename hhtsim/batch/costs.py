@@ -2,7 +2,7 @@
 
 Two workers that each take the next scenario finish together only if the last scenarios are
 short: a long one sent last keeps one worker busy while the other has nothing left (the
-sweep's last scenarios are its largest gains, whose repairs take three times the mean).
+sweep's last scenarios are its largest gains, whose repairs take up to four times the mean).
 :func:`longest_first` sorts the jobs by their expected seconds, longest first:
 
 - measured: the seconds the same scenario file (its sha256) took in an earlier batch with the
@@ -24,7 +24,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 
 from ..errors import HHTSimError
-from ..io.jsonio import write_json, read_json
+from ..io.jsonio import read_json, write_json
 from .stages import BatchSettings, Job
 
 __all__ = ["COSTS_NAME", "MAX_ESTIMATES", "cost_key", "estimated_s", "longest_first", "read_costs", "record_costs"]
@@ -34,8 +34,8 @@ _FORMAT = "hhtsim.batch-costs"
 _VERSION = 1
 #: Scenarios remembered (the most recent); older ones are dropped.
 MAX_ENTRIES = 20_000
-_FRAMES = re.compile(rb"^\s*Frames:\s*(\d+)", re.MULTILINE)
-_FRAME_TIME = re.compile(rb"^\s*Frame Time:\s*([0-9.eE+-]+)", re.MULTILINE)
+_FRAMES = re.compile(rb"^\s*Frames\s*:\s*(\d+)", re.MULTILINE | re.IGNORECASE)  # as hhtsim.io.bvh reads them
+_FRAME_TIME = re.compile(rb"^\s*Frame\s+Time\s*:\s*([0-9.eE+-]+)", re.MULTILINE | re.IGNORECASE)
 
 
 def cost_key(job: Job, settings: BatchSettings) -> str:
@@ -84,8 +84,8 @@ def record_costs(settings: BatchSettings, jobs: Sequence[Job], rows: Iterable[Ma
     seconds = dict(list(seconds.items())[-MAX_ENTRIES:])
     try:
         write_json(path, {"format": _FORMAT, "version": _VERSION, "seconds": seconds}, indent=None)
-    except OSError:
-        pass  # a hint: a read-only cache is not a batch's failure
+    except (OSError, HHTSimError):
+        pass  # a hint: a read-only or vanished cache folder is not a batch's failure
 
 
 def _clip_seconds(path: Path) -> float | None:
