@@ -87,6 +87,9 @@ def test_the_batch_runs_the_longest_scenarios_first(tmp_path):
     record_costs(settings, jobs, _rows(jobs, [1, 2, 3, 4, 5, 6]))
     with open_client(workers=1) as (client, _):
         outcome = run_batch(jobs, settings, out, pipeline=sb.PIPELINE, client=client, progress=False)
+        # the batch's worker setup keeps parsed BVH files (a sweep's scenarios share their dances)
+        kept = client.run(lambda: __import__("hhtsim.io.bvh", fromlist=["_PARSED"])._PARSED is not None)
+        assert list(kept.values()) == [True]
     assert sb.executions(out) == [f"s{i}" for i in reversed(range(6))]
     assert [r["scenario"] for r in outcome.rows] == [j.name for j in jobs]  # rows stay in job order
     measured = read_costs(settings)  # the batch recorded its own seconds for the next one

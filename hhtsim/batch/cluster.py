@@ -192,6 +192,10 @@ def check_workers(client, settings, jobs, out_dir, marker, where: str | None = N
             raise HHTSimError(f"{where}: worker {worker} {info['problems'][0]}")
 
 
+#: BVH files a batch worker keeps parsed (a sweep's scenarios share their dances).
+KEEP_FILES = 8
+
+
 class WorkerSetup(WorkerPlugin):
     """Worker plugin (registered with the client, so restarted workers get it too):
 
@@ -200,7 +204,9 @@ class WorkerSetup(WorkerPlugin):
     - workers print no progress lines: the client's bar over scenarios is the progress;
     - numba and Mesa llvmpipe get one thread per worker process, as on the local cluster
       (an external ``dask worker`` would otherwise run numba with a thread per core in each
-      of its processes), unless the worker's environment sets them.
+      of its processes), unless the worker's environment sets them;
+    - the worker keeps the last ``KEEP_FILES`` BVH files it parsed
+      (:func:`hhtsim.io.bvh.keep_parsed`): the scenarios of a sweep read the same dances.
     """
 
     name = "hhtsim-worker-setup"
@@ -214,6 +220,9 @@ class WorkerSetup(WorkerPlugin):
         _progress.set_enabled(False)
         # read by numba and llvmpipe when first imported, which is in the first stage
         os.environ.update(_one_thread_env())
+        from ..io.bvh import keep_parsed
+
+        keep_parsed(KEEP_FILES)
         if threading.current_thread() is threading.main_thread():
             signal.signal(signal.SIGINT, signal.SIG_IGN)
 

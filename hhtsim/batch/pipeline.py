@@ -44,8 +44,6 @@ from .stages import BatchSettings, Job, Pipeline, Stage
 
 __all__ = ["Blended", "Decomposed", "Delivered", "default_pipeline"]
 
-#: BVH files a worker keeps parsed (hhtsim.io.bvh.keep_parsed): a sweep's scenarios share them.
-_KEEP_FILES = 8
 #: Summary entries that describe the clip and body rather than judge the motion.
 _NOT_METRICS = ("penalty", "n_frames", "duration_s", "height_m", "mass_kg")
 
@@ -81,10 +79,7 @@ def _thresholds(scenario):
 
 
 def load(job: Job, settings: BatchSettings):
-    from ..io.bvh import keep_parsed
     from ..io.scenario import load_scenario
-
-    keep_parsed(_KEEP_FILES)  # the scenarios of a dance read and prepare its file once per worker
 
     scenario = load_scenario(job.path)
     scenario.resolve_inputs(settings.data_root)
