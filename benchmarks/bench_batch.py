@@ -25,8 +25,9 @@ Figures:
     cores of our own would give; it is the figure to read when other work shares the machine);
     and the per-scenario overhead of a cache hit (the decompose stage when every entry is read
     from the cache);
-(d) no cache, 2 workers, on 6 of the scenarios: every scenario decomposes its dance itself;
-    the cache's speed-up is (c) / (d) in scenarios per minute;
+(d) no cache, 2 workers, on 6 of the scenarios (spread over the dances and gains): every
+    scenario decomposes its dance itself; the cache's speed-up is the ratio of those scenarios'
+    task seconds without a cache and in (c);
 and the peak memory (max RSS) of the workers.
 
 Usage: ``python benchmarks/bench_batch.py [--quick] [--dances N] [--gains G,G,...]
@@ -110,6 +111,7 @@ def _run(client, jobs, settings, out: Path) -> dict:
         "steal": 100.0 * (m1["steal"] - m0["steal"]) / span,
         "idle": 100.0 * (m1["idle"] - m0["idle"]) / span,
         "verdicts": {r["scenario"]: (r["verdict"], r["penalty"], r["repaired"]) for r in rows},
+        "walls": {r["scenario"]: r["wall_s"] for r in rows},
     }
 
 
@@ -198,10 +200,10 @@ def main(argv) -> int:
             print(f"2 workers: cluster start {start_s:.1f} s, warm-up {warm_s:.1f} s (not in the figures)")
             cold = _run(client, jobs, warm_cache, tmp / "cold")
             _print_run("(a) cold cache, 2 workers", cold)
-            if n_nocache:
-                r = _run(client, jobs[:n_nocache], no_cache, tmp / "nocache")
-                _print_run("(d) no cache, 2 workers", r)
-                nocache_rate = r["rate"]
+            if n_nocache:  # spread over the dances and gains
+                some = [jobs[k * len(jobs) // n_nocache] for k in range(n_nocache)]
+                nocache = _run(client, some, no_cache, tmp / "nocache")
+                _print_run("(d) no cache, 2 workers", nocache)
         runs = {1: [], 2: []}
         order = [1, 2, 2, 1] * (rounds // 2) + ([1, 2] if rounds % 2 else [])
         rss = {}
@@ -231,8 +233,10 @@ def main(argv) -> int:
         hit1 = sum(r["stages"].get("decompose", 0.0) for r in runs[1]) / len(runs[1])
         hit2 = sum(r["stages"].get("decompose", 0.0) for r in runs[2]) / len(runs[2])
         print(f"cache-hit overhead per scenario: {hit1:.2f} s (1 worker), {hit2:.2f} s (2 workers)")
-        if n_nocache:
-            print(f"cache speed-up (warm cache vs no cache, 2 workers): {rate2 / nocache_rate:.1f}x")
+        if n_nocache:  # the task seconds of the same scenarios, warm (2 workers) and without a cache
+            warm = sum(r["walls"][name] for r in runs[2] for name in nocache["walls"]) / len(runs[2])
+            print(f"cache speed-up on the {n_nocache} scenarios of (d) (their task seconds without a cache / "
+                  f"warm, 2 workers): {sum(nocache['walls'].values()) / warm:.1f}x")
         print(f"load average {_load()} (1/5/15 min) at the end")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
