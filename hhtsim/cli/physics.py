@@ -215,7 +215,7 @@ def _cmd_repair_simulate(args) -> int:
     from ..physics.simrepair import simulate_repair
 
     for flag, given in (("--source", bool(args.source)), ("--lock-sliding", args.lock_sliding),
-                        ("--no-self", args.no_self)):
+                        ("--no-self", args.no_self), ("--always", args.always)):
         if given:
             raise ParameterError(f"{flag} applies to --method kinematic only (the simulation "
                                  "performs the whole clip)")
