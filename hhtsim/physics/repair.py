@@ -397,6 +397,10 @@ def repair(motion: Motion, humanoid: Humanoid | None = None, thresholds: Thresho
         sources every plant of a failing clip is cleaned up, and the drift is fitted robustly
         (a slip shared by the plants is drift, one foot's own slide is the dance's): the clip's
         own systematic sliding is then walked back too, which only ``sources`` can tell apart.
+        The plants are held only if the gate still fails the feet once the drift is walked back
+        and the floor level restored (a drift or a sunk clip is a fault of the root alone); with
+        one source a drift its relative gate passes is walked back too, from
+        :data:`DRIFT_ONLY_MIN_M` on.
     self_penetration : bool
         Move arms (and legs against legs) out of other body parts: with ``sources`` the
         contacts they do not have, without only when the gate fails a self-penetration metric
