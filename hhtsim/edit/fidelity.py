@@ -78,6 +78,7 @@ import numpy as np
 from ..hht.decomposition import Decomposition
 from ..motion.kinematics import forward_kinematics
 from ..motion.motion import Motion
+from ..motion.rotations import rotation_angles_deg
 from .imf_fidelity import (
     BAND_SHARE_MIN,
     END_EFFECTOR_CORR_MIN,
@@ -99,7 +100,6 @@ from .measures import (
     lowpass,
     mean_pearson,
     posture,
-    rotation_angles_deg,
 )
 from .ops import imf_frequencies_hz
 

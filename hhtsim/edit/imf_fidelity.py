@@ -19,6 +19,7 @@ from ..motion.groups import joint_groups
 from ..motion.kinematics import local_rotations
 from ..motion.motion import Motion
 from ..motion.represent import to_signals
+from ..motion.rotations import rotation_angles_deg
 from .measures import (
     _pelvis,
     _rms,
@@ -28,7 +29,6 @@ from .measures import (
     effector_positions,
     energy_share,
     mean_pearson,
-    rotation_angles_deg,
 )
 from .ops import imf_frequencies_hz, window_weights
 from .retarget import skeleton_roles

@@ -167,22 +167,6 @@ def effector_positions(motion: Motion, effectors: Sequence[int], frame_joint: in
     return np.einsum("tba,teb->tea", R[:, frame_joint], rel) * motion.skeleton.length_unit_m
 
 
-def rotation_angles_deg(Ra: np.ndarray, Rb: np.ndarray) -> np.ndarray:
-    """Angles (degrees) of the rotations between matching rotation matrices.
-
-    Parameters
-    ----------
-    Ra, Rb : np.ndarray [shape=(..., 3, 3)]
-
-    Returns
-    -------
-    np.ndarray [shape=(...)]
-        ``arccos((trace(Ra^T Rb) - 1) / 2)`` in degrees, 0..180.
-    """
-    tr = np.einsum("...ji,...ji->...", Ra, Rb)
-    return np.degrees(np.arccos(np.clip((tr - 1.0) / 2.0, -1.0, 1.0)))
-
-
 def _pelvis(motion: Motion) -> int:
     sk = motion.skeleton
     roles = skeleton_roles(sk)

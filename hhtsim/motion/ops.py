@@ -9,7 +9,7 @@ import numpy as np
 from ..errors import ParameterError
 from .kinematics import local_rotations
 from .motion import Motion
-from .rotations import euler_to_quat, quat_to_euler, slerp_quats
+from .rotations import euler_to_quat, quat_to_euler, rotation_angles_deg, slerp_quats
 
 __all__ = ["rest_frame_score", "detect_rest_frame", "drop_rest_frame", "trim", "resample", "sample_at"]
 
@@ -23,9 +23,7 @@ def _frame_jumps_deg(motion: Motion) -> np.ndarray:
     """(T - 1, J_rot) geodesic angle each rotating joint turns between consecutive frames."""
     sk = motion.skeleton
     R = local_rotations(motion)[:, sk.has_rotation]
-    rel = np.einsum("tjba,tjbc->tjac", R[:-1], R[1:])
-    cos = (np.trace(rel, axis1=2, axis2=3) - 1.0) / 2.0
-    return np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
+    return rotation_angles_deg(R[:-1], R[1:])
 
 
 def rest_frame_score(motion: Motion) -> float:

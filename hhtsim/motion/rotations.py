@@ -36,6 +36,7 @@ __all__ = [
     "quat_conjugate",
     "quat_mean",
     "geodesic_deg",
+    "rotation_angles_deg",
     "repair_euler",
     "slerp_quats",
 ]
@@ -211,6 +212,22 @@ def geodesic_deg(qa: np.ndarray, qb: np.ndarray) -> np.ndarray:
     """Angle in degrees of the rotation taking qa to qb (sign-invariant), shape (...)."""
     d = np.abs(np.sum(np.asarray(qa) * np.asarray(qb), axis=-1))
     return np.degrees(2.0 * np.arccos(np.clip(d, 0.0, 1.0)))
+
+
+def rotation_angles_deg(Ra: np.ndarray, Rb: np.ndarray) -> np.ndarray:
+    """Angles (degrees) of the rotations between matching rotation matrices.
+
+    Parameters
+    ----------
+    Ra, Rb : np.ndarray [shape=(..., 3, 3)]
+
+    Returns
+    -------
+    np.ndarray [shape=(...)]
+        ``arccos((trace(Ra^T Rb) - 1) / 2)`` in degrees, 0..180.
+    """
+    tr = np.einsum("...ji,...ji->...", Ra, Rb)
+    return np.degrees(np.arccos(np.clip((tr - 1.0) / 2.0, -1.0, 1.0)))
 
 
 def repair_euler(euler_deg: np.ndarray) -> np.ndarray:

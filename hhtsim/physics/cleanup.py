@@ -10,6 +10,7 @@ import numpy as np
 from ..motion.ik import SOFT_IK_FRACTION, leg_ik
 from ..motion.kinematics import global_transforms
 from ..motion.motion import Motion
+from ..motion.rotations import rotation_angles_deg
 from .anatomy import anatomy
 from .change import motion_change
 from .footlock import runs as _runs
@@ -148,8 +149,7 @@ def plant_turns(motion: Motion, body: Humanoid, report, th: Thresholds) -> dict:
         contact = np.asarray(report.series[f"contact_{side}"], dtype=bool)
         local = np.einsum("tba,tkb->tka", R[:, ankle], fs.centres - p[:, None, ankle])
         flat = flat_feet(local, fs.centres[..., 2] - fs.radii, contact, th.contact_height_m * th.scale(body.height_m))
-        cos = (np.einsum("tab,tab->t", R[:-1, ankle], R[1:, ankle]) - 1.0) / 2.0
-        turn = np.degrees(np.arccos(np.clip(cos, -1.0, 1.0)))
+        turn = rotation_angles_deg(R[:-1, ankle], R[1:, ankle])
         on_flat, on_contact = turn[flat[1:] & flat[:-1]], turn[contact[1:] & contact[:-1]]
         out[side] = {"plant_steps": int(on_flat.size), "contact_steps": int(on_contact.size),
                      "plant_steps_over_0_2_deg": int((on_flat > 0.2).sum()),
@@ -210,9 +210,9 @@ def hold_plants(motion: Motion, body: Humanoid, th: Thresholds, report, feet_rep
              for side in locked}
     # where the soles go: on the floor; with sources the motion's own heights, lifted only out
     # of a floor deeper than the sources' own feet stand
-    soles = {side: np.maximum((feet_rep[side].centres[..., 2] - feet_rep[side].radii).min(axis=1),
-                              np.minimum(floor_z, own_soles[side])) for side in own_soles if side in locked}
     bottoms = {side: feet_rep[side].centres[..., 2] - feet_rep[side].radii for side in locked}
+    soles = {side: np.maximum(bottoms[side].min(axis=1), np.minimum(floor_z, own_soles[side]))
+             for side in own_soles if side in locked}
     # the foot is locked in orientation too where it stands flat (heel and toes level within
     # the gate's contact height); in a heel strike or toe-off it rolls about the point held
     flat = {side: flat_feet(local[side], bottoms[side], locked[side], th.contact_height_m * th.scale(body.height_m))

@@ -47,6 +47,7 @@ from ..errors import ParameterError
 from ..motion.ik import euler_near, set_world_rotations, smoothstep_blend, two_bone_ik
 from ..motion.kinematics import global_transforms, local_rotations
 from ..motion.motion import Motion
+from ..motion.rotations import rotation_angles_deg
 from .anatomy import anatomy
 from .change import motion_change
 from .cleanup import BLEND_S, feet_of, hold_plants, plant_turns, shift_root, source_feet, walk_back
@@ -332,11 +333,8 @@ def upper_body_change_deg(before: Motion, after: Motion) -> float:
     upper = [sk.index(n) for n in joint_groups(sk)["upper"] if sk.has_rotation[sk.index(n)]]
     if not upper:
         return 0.0
-    Ra = local_rotations(before)[:, upper]
-    Rb = local_rotations(after)[:, upper]
-    rel = np.einsum("tjba,tjbc->tjac", Ra, Rb)
-    cos = np.clip((np.trace(rel, axis1=2, axis2=3) - 1.0) / 2.0, -1.0, 1.0)
-    return float(np.sqrt(np.mean(np.degrees(np.arccos(cos)) ** 2)))
+    angles = rotation_angles_deg(local_rotations(before)[:, upper], local_rotations(after)[:, upper])
+    return float(np.sqrt(np.mean(angles ** 2)))
 
 
 #: Metrics of the feet on the floor: with sources, the footskate cleanup and grounding run only
