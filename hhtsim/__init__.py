@@ -11,10 +11,16 @@ fast; scipy.signal, numba and librosa load only when something needs them.
 
 from __future__ import annotations
 
-from . import _headless  # noqa: F401  (sets MUJOCO_GL / PYOPENGL_PLATFORM before any GL import)
-from ._version import __version__
-from ._lazy import lazy_exports
-from .errors import BVHError, ConvergenceError, HHTSimError, ParameterError, ScenarioError
+try:
+    from . import _headless  # noqa: F401  (sets MUJOCO_GL / PYOPENGL_PLATFORM before any GL import)
+    from ._lazy import lazy_exports
+    from ._version import __version__
+    from .errors import BVHError, ConvergenceError, HHTSimError, ParameterError, ScenarioError
+except KeyboardInterrupt:  # Ctrl-C while the command line loads: its one line, not a traceback
+    from .cli._loading import interrupted_while_loading
+
+    interrupted_while_loading()
+    raise
 
 _LAZY = {
     "hhtsim.beats": ("Beats", "beats_from_audio", "beats_from_motion", "segment"),
